@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.22)
+project(hgv_hil_bench LANGUAGES CXX C VERSION 0.1.0)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Warnings apply to our own targets only (generated DDS code is compiled without them).
+add_library(hgv_warnings INTERFACE)
+target_compile_options(hgv_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+option(HGV_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(HGV_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(HGV_BUILD_DDS "Build the Fast DDS participants" ON)
+
+# Pure math libraries: Eigen and std only. Their link lines show it.
+# actuator_bridge/model is the pure actuator model; the rest of actuator_bridge/ does CAN I/O.
+add_subdirectory(plant)
+add_subdirectory(controller)
+add_subdirectory(actuator_bridge)
+
+# Everything with I/O.
+add_subdirectory(bench)
+if(HGV_BUILD_DDS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/idl/CMakeLists.txt)
+  add_subdirectory(idl)
+endif()
+
+if(HGV_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

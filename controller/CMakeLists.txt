@@ -1,0 +1,7 @@
+# Pure math: Eigen, the standard library and the plant's nominal model only.
+add_library(hgv_controller
+  src/gains.cc
+  src/reference_generator.cc
+  src/ftc_controller.cc)
+target_include_directories(hgv_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(hgv_controller PUBLIC hgv_plant Eigen3::Eigen PRIVATE hgv_warnings)
