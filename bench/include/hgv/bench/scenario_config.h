@@ -1,0 +1,75 @@
+#pragma once
+// The scenario a run executes, loaded from one YAML file (default config/paper.yaml). Every default
+// NOTES.md fixes is a value in the file; the loader rejects missing keys, unknown keys, wrong types
+// and out-of-range values with a ConfigError naming the file, the key path and the line.
+
+#include <array>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "hgv/actuator/fault_profile.h"
+#include "hgv/actuator/servo_model.h"
+#include "hgv/controller/gains.h"
+#include "hgv/controller/reference_generator.h"
+#include "hgv/plant/aerodynamics.h"
+#include "hgv/plant/measurement.h"
+#include "hgv/plant/state.h"
+#include "hgv/plant/vehicle_params.h"
+
+namespace hgv::bench {
+
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct SimulationSteps {
+  double plant_step_s = 0.001;
+  double control_period_s = 0.001;  // a multiple of plant_step_s
+};
+
+// Uniform dispersion ranges of a Monte Carlo run (NOTES.md: each factor in [0.8, 1.2]).
+struct DispersionRange {
+  double min = 1.0;
+  double max = 1.0;
+};
+struct MonteCarloConfig {
+  DispersionRange Cl, Cm, Cn, Ixx, Iyy, Izz, mass;
+};
+
+enum class ControllerKind { kProposed, kBaseline };
+const char* ToString(ControllerKind kind);  // "proposed" / "baseline"
+
+struct ScenarioConfig {
+  std::string source_path;  // the file it came from
+  std::string name;
+  double duration_s = 20.0;
+  std::uint64_t seed = 1;
+
+  plant::PlantState initial_state;
+  plant::VehicleParams vehicle;           // nominal: what the controller knows
+  plant::ModelUncertainty uncertainty;    // what the plant flies
+  plant::AeroValidity aero_validity;
+  SimulationSteps steps;
+  control::ReferenceProfile reference;
+  actuator::ServoParams servo;
+  std::array<actuator::SurfaceFault, 3> faults;  // [aileron, elevator, rudder]
+  plant::NoiseParams noise;
+  control::ControllerGains gains;        // shared by both controllers; use_observer set per run
+  std::vector<ControllerKind> controllers;
+  MonteCarloConfig monte_carlo;
+
+  // Sections of the distributed bench (DDS participants, CAN, real time), parsed and validated by
+  // the launcher's own loader (bench_config.h). Null if the file has none.
+  YAML::Node bench;
+};
+
+// Throws ConfigError.
+ScenarioConfig LoadScenarioConfig(const std::string& path);
+ScenarioConfig ParseScenarioConfig(const std::string& yaml_text, const std::string& source_name);
+
+}  // namespace hgv::bench
