@@ -21,7 +21,21 @@ struct AeroValidity {
 struct AeroTerms {
   double CLa, CDa, CYb, Clb, Clp, Cma, Cmq, Cnb, Cnr;
 };
+// Evaluates the polynomials at the given (M, alpha) as they are, without clamping: callers pass
+// clamped inputs (WingedConeCoefficients and WingedConeControlDerivatives do).
 AeroTerms WingedConeTerms(double mach, double alpha_deg);
+
+// Surface increments of one elevon (NOTES.md CL_e, CD_e, Cm_e) and of the rudder (CD_r, CY_r,
+// Cn_r) at deflection_deg; Cl_da per degree of da. Unclamped, like WingedConeTerms.
+struct ElevonTerms {
+  double CL_e, CD_e, Cm_e;
+};
+ElevonTerms WingedConeElevon(double mach, double alpha_deg, double deflection_deg);
+struct RudderTerms {
+  double CD_r, CY_r, Cn_r;
+};
+RudderTerms WingedConeRudder(double mach, double alpha_deg, double deflection_deg);
+double WingedConeClDaPerDeg(double mach, double alpha_deg);
 
 // Total coefficients of structure (5).
 struct AeroCoefficients {
@@ -31,14 +45,18 @@ struct AeroCoefficients {
 
 // deflection_rad = [delta_a, delta_e, delta_r] (paper's inputs; RE = de + da, LE = de - da).
 // p,q,r in rad/s; damping terms use p b/2V, q c/2V, r b/2V.
+// Mach, alpha and each surface (RE, LE, rudder) are clamped to `validity`; the aileron term then
+// uses the achieved da = (RE - LE)/2. beta is not clamped. Throws std::invalid_argument for
+// non-finite inputs or V_mps <= 0.
 AeroCoefficients WingedConeCoefficients(double mach, double alpha_rad, double beta_rad,
                                         const Eigen::Vector3d& body_rates_radps, double V_mps,
                                         double span_m, double chord_m,
                                         const Eigen::Vector3d& deflection_rad,
                                         const AeroValidity& validity = {});
 
-// Control derivatives dC_l/d da, dC_m/d de, dC_n/d dr at (M, alpha), per radian (x 57.2958),
-// evaluated about zero deflection: the entries of g2 (13).
+// Control derivatives dC_l/d da, dC_m/d de, dC_n/d dr at (M, alpha), per radian (x 180/pi),
+// evaluated about zero deflection: the entries of g2 (13). dC_m/d de is the d-coefficient of Cm_e
+// taken twice (both elevons move with de). Mach and alpha are clamped to `validity`.
 struct ControlDerivatives {
   double Cl_da_per_rad, Cm_de_per_rad, Cn_dr_per_rad;
 };
