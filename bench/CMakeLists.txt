@@ -24,7 +24,8 @@ target_include_directories(hgv_mil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_link_libraries(hgv_mil PUBLIC hgv_bench_config nlohmann_json::nlohmann_json
                               PRIVATE hgv_warnings)
 
-add_executable(hil_cli src/cli/main.cc src/cli/sim_command.cc)
+add_executable(hil_cli src/cli/main.cc src/cli/sim_command.cc src/cli/run_folder.cc)
+target_include_directories(hil_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(hil_cli PRIVATE hgv_mil CLI11::CLI11 hgv_warnings)
 target_compile_definitions(hil_cli PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -1,0 +1,42 @@
+#pragma once
+// The paper's tracking index (44) and the comparison statistics reported beside it.
+
+#include <array>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace hgv::bench {
+
+// sigma_i = sqrt(1/(t2 - t1) * integral |y1_i|^2 dt), eq. (44), by the rectangle rule on equally
+// spaced samples.
+class SigmaAccumulator {
+ public:
+  void Add(const Eigen::Vector3d& tracking_error_rad);
+  std::array<double, 3> SigmaDeg() const;
+  long samples() const { return n_; }
+
+ private:
+  Eigen::Vector3d sum_sq_ = Eigen::Vector3d::Zero();
+  long n_ = 0;
+};
+
+// 100 (1 - proposed / baseline) per channel: the paper's "improved rate".
+std::array<double, 3> ImprovementPct(const std::array<double, 3>& proposed,
+                                     const std::array<double, 3>& baseline);
+
+struct Distribution {
+  double mean, median, p95, worst;
+};
+// Linear-interpolated percentiles of a sample (worst = max).
+Distribution Describe(std::vector<double> values);
+double Percentile(std::vector<double> values, double fraction);
+
+// The paper's published single-run figures (section V.C), for the side-by-side table.
+struct PaperFigures {
+  static constexpr std::array<double, 3> kProposedSigmaDeg{0.45, 0.31, 0.26};
+  static constexpr std::array<double, 3> kBaselineSigmaDeg{0.77, 0.59, 0.51};
+  static constexpr std::array<double, 3> kImprovementPct{41.56, 47.46, 49.02};
+};
+
+}  // namespace hgv::bench

@@ -1,0 +1,76 @@
+#pragma once
+// The `bench:` section of a scenario file: how the distributed bench runs (mode, DDS, CAN, which
+// participants the launcher starts, supervision limits, recording). Every key is optional and has
+// the default below; unknown keys, wrong types and out-of-range values are rejected with a
+// ConfigError naming the file, the key path and the line. Paths are relative to the config file.
+
+#include <string>
+
+#include "hgv/bench/scenario_config.h"
+
+namespace hgv::bench {
+
+enum class ActuatorPath {
+  kCan,    // bridge -> CAN -> servos -> CAN -> bridge (the bench)
+  kPlant,  // the plant node runs the actuator model itself: DDS only, no CAN (a check of the DDS
+           // loop against the model-in-the-loop runner, bit for bit)
+};
+
+// How the launcher treats a participant.
+enum class Launch {
+  kLaunch,    // the launcher starts and supervises it
+  kExternal,  // started by hand or replaced (e.g. real actuators on can0); DDS nodes are still
+              // waited for through their heartbeat
+};
+
+enum class CanEnvironment { kAuto, kHost, kUml };
+
+struct BenchConfig {
+  std::string mode = "lockstep";  // the only mode: deterministic, step by step
+  ActuatorPath actuator_path = ActuatorPath::kCan;
+
+  struct Dds {
+    int domain_id = -1;  // -1: "auto", picked by the launcher so that parallel runs do not meet
+    std::string qos_profiles;  // absolute; default <config dir>/qos/hgv_qos.xml
+  } dds;
+
+  struct Can {
+    std::string interface = "vcan0";
+    CanEnvironment environment = CanEnvironment::kAuto;
+    std::string mapping;  // CAN mapping YAML for bridge and servos; empty: the protocol defaults
+    bool candump = true;  // record the bus with candump -L
+  } can;
+
+  struct Participants {
+    Launch plant = Launch::kLaunch;
+    Launch controller = Launch::kLaunch;
+    Launch bridge = Launch::kLaunch;
+    Launch servo_emulator = Launch::kLaunch;
+  } participants;
+
+  struct Supervision {
+    double heartbeat_period_s = 0.1;
+    double silence_timeout_s = 5.0;  // no heartbeat for this long: the participant is silent
+    double start_timeout_s = 120.0;  // processes up, discovered, matched and ready
+    double step_timeout_s = 20.0;    // lockstep made no progress for this long
+  } supervision;
+
+  struct Record {
+    double history_period_s = 0.01;  // decimation of the time histories (as the MIL runner)
+  } record;
+
+  struct Uml {
+    std::string kernel = "linux.uml";
+    int memory_mb = 768;
+  } uml;
+};
+
+// Parses config.bench (null: all defaults). Throws ConfigError. Also checks what the bench needs
+// of the rest of the scenario (lockstep needs control period == plant step).
+BenchConfig ParseBenchConfig(const ScenarioConfig& config);
+
+const char* ToString(ActuatorPath path);
+const char* ToString(Launch launch);
+const char* ToString(CanEnvironment environment);
+
+}  // namespace hgv::bench

@@ -1,0 +1,72 @@
+#pragma once
+// One DDS domain participant of the bench, with every QoS taken from the XML profiles file by name.
+// Owns its publisher, subscriber and topics; writers and readers created from it must be destroyed
+// before it (declare them after it in the owning class).
+
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+namespace hgv::dds {
+
+// A DDS setup failure: missing profile, incompatible QoS, entity creation refused.
+class DdsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Name of the participant profile every node uses.
+inline constexpr const char* kParticipantProfile = "hgv_participant";
+
+class DdsParticipant {
+ public:
+  // Loads qos_file (once per process), then creates the participant from kParticipantProfile on
+  // domain_id. `name` is the participant's name in discovery and in error messages.
+  // Throws DdsError naming the file or the profile.
+  DdsParticipant(const std::string& qos_file, int domain_id, const std::string& name);
+  ~DdsParticipant();
+  DdsParticipant(const DdsParticipant&) = delete;
+  DdsParticipant& operator=(const DdsParticipant&) = delete;
+
+  // The topic `topic_name` of type `PubSubType`, created on first use (the type is registered).
+  template <typename PubSubType>
+  eprosima::fastdds::dds::Topic* GetTopic(const std::string& topic_name) {
+    auto it = topics_.find(topic_name);
+    if (it != topics_.end()) return it->second;
+    eprosima::fastdds::dds::TypeSupport type(new PubSubType());
+    return CreateTopic(topic_name, type);
+  }
+
+  eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
+  const std::string& name() const { return name_; }
+  const std::string& qos_file() const { return qos_file_; }
+  int domain_id() const { return domain_id_; }
+
+ private:
+  eprosima::fastdds::dds::Topic* CreateTopic(const std::string& topic_name,
+                                             eprosima::fastdds::dds::TypeSupport type);
+
+  std::string name_;
+  std::string qos_file_;
+  int domain_id_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+};
+
+// Loads a QoS profiles file into the process (idempotent per path). Throws DdsError.
+void LoadQosProfiles(const std::string& qos_file);
+
+// The name of a QoS policy, for error messages ("DEADLINE", "RELIABILITY", ...).
+std::string QosPolicyName(std::uint32_t policy_id);
+
+}  // namespace hgv::dds

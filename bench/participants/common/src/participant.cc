@@ -1,0 +1,86 @@
+#include "hgv/dds/participant.h"
+
+#include <mutex>
+#include <set>
+
+#include <fastdds/dds/core/policy/QosPolicies.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+
+namespace hgv::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+
+void LoadQosProfiles(const std::string& qos_file) {
+  static std::mutex mutex;
+  static std::set<std::string> loaded;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (loaded.count(qos_file)) return;
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  if (factory->load_XML_profiles_file(qos_file) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("cannot load the QoS profiles file '" + qos_file +
+                   "' (missing or not valid Fast DDS XML)");
+  }
+  loaded.insert(qos_file);
+}
+
+DdsParticipant::DdsParticipant(const std::string& qos_file, int domain_id, const std::string& name)
+    : name_(name), qos_file_(qos_file), domain_id_(domain_id) {
+  LoadQosProfiles(qos_file);
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  fdds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(kParticipantProfile, qos) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw DdsError(std::string("participant profile '") + kParticipantProfile + "' not found in " +
+                   qos_file);
+  }
+  qos.name(name);
+  participant_ = factory->create_participant(domain_id, qos);
+  if (participant_ == nullptr) {
+    throw DdsError("cannot create the DDS participant '" + name + "' on domain " +
+                   std::to_string(domain_id));
+  }
+  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    throw DdsError("cannot create the publisher/subscriber of '" + name + "'");
+  }
+}
+
+DdsParticipant::~DdsParticipant() {
+  if (participant_ == nullptr) return;
+  // Writers and readers belong to their owners and are gone by now; the rest goes here.
+  participant_->delete_contained_entities();
+  fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+fdds::Topic* DdsParticipant::CreateTopic(const std::string& topic_name, fdds::TypeSupport type) {
+  if (participant_->register_type(type) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("cannot register type " + type.get_type_name() + " for topic " + topic_name);
+  }
+  fdds::Topic* topic =
+      participant_->create_topic(topic_name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  if (topic == nullptr) throw DdsError("cannot create topic " + topic_name);
+  topics_[topic_name] = topic;
+  return topic;
+}
+
+std::string QosPolicyName(std::uint32_t policy_id) {
+  switch (policy_id) {
+    case fdds::DURABILITY_QOS_POLICY_ID: return "DURABILITY";
+    case fdds::DEADLINE_QOS_POLICY_ID: return "DEADLINE";
+    case fdds::LATENCYBUDGET_QOS_POLICY_ID: return "LATENCY_BUDGET";
+    case fdds::OWNERSHIP_QOS_POLICY_ID: return "OWNERSHIP";
+    case fdds::LIVELINESS_QOS_POLICY_ID: return "LIVELINESS";
+    case fdds::RELIABILITY_QOS_POLICY_ID: return "RELIABILITY";
+    case fdds::DESTINATIONORDER_QOS_POLICY_ID: return "DESTINATION_ORDER";
+    case fdds::HISTORY_QOS_POLICY_ID: return "HISTORY";
+    case fdds::RESOURCELIMITS_QOS_POLICY_ID: return "RESOURCE_LIMITS";
+    case fdds::PRESENTATION_QOS_POLICY_ID: return "PRESENTATION";
+    case fdds::DATAREPRESENTATION_QOS_POLICY_ID: return "DATA_REPRESENTATION";
+    case fdds::DISABLEPOSITIVEACKS_QOS_POLICY_ID: return "DISABLE_POSITIVE_ACKS";
+    default: return "policy #" + std::to_string(policy_id);
+  }
+}
+
+}  // namespace hgv::dds

@@ -1,0 +1,164 @@
+#include "plant_node.h"
+
+#include <cmath>
+#include <iostream>
+
+#include "hgv/plant/aerodynamics.h"
+#include "hgv/plant/rk4.h"
+
+namespace hgv::participants {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The model-in-the-loop runner's envelope (bench/src/mil/closed_loop.cc): outside it the model
+// means nothing and the run stops, marked diverged.
+bool Diverged(const plant::StateVector& x) {
+  if (!x.allFinite()) return true;
+  return std::abs(x[plant::kAlpha]) > 0.5 * kPi || std::abs(x[plant::kBeta]) > 0.5 * kPi ||
+         std::abs(x[plant::kMu]) > kPi || x[plant::kH] < 0.0 || x[plant::kV] < 100.0;
+}
+
+}  // namespace
+
+PlantNode::PlantNode(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
+                     const dds::NodeOptions& options)
+    : config_(config),
+      bench_(bench),
+      truth_(config.vehicle, config.uncertainty, config.aero_validity),
+      noise_(config.noise, config.seed),
+      actuators_(config.servo, config.faults),
+      x_(config.initial_state.x),
+      dt_s_(config.steps.control_period_s),
+      node_("plant", options),
+      measurement_(node_.participant(), dds::kMeasurementTopic, &node_.wakeup()),
+      true_state_(node_.participant(), dds::kTrueStateTopic, &node_.wakeup()) {
+  actuators_.Reset(Eigen::Vector3d::Zero());
+  if (bench.actuator_path == bench::ActuatorPath::kCan) {
+    feedback_ = std::make_unique<dds::TopicReader<msg::ActuatorFeedbackPubSubType>>(
+        node_.participant(), dds::kActuatorFeedbackTopic, &node_.wakeup());
+  } else {
+    command_ = std::make_unique<dds::TopicReader<msg::SurfaceCommandPubSubType>>(
+        node_.participant(), dds::kSurfaceCommandTopic, &node_.wakeup());
+  }
+}
+
+bool PlantNode::Matched() const {
+  const bool input = feedback_ ? feedback_->matched() > 0 : command_->matched() > 0;
+  return measurement_.matched() > 0 && true_state_.matched() > 0 && input;
+}
+
+std::string PlantNode::Missing() const {
+  std::string s;
+  if (measurement_.matched() == 0) s += "no reader of measurement (controller); ";
+  if (true_state_.matched() == 0) s += "no reader of true_state (launcher's recorder); ";
+  if (feedback_ && feedback_->matched() == 0) s += "no writer of actuator_feedback (bridge); ";
+  if (command_ && command_->matched() == 0) s += "no writer of surface_command (controller); ";
+  for (const std::string& e : {measurement_.error(), true_state_.error(),
+                               feedback_ ? feedback_->error() : command_->error()}) {
+    if (!e.empty()) s += e + "; ";
+  }
+  return s;
+}
+
+int PlantNode::Run() {
+  std::uint64_t step = 0;
+  try {
+    const msg::BenchControl start =
+        node_.WaitForStart([this] { return Matched(); }, [this] { return Missing(); });
+    RunSteps(start.steps());
+    step = start.steps();
+    node_.WaitForStop(step, 3600.0);
+    return 0;
+  } catch (const std::exception& e) {
+    node_.Fail(e.what(), step);
+    return 1;
+  }
+}
+
+Eigen::Vector3d PlantNode::AwaitPositions(std::uint64_t k, double t_s) {
+  bool have = false;
+  if (feedback_) {
+    const auto ready = [&] {
+      while (!have && feedback_->Take(fb_msg_)) have = fb_msg_.stamp().step() == k;
+      return have;
+    };
+    if (!node_.WaitUntil(ready, node_.options().step_timeout_s, dds::NodeState::kRunning, k,
+                         "actuator_feedback from the bridge")) {
+      throw dds::NodeError("stopped");
+    }
+    return dds::ToVector(fb_msg_.position_rad());
+  }
+  const auto ready = [&] {
+    while (!have && command_->Take(cmd_msg_)) have = cmd_msg_.stamp().step() == k;
+    return have;
+  };
+  if (!node_.WaitUntil(ready, node_.options().step_timeout_s, dds::NodeState::kRunning, k,
+                       "surface_command from the controller")) {
+    throw dds::NodeError("stopped");
+  }
+  return actuators_.Step(dds::ToVector(cmd_msg_.command_rad()), t_s, dt_s_);
+}
+
+void PlantNode::PublishTrueState(std::uint64_t k, double t_s, const plant::Measurement& m,
+                                 bool end_of_run, bool diverged) {
+  FillStamp(x_msg_.stamp(), k, t_s, node_.options().run_id, true_state_seq_);
+  for (int i = 0; i < plant::kStateSize; ++i) x_msg_.x()[i] = x_[i];
+  dds::ToArray(deflection_rad_, x_msg_.deflection_rad());
+  dds::ToArray(m.attitude_rad, x_msg_.attitude_measured_rad());
+  x_msg_.end_of_run(end_of_run);
+  x_msg_.diverged(diverged);
+  if (!end_of_run) {
+    dds::ToArray(truth_.TrueDelta1(x_, deflection_rad_), x_msg_.delta1_true());
+    // As the model-in-the-loop runner counts it: the nominal geometry, the positions acting now.
+    const plant::AirData air = truth_.ComputeAirData(x_);
+    x_msg_.aero_clamped(plant::WingedConeCoefficients(
+                            air.mach, x_[plant::kAlpha], x_[plant::kBeta], x_.segment<3>(plant::kP),
+                            x_[plant::kV], config_.vehicle.span_m, config_.vehicle.chord_m,
+                            deflection_rad_, config_.aero_validity)
+                            .clamped);
+  }
+  if (!true_state_.Write(x_msg_)) throw dds::NodeError("true_state write refused at step " +
+                                                       std::to_string(k));
+}
+
+void PlantNode::RunSteps(std::uint64_t steps) {
+  const double h = config_.steps.plant_step_s;
+  bool diverged = false;
+  std::uint64_t k = 0;
+  plant::Measurement m;
+  for (; k < steps; ++k) {
+    if (node_.stop_requested()) throw dds::NodeError("stopped at step " + std::to_string(k));
+    const double t = k * dt_s_;
+    const plant::AirData air = truth_.ComputeAirData(x_);
+    m = noise_.Measure(x_, air);
+
+    FillStamp(m_msg_.stamp(), k, t, node_.options().run_id, measurement_seq_);
+    dds::ToArray(m.attitude_rad, m_msg_.attitude_rad());
+    dds::ToArray(m.body_rates_radps, m_msg_.body_rates_radps());
+    m_msg_.dynamic_pressure_Pa(m.air_data.dynamic_pressure_Pa);
+    m_msg_.mach(m.air_data.mach);
+    m_msg_.V_mps(m.air_data.V_mps);
+    m_msg_.gamma_rad(m.air_data.gamma_rad);
+    if (!measurement_.Write(m_msg_)) {
+      throw dds::NodeError("measurement write refused at step " + std::to_string(k));
+    }
+    PublishTrueState(k, t, m, false, false);
+
+    deflection_rad_ = AwaitPositions(k, t);
+    const auto f = [this](double, const plant::StateVector& s) {
+      return truth_.Derivatives(s, deflection_rad_);
+    };
+    x_ = plant::Rk4Step(f, t, x_, h);
+    node_.Beat(dds::NodeState::kRunning, k + 1);
+    if (Diverged(x_)) {
+      diverged = true;
+      ++k;
+      break;
+    }
+  }
+  PublishTrueState(k, k * dt_s_, m, true, diverged);
+}
+
+}  // namespace hgv::participants

@@ -1,0 +1,57 @@
+#pragma once
+// The plant participant: integrates the HGV model, publishes the measurement m_k (and the true
+// state for the record), and advances one step when that step's actuator positions arrive. In
+// lockstep this is exactly the model-in-the-loop order (bench/include/hgv/bench/closed_loop.h).
+
+#include <memory>
+
+#include "bench_config.h"
+#include "hgv/actuator/servo_model.h"
+#include "hgv/bench/scenario_config.h"
+#include "hgv/dds/bench_node.h"
+#include "hgv/plant/hgv_model.h"
+#include "hgv/plant/measurement.h"
+
+namespace hgv::participants {
+
+class PlantNode {
+ public:
+  PlantNode(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
+            const dds::NodeOptions& options);
+  // Waits for the start, runs the steps the launcher asked for, waits for the stop.
+  // Returns the process exit code; failures are reported on the heartbeat.
+  int Run();
+
+ private:
+  void RunSteps(std::uint64_t steps);
+  // The positions that act over step k: from the bridge's feedback (CAN path) or from the
+  // actuator model run here on the controller's command (plant path).
+  Eigen::Vector3d AwaitPositions(std::uint64_t k, double t_s);
+  void PublishTrueState(std::uint64_t k, double t_s, const plant::Measurement& m,
+                        bool end_of_run, bool diverged);
+  bool Matched() const;
+  std::string Missing() const;
+
+  const bench::ScenarioConfig& config_;
+  const bench::BenchConfig& bench_;
+  plant::HgvModel truth_;
+  plant::MeasurementNoise noise_;
+  actuator::ActuatorSet actuators_;  // plant path only
+  plant::StateVector x_;
+  Eigen::Vector3d deflection_rad_ = Eigen::Vector3d::Zero();
+  double dt_s_;
+
+  dds::BenchNode node_;
+  dds::TopicWriter<msg::MeasurementPubSubType> measurement_;
+  dds::TopicWriter<msg::TrueStatePubSubType> true_state_;
+  std::unique_ptr<dds::TopicReader<msg::ActuatorFeedbackPubSubType>> feedback_;
+  std::unique_ptr<dds::TopicReader<msg::SurfaceCommandPubSubType>> command_;
+  std::uint64_t measurement_seq_ = 0, true_state_seq_ = 0;
+  // Samples reused every step: the loop allocates nothing.
+  msg::Measurement m_msg_;
+  msg::TrueState x_msg_;
+  msg::ActuatorFeedback fb_msg_;
+  msg::SurfaceCommand cmd_msg_;
+};
+
+}  // namespace hgv::participants
