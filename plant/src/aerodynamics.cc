@@ -20,10 +20,11 @@ void RequireFinite(double value, const char* function, const char* name) {
   }
 }
 
-// Clamps value into [lo, hi] and records whether it had to.
+// Clamps value into [lo, hi] and records whether it had to. A bound met exactly in degrees comes
+// back from radians a few ulps off; that is not worth reporting as leaving the fits' validity.
 double ClampInto(double value, double lo, double hi, bool* clamped) {
   const double c = std::clamp(value, lo, hi);
-  if (c != value) *clamped = true;
+  if (std::abs(c - value) > 1e-9 * (1.0 + std::abs(value))) *clamped = true;
   return c;
 }
 
@@ -35,26 +36,26 @@ AeroTerms WingedConeTerms(double M, double a) {
   const double M2 = M * M, M3 = M2 * M, M4 = M3 * M, M5 = M4 * M;
   const double aM = a * M;
   const double aM2 = aM * aM, aM3 = aM2 * aM, aM4 = aM3 * aM, aM5 = aM4 * aM;
-  const double aM_2 = a * M2;  // a M^2
-  const double a2M = a2 * M;   // a^2 M
-  const double a2M2 = a2 * M2; // a^2 M^2
+  const double aM_2 = a * M2;   // a M^2
+  const double a2M = a2 * M;    // a^2 M
+  const double a2M2 = a2 * M2;  // a^2 M^2
 
   AeroTerms t{};
-  t.CLa = -8.19E-02 + 4.70E-02 * M + 1.86E-02 * a - 4.73E-04 * aM - 9.19E-03 * M2 -
-          1.52E-04 * a2 + 5.99E-07 * aM2 + 7.74E-04 * M3 + 4.08E-06 * a3 - 2.93E-05 * M4 -
-          3.91E-07 * a4 + 4.12E-07 * M5 + 1.30E-08 * a5;
+  t.CLa = -8.19E-02 + 4.70E-02 * M + 1.86E-02 * a - 4.73E-04 * aM - 9.19E-03 * M2 - 1.52E-04 * a2 +
+          5.99E-07 * aM2 + 7.74E-04 * M3 + 4.08E-06 * a3 - 2.93E-05 * M4 - 3.91E-07 * a4 +
+          4.12E-07 * M5 + 1.30E-08 * a5;
   t.CDa = 8.717E-02 - 3.307E-02 * M + 3.179E-03 * a - 1.250E-04 * aM + 5.036E-03 * M2 -
           1.100E-03 * a2 + 1.405E-07 * aM2 - 3.658E-04 * M3 + 3.175E-04 * a3 + 1.274E-05 * M4 -
           2.985E-05 * a4 - 1.705E-07 * M5 + 9.766E-07 * a5;
-  t.CYb = -2.9253E-01 * M + 2.8803E-03 * a - 2.8943E-04 * aM + 5.4822E-02 * M2 +
-          7.3535E-04 * a2 - 4.6490E-09 * aM_2 * aM_2 - 2.0675E-08 * a2M * a2M +
-          4.6205E-06 * aM2 + 2.6144E-11 * a2M2 * a2M2 - 4.3203E-03 * M3 - 3.7405E-04 * a3 +
-          1.5495E-04 * M4 + 2.8183E-05 * a4 - 2.0829E-06 * M5 - 5.2083E-07 * a5;
+  t.CYb = -2.9253E-01 * M + 2.8803E-03 * a - 2.8943E-04 * aM + 5.4822E-02 * M2 + 7.3535E-04 * a2 -
+          4.6490E-09 * aM_2 * aM_2 - 2.0675E-08 * a2M * a2M + 4.6205E-06 * aM2 +
+          2.6144E-11 * a2M2 * a2M2 - 4.3203E-03 * M3 - 3.7405E-04 * a3 + 1.5495E-04 * M4 +
+          2.8183E-05 * a4 - 2.0829E-06 * M5 - 5.2083E-07 * a5;
   t.Clb = -1.402E-01 + 3.326E-02 * M - 7.590E-04 * a + 8.596E-06 * aM - 3.794E-03 * M2 +
           2.354E-06 * a2 - 1.044E-08 * aM2 + 2.219E-04 * M3 - 6.462E-06 * M4 + 7.419E-08 * M5;
-  t.Clp = -2.99E-01 + 7.47E-02 * M + 1.38E-03 * a - 8.78E-05 * aM - 9.13E-03 * M2 -
-          2.04E-04 * a2 - 1.52E-07 * aM2 + 5.73E-04 * M3 - 3.86E-05 * a3 - 1.79E-05 * M4 +
-          4.21E-06 * a4 + 2.20E-07 * M5 - 1.15E-07 * a5;
+  t.Clp = -2.99E-01 + 7.47E-02 * M + 1.38E-03 * a - 8.78E-05 * aM - 9.13E-03 * M2 - 2.04E-04 * a2 -
+          1.52E-07 * aM2 + 5.73E-04 * M3 - 3.86E-05 * a3 - 1.79E-05 * M4 + 4.21E-06 * a4 +
+          2.20E-07 * M5 - 1.15E-07 * a5;
   t.Cma = -2.192E-02 + 7.739E-03 * M - 2.260E-03 * a + 1.808E-04 * aM - 8.849E-04 * M2 +
           2.616E-04 * a2 - 2.880E-07 * aM2 + 4.617E-05 * M3 - 7.887E-05 * a3 - 1.143E-06 * M4 +
           8.288E-06 * a4 + 1.082E-08 * M5 - 2.789E-07 * a5;
@@ -63,8 +64,8 @@ AeroTerms WingedConeTerms(double M, double a) {
           1.71E-06 * M5 - 5.93E-06 * a5;
   t.Cnb = 6.998E-04 * a + 5.9115E-02 * M - 7.525E-05 * aM + 2.516E-04 * a2 - 1.4824E-02 * M2 -
           2.1924E-07 * aM2 - 1.0777E-04 * a3 + 1.2692E-03 * M3 + 1.0707E-08 * aM3 +
-          9.4989E-06 * a4 - 4.7098E-05 * M4 - 5.5472E-11 * aM4 - 2.5953E-07 * a5 +
-          6.4284E-07 * M5 + 8.5863E-14 * aM5;
+          9.4989E-06 * a4 - 4.7098E-05 * M4 - 5.5472E-11 * aM4 - 2.5953E-07 * a5 + 6.4284E-07 * M5 +
+          8.5863E-14 * aM5;
   t.Cnr = -2.41 + 5.96E-01 * M - 2.74E-03 * a + 2.09E-04 * aM - 7.57E-02 * M2 + 1.15E-03 * a2 -
           6.53E-08 * aM2 + 4.90E-03 * M3 - 3.87E-04 * a3 - 1.57E-04 * M4 + 3.60E-05 * a4 +
           1.96E-06 * M5 - 1.18E-06 * a5;
@@ -77,9 +78,8 @@ ElevonTerms WingedConeElevon(double M, double a, double d) {
   ElevonTerms e{};
   e.CL_e = -1.45E-05 + 1.01E-04 * a + 7.10E-06 * M - 4.14E-04 * d - 3.51E-06 * a * d +
            4.70E-06 * aM + 8.72E-06 * M * d - 1.70E-07 * aMd;
-  e.CD_e = 4.5548E-04 + 2.5411E-05 * a - 1.1436E-04 * M + 3.2187E-06 * a * a +
-           3.0140E-06 * M * M - 3.6417E-05 * d - 5.3015E-07 * aMd + 6.9629E-06 * d * d +
-           2.1026E-12 * aMd * aMd;
+  e.CD_e = 4.5548E-04 + 2.5411E-05 * a - 1.1436E-04 * M + 3.2187E-06 * a * a + 3.0140E-06 * M * M -
+           3.6417E-05 * d - 5.3015E-07 * aMd + 6.9629E-06 * d * d + 2.1026E-12 * aMd * aMd;
   e.Cm_e = -5.67E-05 - 6.59E-05 * a - 1.51E-06 * M + 2.89E-04 * d + 4.48E-06 * a * d -
            4.46E-06 * aM - 5.87E-06 * M * d + 9.72E-08 * aMd;
   return e;
@@ -95,7 +95,9 @@ RudderTerms WingedConeRudder(double M, double a, double d) {
   return r;
 }
 
-double WingedConeClDaPerDeg(double M, double a) { return 2.0 * (1.170E-04 + 2.794E-08 * a * M); }
+double WingedConeClDaPerDeg(double M, double a) {
+  return 2.0 * (1.170E-04 + 2.794E-08 * a * M);
+}
 
 AeroCoefficients WingedConeCoefficients(double mach, double alpha_rad, double beta_rad,
                                         const Eigen::Vector3d& body_rates_radps, double V_mps,
@@ -112,14 +114,15 @@ AeroCoefficients WingedConeCoefficients(double mach, double alpha_rad, double be
     RequireFinite(deflection_rad[i], kFn, "deflection_rad");
   }
   if (V_mps <= 0.0) {
-    throw std::invalid_argument(std::string(kFn) + ": V_mps must be > 0 for the damping terms, got " +
+    throw std::invalid_argument(std::string(kFn) +
+                                ": V_mps must be > 0 for the damping terms, got " +
                                 std::to_string(V_mps));
   }
 
   bool clamped = false;
   const double M = ClampInto(mach, validity.mach_min, validity.mach_max, &clamped);
-  const double a = ClampInto(alpha_rad * kDegPerRad, validity.alpha_min_deg,
-                             validity.alpha_max_deg, &clamped);
+  const double a =
+      ClampInto(alpha_rad * kDegPerRad, validity.alpha_min_deg, validity.alpha_max_deg, &clamped);
   const double da_deg = deflection_rad[0] * kDegPerRad;
   const double de_deg = deflection_rad[1] * kDegPerRad;
   const double dmax = validity.deflection_max_deg;

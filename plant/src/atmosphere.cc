@@ -11,18 +11,18 @@ namespace {
 
 // Constants of the 1976 standard. R* / M0 (= 287.0531) and the separately stated R = 287.053
 // differ in the 7th digit; the standard uses R* and M0 for the hydrostatics and density.
-constexpr double kRStar = 8.31432;        // J/(mol K)
-constexpr double kM0 = 0.0289644;         // kg/mol
-constexpr double kG0 = 9.80665;           // m/s^2
-constexpr double kRAir = 287.053;         // J/(kg K), speed of sound only
+constexpr double kRStar = 8.31432;  // J/(mol K)
+constexpr double kM0 = 0.0289644;   // kg/mol
+constexpr double kG0 = 9.80665;     // m/s^2
+constexpr double kRAir = 287.053;   // J/(kg K), speed of sound only
 constexpr double kGammaAir = 1.4;
 constexpr double kEarthRadius = 6356766;  // m, r0 of the geopotential conversion
 constexpr double kMinAltitude_m = -5000.0;
 constexpr double kMaxAltitude_m = 86000.0;
 
 struct Layer {
-  double H_b_m;      // geopotential base height
-  double L_b_Kpm;    // temperature gradient
+  double H_b_m;    // geopotential base height
+  double L_b_Kpm;  // temperature gradient
   double T_b_K;
   double P_b_Pa;
 };

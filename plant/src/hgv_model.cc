@@ -13,8 +13,8 @@ namespace {
 constexpr double kMinCos = 1e-6;
 
 const char* StateName(int i) {
-  static const char* const kNames[kStateSize] = {"x_m",   "y_m",     "H_m",   "V_mps",
-                                                 "gamma", "chi",     "mu",    "alpha",
+  static const char* const kNames[kStateSize] = {"x_m",   "y_m",     "H_m",     "V_mps",
+                                                 "gamma", "chi",     "mu",      "alpha",
                                                  "beta",  "p_radps", "q_radps", "r_radps"};
   return kNames[i];
 }
@@ -35,8 +35,9 @@ void ValidateParams(const VehicleParams& p) {
   RequirePositive(p.Iyy_kgm2, "Iyy_kgm2");
   RequirePositive(p.Izz_kgm2, "Izz_kgm2");
   if (!std::isfinite(p.gravity_mps2) || p.gravity_mps2 < 0.0) {
-    throw std::invalid_argument("HgvModel: VehicleParams::gravity_mps2 must be finite and >= 0, got " +
-                                std::to_string(p.gravity_mps2));
+    throw std::invalid_argument(
+        "HgvModel: VehicleParams::gravity_mps2 must be finite and >= 0, got " +
+        std::to_string(p.gravity_mps2));
   }
 }
 
@@ -122,8 +123,7 @@ Eigen::Vector3d F1(const StateVector& x, const VehicleParams& p, double Q,
 AeroCoefficients HgvModel::Coefficients(const StateVector& x,
                                         const Eigen::Vector3d& deflection_rad) const {
   ValidateState(x, deflection_rad);
-  return ScaledCoefficients(x, deflection_rad, ComputeAirData(x), params_, uncertainty_,
-                            validity_);
+  return ScaledCoefficients(x, deflection_rad, ComputeAirData(x), params_, uncertainty_, validity_);
 }
 
 StateVector HgvModel::Derivatives(const StateVector& x,

@@ -1,6 +1,7 @@
 #pragma once
-// The 6-DOF HGV model: eqs. (1), (2), (3) and the full Euler moment equations (NOTES.md items 3, 5),
-// with the winged-cone aerodynamics of structure (5). Flat, non-rotating Earth, uniform gravity.
+// The 6-DOF HGV model: eqs. (1), (2), (3) and the full Euler moment equations (NOTES.md items 3,
+// 5), with the winged-cone aerodynamics of structure (5). Flat, non-rotating Earth, uniform
+// gravity.
 
 #include <Eigen/Core>
 

@@ -1,6 +1,6 @@
 #pragma once
-// What the vehicle's sensors report: FADS (mu, alpha, beta, air data) and INS (p, q, r), with seeded
-// white noise per channel (NOTES.md item 11: std 0.1 deg and 0.1 deg/s by default).
+// What the vehicle's sensors report: FADS (mu, alpha, beta, air data) and INS (p, q, r), with
+// seeded white noise per channel (NOTES.md item 11: std 0.1 deg and 0.1 deg/s by default).
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -11,8 +11,8 @@
 namespace hgv::plant {
 
 struct Measurement {
-  Eigen::Vector3d attitude_rad = Eigen::Vector3d::Zero();     // [mu, alpha, beta]
-  Eigen::Vector3d body_rates_radps = Eigen::Vector3d::Zero(); // [p, q, r]
+  Eigen::Vector3d attitude_rad = Eigen::Vector3d::Zero();      // [mu, alpha, beta]
+  Eigen::Vector3d body_rates_radps = Eigen::Vector3d::Zero();  // [p, q, r]
   AirData air_data{};
 };
 

@@ -7,18 +7,18 @@ namespace hgv::plant {
 
 // Index of each state in the 12-vector the integrator works on.
 enum StateIndex : int {
-  kX = 0,       // x_m, Earth-fixed north
-  kY,           // y_m, Earth-fixed east
-  kH,           // altitude H = -z, m
-  kV,           // V_mps
-  kGamma,       // flight-path angle, rad
-  kChi,         // heading angle, rad
-  kMu,          // bank angle, rad
-  kAlpha,       // angle of attack, rad
-  kBeta,        // sideslip, rad
-  kP,           // roll rate, rad/s
-  kQ,           // pitch rate, rad/s
-  kR,           // yaw rate, rad/s
+  kX = 0,  // x_m, Earth-fixed north
+  kY,      // y_m, Earth-fixed east
+  kH,      // altitude H = -z, m
+  kV,      // V_mps
+  kGamma,  // flight-path angle, rad
+  kChi,    // heading angle, rad
+  kMu,     // bank angle, rad
+  kAlpha,  // angle of attack, rad
+  kBeta,   // sideslip, rad
+  kP,      // roll rate, rad/s
+  kQ,      // pitch rate, rad/s
+  kR,      // yaw rate, rad/s
   kStateSize
 };
 
@@ -31,7 +31,7 @@ struct PlantState {
   double mu_rad() const { return x[kMu]; }
   double alpha_rad() const { return x[kAlpha]; }
   double beta_rad() const { return x[kBeta]; }
-  Eigen::Vector3d attitude_rad() const { return x.segment<3>(kMu); }       // x1 = [mu, alpha, beta]
+  Eigen::Vector3d attitude_rad() const { return x.segment<3>(kMu); }     // x1 = [mu, alpha, beta]
   Eigen::Vector3d body_rates_radps() const { return x.segment<3>(kP); }  // x2 = [p, q, r]
 };
 
