@@ -1,6 +1,7 @@
 #include "hgv/bench/closed_loop.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "hgv/actuator/servo_model.h"
 #include "hgv/bench/run_metrics.h"
@@ -114,18 +115,24 @@ RunResult RunClosedLoop(const ScenarioConfig& config, const RunOptions& options)
             .clamped) {
       ++result.aero_clamped_steps;
     }
-    for (int j = 0; j < substeps; ++j) {
-      const double tj = t + j * h;
-      deflection = actuators.Step(out.command_rad, tj, h);
-      const auto f = [&truth, &deflection](double, const plant::StateVector& s) {
-        return truth.Derivatives(s, deflection);
-      };
-      x = plant::Rk4Step(f, tj, x, h);
+    bool left_model = false;
+    try {
+      for (int j = 0; j < substeps; ++j) {
+        const double tj = t + j * h;
+        deflection = actuators.Step(out.command_rad, tj, h);
+        const auto f = [&truth, &deflection](double, const plant::StateVector& s) {
+          return truth.Derivatives(s, deflection);
+        };
+        x = plant::Rk4Step(f, tj, x, h);
+      }
+    } catch (const std::domain_error&) {
+      // The model refuses states where its equations are singular (|beta| or |gamma| at 90 deg).
+      left_model = true;
     }
     reference.Step(t, dt_c);
     result.control_steps = k + 1;
     result.non_finite_replaced = out.non_finite_replaced;
-    if (Diverged(x)) {
+    if (left_model || Diverged(x)) {
       result.diverged = true;
       result.diverged_at_s = t + dt_c;
       break;
