@@ -103,7 +103,7 @@ Eigen::Vector3d PlantNode::AwaitPositions(std::uint64_t k, double t_s) {
 
 void PlantNode::PublishTrueState(std::uint64_t k, double t_s, const plant::Measurement& m,
                                  bool end_of_run, bool diverged) {
-  FillStamp(x_msg_.stamp(), k, t_s, node_.options().run_id, true_state_seq_);
+  dds::FillStamp(x_msg_.stamp(), k, t_s, node_.options().run_id, true_state_seq_);
   for (int i = 0; i < plant::kStateSize; ++i) x_msg_.x()[i] = x_[i];
   dds::ToArray(deflection_rad_, x_msg_.deflection_rad());
   dds::ToArray(m.attitude_rad, x_msg_.attitude_measured_rad());
@@ -134,7 +134,7 @@ void PlantNode::RunSteps(std::uint64_t steps) {
     const plant::AirData air = truth_.ComputeAirData(x_);
     m = noise_.Measure(x_, air);
 
-    FillStamp(m_msg_.stamp(), k, t, node_.options().run_id, measurement_seq_);
+    dds::FillStamp(m_msg_.stamp(), k, t, node_.options().run_id, measurement_seq_);
     dds::ToArray(m.attitude_rad, m_msg_.attitude_rad());
     dds::ToArray(m.body_rates_radps, m_msg_.body_rates_radps());
     m_msg_.dynamic_pressure_Pa(m.air_data.dynamic_pressure_Pa);

@@ -37,7 +37,7 @@ std::int64_t NowNs();
 inline void FillStamp(msg::Stamp& stamp, std::uint64_t step, double sim_time_s,
                       std::uint32_t run_id, std::uint64_t& sequence) {
   stamp.step(step);
-  stamp.sequence(sequence++);
+  stamp.seq(sequence++);
   stamp.source_time_ns(NowNs());
   stamp.sim_time_s(sim_time_s);
   stamp.run_id(run_id);

@@ -1,0 +1,97 @@
+#include "controller_node.h"
+
+namespace hgv::participants {
+
+ControllerNode::ControllerNode(const bench::ScenarioConfig& config, const dds::NodeOptions& options)
+    : config_(config),
+      node_("controller", options),
+      measurement_(node_.participant(), dds::kMeasurementTopic, &node_.wakeup()),
+      command_(node_.participant(), dds::kSurfaceCommandTopic, &node_.wakeup()),
+      estimate_(node_.participant(), dds::kObserverEstimateTopic, &node_.wakeup()) {}
+
+bool ControllerNode::Matched() const {
+  return measurement_.matched() > 0 && command_.matched() > 0 && estimate_.matched() > 0;
+}
+
+std::string ControllerNode::Missing() const {
+  std::string s;
+  if (measurement_.matched() == 0) s += "no writer of measurement (plant); ";
+  if (command_.matched() == 0) s += "no reader of surface_command (bridge); ";
+  if (estimate_.matched() == 0) s += "no reader of observer_estimate (launcher's recorder); ";
+  for (const std::string& e : {measurement_.error(), command_.error(), estimate_.error()}) {
+    if (!e.empty()) s += e + "; ";
+  }
+  return s;
+}
+
+int ControllerNode::Run() {
+  std::uint64_t step = 0;
+  try {
+    const msg::BenchControl start =
+        node_.WaitForStart([this] { return Matched(); }, [this] { return Missing(); });
+    bench::ControllerKind kind;
+    if (start.controller() == bench::ToString(bench::ControllerKind::kProposed)) {
+      kind = bench::ControllerKind::kProposed;
+    } else if (start.controller() == bench::ToString(bench::ControllerKind::kBaseline)) {
+      kind = bench::ControllerKind::kBaseline;
+    } else {
+      throw dds::NodeError("start command names an unknown controller '" +
+                           start.controller().to_string() + "'");
+    }
+    RunSteps(start.steps(), kind);
+    step = start.steps();
+    node_.WaitForStop(step, 3600.0);
+    return 0;
+  } catch (const std::exception& e) {
+    node_.Fail(e.what(), step);
+    return 1;
+  }
+}
+
+void ControllerNode::RunSteps(std::uint64_t steps, bench::ControllerKind kind) {
+  control::ControllerGains gains = config_.gains;
+  gains.use_observer = kind == bench::ControllerKind::kProposed;
+  control::FtcController controller(gains, config_.vehicle, config_.aero_validity);
+  control::ReferenceGenerator reference(config_.reference);
+  const double dt = config_.steps.control_period_s;
+  const std::uint32_t run = node_.options().run_id;
+
+  for (std::uint64_t k = 0; k < steps; ++k) {
+    bool have = false;
+    const auto ready = [&] {
+      while (!have && measurement_.Take(m_msg_)) have = m_msg_.stamp().step() == k;
+      return have;
+    };
+    // The plant may stop early (diverged): then no more measurements come and the launcher stops us.
+    if (!node_.WaitUntil(ready, 1e9, dds::NodeState::kRunning, k, "measurement")) return;
+    const double t = k * dt;
+    const control::Reference& r = reference.current();
+    const control::ControllerInput input{
+        dds::ToVector(m_msg_.attitude_rad()), dds::ToVector(m_msg_.body_rates_radps()),
+        plant::AirData{m_msg_.dynamic_pressure_Pa(), m_msg_.mach(), m_msg_.V_mps(),
+                       m_msg_.gamma_rad()},
+        r};
+    const control::ControllerOutput& out = controller.Step(input, dt);
+
+    dds::FillStamp(u_msg_.stamp(), k, t, run, command_seq_);
+    dds::ToArray(out.command_rad, u_msg_.command_rad());
+    if (!command_.Write(u_msg_)) {
+      throw dds::NodeError("surface_command write refused at step " + std::to_string(k));
+    }
+    dds::FillStamp(e_msg_.stamp(), k, t, run, estimate_seq_);
+    dds::ToArray(out.command_rad, e_msg_.command_rad());
+    dds::ToArray(out.delta1_hat, e_msg_.delta1_hat());
+    dds::ToArray(out.delta3_hat, e_msg_.delta3_hat());
+    dds::ToArray(out.sliding_S, e_msg_.sliding_S());
+    dds::ToArray(r.x1d, e_msg_.x1d_rad());
+    dds::ToArray(out.y1, e_msg_.y1_rad());
+    e_msg_.non_finite_replaced(out.non_finite_replaced);
+    if (!estimate_.Write(e_msg_)) {
+      throw dds::NodeError("observer_estimate write refused at step " + std::to_string(k));
+    }
+    reference.Step(t, dt);
+    node_.Beat(dds::NodeState::kRunning, k + 1);
+  }
+}
+
+}  // namespace hgv::participants

@@ -1,0 +1,34 @@
+#pragma once
+// The controller participant: for every measurement m_k it takes the reference r_k, runs one step
+// of the fault-tolerant controller (or the baseline) and publishes u_k and the observer estimates.
+// It has no clock of its own: the plant's measurements pace it.
+
+#include "hgv/bench/scenario_config.h"
+#include "hgv/controller/ftc_controller.h"
+#include "hgv/controller/reference_generator.h"
+#include "hgv/dds/bench_node.h"
+
+namespace hgv::participants {
+
+class ControllerNode {
+ public:
+  ControllerNode(const bench::ScenarioConfig& config, const dds::NodeOptions& options);
+  int Run();
+
+ private:
+  void RunSteps(std::uint64_t steps, bench::ControllerKind kind);
+  bool Matched() const;
+  std::string Missing() const;
+
+  const bench::ScenarioConfig& config_;
+  dds::BenchNode node_;
+  dds::TopicReader<msg::MeasurementPubSubType> measurement_;
+  dds::TopicWriter<msg::SurfaceCommandPubSubType> command_;
+  dds::TopicWriter<msg::ObserverEstimatePubSubType> estimate_;
+  std::uint64_t command_seq_ = 0, estimate_seq_ = 0;
+  msg::Measurement m_msg_;
+  msg::SurfaceCommand u_msg_;
+  msg::ObserverEstimate e_msg_;
+};
+
+}  // namespace hgv::participants
