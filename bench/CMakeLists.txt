@@ -36,6 +36,11 @@ if(HGV_BUILD_BENCHMARKS)
   target_compile_definitions(hil_benchmark PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
+# Real-time scheduling and latency statistics (no DDS).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/realtime/CMakeLists.txt)
+  add_subdirectory(realtime)
+endif()
+
 # The distributed bench (Fast DDS participants and their launcher).
 foreach(part participants launcher)
   if(HGV_BUILD_DDS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
