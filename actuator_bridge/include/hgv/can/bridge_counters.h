@@ -1,0 +1,53 @@
+#pragma once
+// What the bridge's CAN half counts: every rejected frame by reason, per surface, and the events
+// that lead to the fail-safe.
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "hgv/can/can_mapping.h"
+
+namespace hgv::can {
+
+enum class RejectReason : int {
+  kDlc = 0,          // wrong data length
+  kDataId,           // data ID nibble of another message (P11 nibble mode)
+  kCrc,              // CRC mismatch
+  kCounterInvalid,   // P11 counter 15
+  kCounterRepeated,  // same alive counter as the last accepted frame
+  kCounterSkipped,   // alive counter jumped by more than max_delta_counter
+  kRange,            // a field outside its configured range or enumeration
+  kStep,             // feedback for a step not sent yet, or older than feedback already taken
+  kCount
+};
+constexpr int kRejectReasonCount = static_cast<int>(RejectReason::kCount);
+const char* RejectReasonName(RejectReason reason);  // "crc", "counter_repeated", ...
+
+struct SurfaceCounters {
+  std::array<uint64_t, kRejectReasonCount> rejected{};
+  uint64_t feedback_accepted = 0;
+  uint64_t heartbeats_accepted = 0;
+  uint64_t lost_frames = 0;          // counter gaps tolerated (max_delta_counter > 1)
+  uint64_t commands_sent = 0;
+  uint64_t command_saturations = 0;  // command clamped to command_range_deg (or not finite)
+  uint64_t heartbeat_timeouts = 0;   // servo went silent
+  uint64_t feedback_timeouts = 0;    // commands went unanswered for feedback_timeout_s
+  uint64_t RejectedTotal() const;
+};
+
+struct BridgeCounters {
+  std::array<SurfaceCounters, kSurfaceCount> surfaces{};
+  uint64_t frames_received = 0;
+  uint64_t unknown_id = 0;       // received identifiers that are no feedback/heartbeat
+  uint64_t tx_would_block = 0;   // ENOBUFS/EAGAIN: frame kept and retried
+  uint64_t tx_superseded = 0;    // a kept frame replaced by a newer command before it went out
+  uint64_t tx_errors = 0;
+  uint64_t bus_errors = 0;       // error frames
+  uint64_t bus_off_events = 0;
+  uint64_t failsafe_entries = 0;
+  uint64_t Rejected(RejectReason reason) const;  // summed over surfaces
+  uint64_t RejectedTotal() const;
+};
+
+}  // namespace hgv::can
