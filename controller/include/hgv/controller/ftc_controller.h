@@ -8,8 +8,12 @@
 
 #include <Eigen/Core>
 
+#include "hgv/controller/fixed_time_differentiator.h"
+#include "hgv/controller/fixed_time_observer.h"
 #include "hgv/controller/gains.h"
+#include "hgv/controller/nominal_model.h"
 #include "hgv/controller/reference_generator.h"
+#include "hgv/controller/terminal_sliding_mode.h"
 #include "hgv/plant/aerodynamics.h"
 #include "hgv/plant/hgv_model.h"
 #include "hgv/plant/vehicle_params.h"
@@ -33,6 +37,8 @@ struct ControllerOutput {
   Eigen::Vector3d sliding_S = Eigen::Vector3d::Zero();
   Eigen::Vector3d y1 = Eigen::Vector3d::Zero();  // tracking error x1 - x1d
   std::uint32_t non_finite_replaced = 0;         // cumulative count of non-finite values replaced
+  std::uint32_t singular_b_held = 0;  // cumulative count of steps where b was near-singular and
+                                      // the last command was kept
 };
 
 class FtcController {
@@ -42,27 +48,44 @@ class FtcController {
                 const plant::AeroValidity& validity = {});
 
   // One control period of length dt_s: observers and the integral of (29) by explicit Euler.
-  // Non-finite inputs or outputs are replaced with safe values (last good / zero) and counted.
-  // Allocates nothing.
+  // The command uses the states at the start of the period; the observers then advance with it.
+  // Non-finite inputs (and V <= 0, Q < 0) are replaced component-wise by the last good value (zero,
+  // or zero dynamic pressure, before any), a non-finite command by the last good command; each
+  // replacement is counted. A near-singular b keeps the last command. Throws
+  // std::invalid_argument if dt_s is not positive and finite. Allocates nothing.
   const ControllerOutput& Step(const ControllerInput& input, double dt_s);
 
   // Nominal-model terms, exposed for tests against the paper's equations.
-  static Eigen::Matrix3d G1(double alpha_rad, double beta_rad);  // eq. (9)
+  static Eigen::Matrix3d G1(double alpha_rad, double beta_rad);           // eq. (9)
   Eigen::Matrix3d G2(const plant::AirData& air, double alpha_rad) const;  // eq. (13)
 
   const ControllerGains& gains() const { return gains_; }
   const ControllerOutput& output() const { return out_; }
+  const NominalModel& model() const { return model_; }
+  // z1 and z3 of (21)-(22) (the observers' copies of y1 and y2).
+  const Eigen::Vector3d& z1() const { return observer1_.s_hat(); }
+  const Eigen::Vector3d& z3() const { return observer2_.s_hat(); }
+  // Back to the state before the first Step (counters included).
   void Reset();
 
  private:
+  // Copies input into in_, replacing bad components by the last good ones.
+  void Sanitise(const ControllerInput& input);
+  Eigen::Vector3d Dz2Estimate(const Eigen::Vector3d& z2, const Eigen::Vector3d& z2_rate,
+                              double dt_s);
+  void Initialise(const Eigen::Vector3d& y1, const Eigen::Vector3d& y2);
+
   ControllerGains gains_;
-  plant::VehicleParams nominal_;
-  plant::AeroValidity validity_;
+  NominalModel model_;
+  TerminalSlidingMode law_;  // (29)-(30)
   ControllerOutput out_;
-  // Observer states z1..z4, integral of (29), differentiator states, last good values.
-  Eigen::Vector3d z1_, z2_, z3_, z4_, integral_;
-  Eigen::Vector3d diff_w0_, diff_w1_, prev_z2_, filtered_dz2_;
-  Eigen::Vector3d last_command_;
+  FixedTimeObserver observer1_;  // (21): Delta_1, z2
+  FixedTimeObserver observer2_;  // (22): Delta_3, z4
+  FixedTimeDifferentiator differentiator_;
+  Eigen::Vector3d prev_z2_ = Eigen::Vector3d::Zero(), filtered_dz2_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d last_command_ = Eigen::Vector3d::Zero();
+  ControllerInput in_{};         // this step's sanitised input
+  ControllerInput last_good_{};  // last good value of every input component
   bool initialized_ = false;
 };
 

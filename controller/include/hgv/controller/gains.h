@@ -31,6 +31,19 @@ struct DifferentiatorGains {
   double k2 = 60.0;
   double mu = 1.0;
   double filter_tau_s = 0.02;  // for kFilteredDerivative
+  // Longest Euler substep of the differentiator within one control period (it is stiff for large
+  // e).
+  double max_substep_s = 2.0e-4;
+};
+
+// Exponent r1 of the manifold (29). The paper prints r1 = 2 r2/(2 - r2) (> 1 for r2 > 2/3), but the
+// reduced dynamics (37) are homogeneous of negative degree, hence finite-time stable, only for
+// r1 = r2/(2 - r2) (Bhat and Bernstein 2005); with the paper's r1 the tracking error on S = 0
+// decays algebraically, not in finite time. The paper's rule is the default so that results compare
+// with it.
+enum class R1Rule {
+  kPaper,        // r1 = 2 r2 / (2 - r2)
+  kHomogeneous,  // r1 = r2 / (2 - r2)
 };
 
 struct ControllerGains {
@@ -43,8 +56,9 @@ struct ControllerGains {
   Dz2Source dz2_source = Dz2Source::kFixedTimeDifferentiator;
   // false: the comparison "FTC without fixed-time observer" (z2 = z4 = dz2/dt = 0, NOTES.md).
   bool use_observer = true;
+  R1Rule r1_rule = R1Rule::kPaper;
 
-  double r1() const { return 2.0 * r2 / (2.0 - r2); }
+  double r1() const { return (r1_rule == R1Rule::kPaper ? 2.0 : 1.0) * r2 / (2.0 - r2); }
 };
 
 // Throws std::invalid_argument naming the offending gain if condition (23) or the ranges of
@@ -52,9 +66,21 @@ struct ControllerGains {
 // (e.g. the config path "controller.observer").
 void ValidateGains(const ControllerGains& gains, const std::string& where = "controller");
 
-// Fixed-time bound t_o of eq. (28) for one observer (l_a, l_b, l_c) = (l1, l2, l3) or (l4, l5, l6),
-// bound L on the derivative of Delta, exponent p, minimised over epsilon at
-// epsilon = (2^(1/4) l_a / l_b)^(1/(p + 1/2)).
+// Right-hand side of eq. (28) for one observer (l_a, l_b, l_c) = (l1, l2, l3) or (l4, l5, l6),
+// bound L on ||dDelta/dt|| (NOTES.md item 6), exponent p and a free epsilon > 0:
+//   t_o(eps) = (1/(l_b (p-1) eps^(p-1)) + 2 (sqrt(2 eps))^(1/2) / l_a)
+//              * (1 + (l_c + L) / ((l_c - L)(1 - sqrt(2 l_c)/l_a))).
+// Throws std::invalid_argument unless l_a > sqrt(2 l_c), l_b > 0, l_c > L >= 0, p > 1, eps > 0.
+double FixedTimeBoundAt(double la, double lb, double lc, double L, double p, double epsilon);
+
+// The epsilon the paper states as the minimiser, (2^(1/4) l_a / l_b)^(1/(p + 1/2)).
+double PaperEpsilon(double la, double lb, double p);
+// The actual minimiser of (28) as printed: d/deps of A eps^(1-p) + B eps^(1/4) = 0 gives
+// eps* = (2^(3/4) l_a / l_b)^(1/(p - 3/4)). The paper's epsilon differs from it.
+double MinimisingEpsilon(double la, double lb, double p);
+
+// Fixed-time bound t_o of eq. (28), minimised over epsilon (at MinimisingEpsilon; the value at the
+// paper's epsilon is larger and equally valid).
 double FixedTimeBound(double la, double lb, double lc, double L, double p);
 
 }  // namespace hgv::control

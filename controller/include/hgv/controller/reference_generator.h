@@ -29,9 +29,14 @@ struct Reference {
 // 10 s -> 0 at 16 s; beta 0.
 ReferenceProfile PaperReferenceProfile();
 
+// Each channel's filter, x'' = wn^2 (c - x) - 2 wn x', is advanced in closed form for the
+// piecewise-constant c, splitting a step at every command switch inside it, so the result is exact
+// (to rounding) at any step size. Before a channel's first step its first value applies.
 class ReferenceGenerator {
  public:
-  // Filter states start at rest at each channel's initial command.
+  // Filter states start at rest at each channel's initial command (its value at t = 0).
+  // Throws std::invalid_argument if omega_n is not positive or a schedule's times are not
+  // non-decreasing and finite.
   explicit ReferenceGenerator(const ReferenceProfile& profile);
   // Advances the filter exactly (closed-form discretisation) from t_s to t_s + dt_s and returns the
   // reference at the new time. Allocates nothing.
@@ -40,6 +45,9 @@ class ReferenceGenerator {
   void Reset();
 
  private:
+  double CommandAt(int channel, double t_s) const;
+  double NextSwitchAfter(int channel, double t_s) const;
+
   ReferenceProfile profile_;
   Reference ref_;
 };

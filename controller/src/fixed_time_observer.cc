@@ -1,0 +1,34 @@
+#include "hgv/controller/fixed_time_observer.h"
+
+#include "hgv/controller/vector_ops.h"
+
+namespace hgv::control {
+
+void FixedTimeObserver::Initialize(const Eigen::Vector3d& s, const Eigen::Vector3d& delta_hat0) {
+  SetState(s, delta_hat0);
+}
+
+void FixedTimeObserver::SetState(const Eigen::Vector3d& s_hat, const Eigen::Vector3d& delta_hat) {
+  s_hat_ = s_hat;
+  delta_hat_ = delta_hat;
+  initialized_ = true;
+}
+
+Eigen::Vector3d FixedTimeObserver::Rates(const Eigen::Vector3d& s,
+                                         const Eigen::Vector3d& known_rate,
+                                         Eigen::Vector3d* s_hat_rate) const {
+  const Eigen::Vector3d e = s_hat_ - s;
+  *s_hat_rate = -gains_.la * Sig(e, 0.5) - gains_.lb * Sig(e, gains_.p) + delta_hat_ + known_rate;
+  return -gains_.lc * Unit(e);
+}
+
+void FixedTimeObserver::Step(const Eigen::Vector3d& s, const Eigen::Vector3d& known_rate,
+                             double dt_s) {
+  if (!initialized_) Initialize(s);
+  Eigen::Vector3d s_hat_rate;
+  const Eigen::Vector3d delta_hat_rate = Rates(s, known_rate, &s_hat_rate);
+  s_hat_ += dt_s * s_hat_rate;
+  delta_hat_ += dt_s * delta_hat_rate;
+}
+
+}  // namespace hgv::control

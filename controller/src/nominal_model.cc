@@ -1,0 +1,71 @@
+#include "hgv/controller/nominal_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hgv::control {
+namespace {
+
+constexpr double kDegPerRad = 57.29577951308232;
+
+}  // namespace
+
+Eigen::Matrix3d NominalModel::G1(double alpha_rad, double beta_rad) {
+  const double ca = std::cos(alpha_rad), sa = std::sin(alpha_rad);
+  const double secb = 1.0 / std::cos(beta_rad), tanb = std::tan(beta_rad);
+  Eigen::Matrix3d g;
+  g << secb * ca, 0.0, secb * sa,   //
+      -tanb * ca, 1.0, -tanb * sa,  //
+      sa, 0.0, -ca;
+  return g;
+}
+
+Eigen::Matrix3d NominalModel::G1Dot(double alpha_rad, double beta_rad, double alpha_dot_radps,
+                                    double beta_dot_radps) {
+  const double ca = std::cos(alpha_rad), sa = std::sin(alpha_rad);
+  const double secb = 1.0 / std::cos(beta_rad), tanb = std::tan(beta_rad);
+  Eigen::Matrix3d d_alpha;
+  d_alpha << -secb * sa, 0.0, secb * ca,  //
+      tanb * sa, 0.0, -tanb * ca,         //
+      ca, 0.0, sa;
+  // d(sec)/dbeta = sec tan, d(tan)/dbeta = sec^2.
+  Eigen::Matrix3d d_beta;
+  d_beta << secb * tanb * ca, 0.0, secb * tanb * sa,  //
+      -secb * secb * ca, 0.0, -secb * secb * sa,      //
+      0.0, 0.0, 0.0;
+  return alpha_dot_radps * d_alpha + beta_dot_radps * d_beta;
+}
+
+Eigen::Matrix3d NominalModel::G2(const plant::AirData& air, double alpha_rad) const {
+  const plant::ControlDerivatives cd =
+      plant::WingedConeControlDerivatives(air.mach, alpha_rad, validity_);
+  const double qs = air.dynamic_pressure_Pa * params_.ref_area_m2;
+  Eigen::Matrix3d g = Eigen::Matrix3d::Zero();
+  g(0, 0) = qs * params_.span_m * cd.Cl_da_per_rad / params_.Ixx_kgm2;
+  g(1, 1) = qs * params_.chord_m * cd.Cm_de_per_rad / params_.Iyy_kgm2;
+  g(2, 2) = qs * params_.span_m * cd.Cn_dr_per_rad / params_.Izz_kgm2;
+  return g;
+}
+
+Eigen::Vector3d NominalModel::F2(const Eigen::Vector3d& x1, const Eigen::Vector3d& x2,
+                                 const plant::AirData& air) const {
+  // The fits are only valid inside AeroValidity; clamp as the plant does.
+  const double mach = std::clamp(air.mach, validity_.mach_min, validity_.mach_max);
+  const double alpha_deg =
+      std::clamp(x1[1] * kDegPerRad, validity_.alpha_min_deg, validity_.alpha_max_deg);
+  const plant::AeroTerms t = plant::WingedConeTerms(mach, alpha_deg);
+  const double beta = x1[2];
+  const double p = x2[0], q = x2[1], r = x2[2];
+  const double b = params_.span_m, c = params_.chord_m;
+  const double two_v = 2.0 * air.V_mps;
+  const double qs = air.dynamic_pressure_Pa * params_.ref_area_m2;
+  const double Cl = t.Clb * beta + t.Clp * p * b / two_v;
+  const double Cm = t.Cma + t.Cmq * q * c / two_v;
+  const double Cn = t.Cnb * beta + t.Cnr * r * b / two_v;
+  const double Ixx = params_.Ixx_kgm2, Iyy = params_.Iyy_kgm2, Izz = params_.Izz_kgm2;
+  return Eigen::Vector3d((qs * b * Cl + (Iyy - Izz) * q * r) / Ixx,
+                         (qs * c * Cm + (Izz - Ixx) * p * r) / Iyy,
+                         (qs * b * Cn + (Ixx - Iyy) * p * q) / Izz);
+}
+
+}  // namespace hgv::control

@@ -1,0 +1,121 @@
+// The control-loop step allocates nothing: FtcController::Step and ReferenceGenerator::Step are
+// run with the global operator new replaced by a counting one (this executable only).
+#include <atomic>
+#include <cstdlib>
+#include <limits>
+#include <new>
+
+#include <gtest/gtest.h>
+
+#include "hgv/controller/ftc_controller.h"
+#include "hgv/controller/reference_generator.h"
+
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+
+void* CountedAlloc(std::size_t size) {
+  if (g_counting.load()) g_allocations.fetch_add(1);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+}  // namespace
+
+void* operator new(std::size_t size) {
+  return CountedAlloc(size);
+}
+void* operator new[](std::size_t size) {
+  return CountedAlloc(size);
+}
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  if (g_counting.load()) g_allocations.fetch_add(1);
+  return std::malloc(size == 0 ? 1 : size);
+}
+void* operator new[](std::size_t size, const std::nothrow_t& t) noexcept {
+  return operator new(size, t);
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  std::free(p);
+}
+
+namespace hgv::control {
+namespace {
+
+class CountAllocations {
+ public:
+  CountAllocations() {
+    g_allocations = 0;
+    g_counting = true;
+  }
+  ~CountAllocations() { g_counting = false; }
+  long count() const { return g_allocations.load(); }
+};
+
+TEST(StepAllocation, CounterSeesAnAllocation) {
+  // The harness itself must be able to fail.
+  CountAllocations counter;
+  void* p = ::operator new(16);  // a direct call, which the compiler may not elide
+  const long n = counter.count();
+  ::operator delete(p);
+  EXPECT_EQ(n, 1);
+}
+
+class StepAllocationPerSource : public ::testing::TestWithParam<Dz2Source> {};
+
+TEST_P(StepAllocationPerSource, ControllerAndReferenceStepsAllocateNothing) {
+  for (bool use_observer : {true, false}) {
+    ControllerGains g;
+    g.dz2_source = GetParam();
+    g.use_observer = use_observer;
+    FtcController controller(g, plant::VehicleParams{});
+    ReferenceGenerator reference(PaperReferenceProfile());
+    ControllerInput in;
+    in.attitude_rad = Eigen::Vector3d(0.0, 0.035, 0.0);
+    in.body_rates_radps = Eigen::Vector3d(0.01, 0.0, -0.01);
+    in.air_data = plant::AirData{82.8e3, 9.94, 3000.0, 0.0};
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double dt = 1e-3;
+    long allocations = 0;
+    {
+      CountAllocations counter;
+      for (int k = 0; k < 3000; ++k) {  // through the alpha and mu command switches
+        in.reference = reference.Step(k * dt, dt);
+        in.attitude_rad[1] = (k % 97 == 0) ? nan : 0.035 + 1e-6 * k;
+        in.air_data.dynamic_pressure_Pa = (k % 500 == 250) ? 0.0 : 82.8e3;  // singular b
+        controller.Step(in, dt);
+      }
+      allocations = counter.count();
+    }
+    EXPECT_EQ(allocations, 0) << "use_observer = " << use_observer;
+    EXPECT_GT(controller.output().non_finite_replaced, 0u);
+    EXPECT_GT(controller.output().singular_b_held, 0u);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(All, StepAllocationPerSource,
+                         ::testing::Values(Dz2Source::kFixedTimeDifferentiator,
+                                           Dz2Source::kFilteredDerivative,
+                                           Dz2Source::kObserverDirect),
+                         [](const ::testing::TestParamInfo<Dz2Source>& info) {
+                           switch (info.param) {
+                             case Dz2Source::kFixedTimeDifferentiator:
+                               return "Differentiator";
+                             case Dz2Source::kFilteredDerivative:
+                               return "Filtered";
+                             case Dz2Source::kObserverDirect:
+                               return "Direct";
+                           }
+                           return "Unknown";
+                         });
+
+}  // namespace
+}  // namespace hgv::control
