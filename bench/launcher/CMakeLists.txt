@@ -2,3 +2,28 @@
 add_library(hgv_bench_dds_config bench_config.cc)
 target_include_directories(hgv_bench_dds_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hgv_bench_dds_config PUBLIC hgv_bench_config PRIVATE hgv_warnings)
+
+add_executable(hil_launcher
+  launcher_main.cc
+  session.cc
+  recorder.cc
+  child_process.cc
+  summary_extras.cc
+  servo_emulator_args.cc
+  uml_guest.cc)
+target_link_libraries(hil_launcher PRIVATE hgv_bench_dds_config hgv_mil hgv_dds_node hgv_warnings)
+set(HGV_BRIDGE_EXE "")
+if(TARGET hil_dds_bridge)
+  set(HGV_BRIDGE_EXE $<TARGET_FILE:hil_dds_bridge>)
+endif()
+set(HGV_EMULATOR_EXE "")
+if(TARGET hil_servo_emulator)
+  set(HGV_EMULATOR_EXE $<TARGET_FILE:hil_servo_emulator>)
+endif()
+target_compile_definitions(hil_launcher PRIVATE
+  HGV_PLANT_NODE_EXE="$<TARGET_FILE:hil_plant_node>"
+  HGV_CONTROLLER_NODE_EXE="$<TARGET_FILE:hil_controller_node>"
+  HGV_DDS_BRIDGE_EXE="${HGV_BRIDGE_EXE}"
+  HGV_SERVO_EMULATOR_EXE="${HGV_EMULATOR_EXE}"
+  HGV_LAUNCHER_EXE="$<TARGET_FILE:hil_launcher>"
+  HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 
 namespace hgv::bench {
@@ -21,9 +22,14 @@ class Section {
 
   bool Has(const std::string& key) {
     read_.insert(key);
-    return node_ && node_.IsMap() && node_[key];
+    return Find(key).has_value();
   }
-  YAML::Node Get(const std::string& key) { return Has(key) ? node_[key] : YAML::Node(); }
+  // The value under key, or an undefined node if absent.
+  YAML::Node Get(const std::string& key) {
+    read_.insert(key);
+    const auto n = Find(key);
+    return n ? *n : YAML::Node(YAML::NodeType::Undefined);
+  }
 
   double Number(const std::string& key, double fallback, double min, double max) {
     const YAML::Node n = Get(key);
@@ -87,6 +93,15 @@ class Section {
   std::string KeyPath(const std::string& key) const { return path_ + "." + key; }
 
  private:
+  // Lookup by iteration: never inserts the key into the document, and a missing key is simply
+  // absent (nullopt) rather than a zombie node.
+  std::optional<YAML::Node> Find(const std::string& key) const {
+    if (!node_ || !node_.IsMap()) return std::nullopt;
+    for (const auto& kv : node_) {
+      if (kv.first.as<std::string>() == key) return kv.second;
+    }
+    return std::nullopt;
+  }
   static std::string Str(double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%g", v);

@@ -6,6 +6,9 @@
 #include <fastdds/dds/core/policy/QosPolicies.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
+
+#include "hgv/dds/topics.h"
 
 namespace hgv::dds {
 
@@ -63,6 +66,33 @@ fdds::Topic* DdsParticipant::CreateTopic(const std::string& topic_name, fdds::Ty
   if (topic == nullptr) throw DdsError("cannot create topic " + topic_name);
   topics_[topic_name] = topic;
   return topic;
+}
+
+void CheckQosProfiles(const std::string& qos_file) {
+  using eprosima::fastrtps::xmlparser::XMLP_ret;
+  using eprosima::fastrtps::xmlparser::XMLProfileManager;
+  LoadQosProfiles(qos_file);
+  eprosima::fastrtps::ParticipantAttributes participant;
+  if (XMLProfileManager::fillParticipantAttributes(kParticipantProfile, participant, false) !=
+      XMLP_ret::XML_OK) {
+    throw DdsError(std::string("participant profile '") + kParticipantProfile + "' not found in " +
+                   qos_file);
+  }
+  for (const char* topic :
+       {kMeasurementTopic, kTrueStateTopic, kSurfaceCommandTopic, kActuatorFeedbackTopic,
+        kObserverEstimateTopic, kFaultCommandTopic, kFaultAckTopic, kBenchControlTopic,
+        kHeartbeatTopic}) {
+    eprosima::fastrtps::PublisherAttributes pub;
+    if (XMLProfileManager::fillPublisherAttributes(topic, pub, false) != XMLP_ret::XML_OK) {
+      throw DdsError(std::string("data_writer QoS profile '") + topic + "' not found in " +
+                     qos_file);
+    }
+    eprosima::fastrtps::SubscriberAttributes sub;
+    if (XMLProfileManager::fillSubscriberAttributes(topic, sub, false) != XMLP_ret::XML_OK) {
+      throw DdsError(std::string("data_reader QoS profile '") + topic + "' not found in " +
+                     qos_file);
+    }
+  }
 }
 
 std::string QosPolicyName(std::uint32_t policy_id) {

@@ -66,6 +66,10 @@ class DdsParticipant {
 // Loads a QoS profiles file into the process (idempotent per path). Throws DdsError.
 void LoadQosProfiles(const std::string& qos_file);
 
+// Loads qos_file and checks that it has the participant profile and a data_writer and a
+// data_reader profile for every topic of topics.h. Throws DdsError naming the first one missing.
+void CheckQosProfiles(const std::string& qos_file);
+
 // The name of a QoS policy, for error messages ("DEADLINE", "RELIABILITY", ...).
 std::string QosPolicyName(std::uint32_t policy_id);
 

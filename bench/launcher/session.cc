@@ -1,0 +1,323 @@
+#include "session.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <vector>
+
+#include "child_process.h"
+#include "executables.h"
+#include "hgv/bench/report.h"
+#include "hgv/dds/bench_node.h"
+#include "recorder.h"
+#include "servo_emulator_args.h"
+#include "summary_extras.h"
+
+namespace hgv::launcher {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+struct Participant {
+  std::string name;
+  bool dds = false;  // publishes a heartbeat
+  std::unique_ptr<ChildProcess> process;  // null when external
+};
+
+class Run {
+ public:
+  Run(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
+      const SessionOptions& options, Recorder& recorder, int domain_id)
+      : config_(config), bench_(bench), options_(options), recorder_(recorder),
+        domain_id_(domain_id) {}
+
+  // Returns "" on success, else what went wrong (naming the participant).
+  std::string Execute(std::uint32_t run_id, bench::ControllerKind kind, RunStats& stats);
+  bool interrupted() const { return interrupted_; }
+
+ private:
+  std::vector<std::string> NodeArgs(const char* exe, std::uint32_t run_id) const;
+  void Start(std::uint32_t run_id, const std::string& tag);
+  std::string CheckHealth(bool running);
+  bool StopRequested();
+  void StopAll();
+
+  const bench::ScenarioConfig& config_;
+  const bench::BenchConfig& bench_;
+  const SessionOptions& options_;
+  Recorder& recorder_;
+  int domain_id_;
+  std::vector<Participant> parts_;
+  bool interrupted_ = false;
+};
+
+std::vector<std::string> Run::NodeArgs(const char* exe, std::uint32_t run_id) const {
+  const auto& s = bench_.supervision;
+  return {exe,
+          "--config", config_.source_path,
+          "--qos", bench_.dds.qos_profiles,
+          "--domain", std::to_string(domain_id_),
+          "--run-id", std::to_string(run_id),
+          "--heartbeat-period", std::to_string(s.heartbeat_period_s),
+          "--start-timeout", std::to_string(s.start_timeout_s),
+          "--step-timeout", std::to_string(s.step_timeout_s)};
+}
+
+void Run::Start(std::uint32_t run_id, const std::string& tag) {
+  const std::string logs = options_.out_dir + "/logs/";
+  fs::create_directories(logs);
+  const bool can = bench_.actuator_path == bench::ActuatorPath::kCan;
+  const auto add = [&](const std::string& name, bool dds, bench::Launch launch,
+                       std::vector<std::string> argv, std::string out = "") {
+    Participant p{name, dds, nullptr};
+    if (launch == bench::Launch::kLaunch) {
+      const std::string log = logs + name + "_" + tag + ".log";
+      p.process = std::make_unique<ChildProcess>(name, std::move(argv), out.empty() ? log : out,
+                                                 log);
+    }
+    parts_.push_back(std::move(p));
+  };
+  if (can) {
+    if (bench_.can.candump) {
+      add("candump", false, bench::Launch::kLaunch,
+          {"/usr/bin/candump", "-L", bench_.can.interface},
+          options_.out_dir + "/candump_" + tag + ".log");
+    }
+    std::vector<std::string> emulator{kServoEmulatorExe, "--interface", bench_.can.interface};
+    if (!bench_.can.mapping.empty()) {
+      emulator.insert(emulator.end(), {"--mapping", bench_.can.mapping});
+    }
+    AddServoEmulatorArgs(config_, options_.out_dir, emulator);
+    add("servo_emulator", false, bench_.participants.servo_emulator, emulator);
+    std::vector<std::string> bridge = NodeArgs(kDdsBridgeExe, run_id);
+    bridge.insert(bridge.end(), {"--interface", bench_.can.interface});
+    if (!bench_.can.mapping.empty()) bridge.insert(bridge.end(), {"--mapping", bench_.can.mapping});
+    add("bridge", true, bench_.participants.bridge, bridge);
+  }
+  add("controller", true, bench_.participants.controller, NodeArgs(kControllerNodeExe, run_id));
+  add("plant", true, bench_.participants.plant, NodeArgs(kPlantNodeExe, run_id));
+}
+
+bool Run::StopRequested() {
+  if (dds::StopSignalled()) interrupted_ = true;
+  if (!options_.stop_file.empty() && fs::exists(options_.stop_file)) interrupted_ = true;
+  return interrupted_;
+}
+
+// A participant that died, failed or fell silent, or "" if all are well.
+std::string Run::CheckHealth(bool running) {
+  for (auto& p : parts_) {
+    if (p.process && !p.process->Running()) {
+      return "participant '" + p.name + "' (pid " + std::to_string(p.process->pid()) + ") " +
+             p.process->ExitDescription() + (running ? " during the run" : " before the start") +
+             "; its log: " + p.process->log_path();
+    }
+  }
+  const auto now = Clock::now();
+  for (const auto& p : parts_) {
+    if (!p.dds) continue;
+    auto it = recorder_.participants().find(p.name);
+    if (it == recorder_.participants().end()) continue;
+    const ParticipantStatus& s = it->second;
+    if (s.state == dds::NodeState::kFailed) {
+      return "participant '" + p.name + "' failed at step " + std::to_string(s.step) + ": " +
+             s.detail;
+    }
+    if (Seconds(now - s.last_heard) > bench_.supervision.silence_timeout_s) {
+      return "participant '" + p.name + "' fell silent: no heartbeat for " +
+             std::to_string(Seconds(now - s.last_heard)) + " s (last at step " +
+             std::to_string(s.step) + ", " + dds::ToString(s.state) + ")";
+    }
+  }
+  const std::string dds_errors = recorder_.DdsErrors();
+  if (!dds_errors.empty()) return "launcher: " + dds_errors;
+  return "";
+}
+
+void Run::StopAll() {
+  recorder_.SendStop();
+  // DDS nodes leave on the stop command; the rest (servo emulator, candump) on SIGTERM.
+  for (auto& p : parts_) {
+    if (p.process && p.dds) p.process->WaitExit(std::chrono::milliseconds(10000));
+  }
+  for (auto& p : parts_) {
+    if (p.process) p.process->Terminate(std::chrono::milliseconds(3000));
+  }
+}
+
+std::string Run::Execute(std::uint32_t run_id, bench::ControllerKind kind, RunStats& stats) {
+  const std::string tag = bench::ToString(kind);
+  recorder_.BeginRun(run_id, kind);
+  const auto t0 = Clock::now();
+  std::string error;
+  try {
+    Start(run_id, tag);
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+
+  // Discovery and matching: every DDS participant says it is ready (all its readers and writers
+  // matched), and the launcher's own readers are matched. No fixed sleeps.
+  const auto ready = [&] {
+    if (!recorder_.recorder_matched()) return false;
+    for (const auto& p : parts_) {
+      if (!p.dds) continue;
+      auto it = recorder_.participants().find(p.name);
+      if (it == recorder_.participants().end() || it->second.state != dds::NodeState::kReady) {
+        return false;
+      }
+    }
+    return true;
+  };
+  const auto start_deadline =
+      t0 + std::chrono::duration<double>(bench_.supervision.start_timeout_s);
+  while (error.empty()) {
+    recorder_.Poll();
+    if (ready()) break;
+    if (StopRequested()) {
+      error = "interrupted before the start";
+      break;
+    }
+    // Before the start a participant is not silent yet, only not ready.
+    for (auto& p : parts_) {
+      if (p.process && !p.process->Running()) {
+        error = "participant '" + p.name + "' " + p.process->ExitDescription() +
+                " before the start; its log: " + p.process->log_path();
+      }
+    }
+    if (error.empty() && Clock::now() > start_deadline) {
+      error = "not ready within " + std::to_string(bench_.supervision.start_timeout_s) + " s:";
+      for (const auto& p : parts_) {
+        if (!p.dds) continue;
+        auto it = recorder_.participants().find(p.name);
+        if (it == recorder_.participants().end()) {
+          error += " '" + p.name + "' never heard;";
+        } else if (it->second.state != dds::NodeState::kReady) {
+          error += " '" + p.name + "' " + dds::ToString(it->second.state) + " (" +
+                   it->second.detail + ");";
+        }
+      }
+      if (!recorder_.recorder_matched()) error += " the recorder has no plant/controller match;";
+    }
+    recorder_.wakeup().WaitFor(std::chrono::milliseconds(50), [] { return false; });
+  }
+  stats.ready_s = Seconds(Clock::now() - t0);
+
+  const std::uint64_t steps =
+      static_cast<std::uint64_t>(std::lround(config_.duration_s / config_.steps.control_period_s));
+  const auto t_start = Clock::now();
+  if (error.empty()) {
+    recorder_.SendStart(steps);
+    std::cout << tag << ": all participants ready after " << stats.ready_s << " s; running "
+              << steps << " lockstep steps\n"
+              << std::flush;
+    std::uint64_t last_progress = 0;
+    auto last_progress_time = Clock::now();
+    auto last_print = Clock::now();
+    while (true) {
+      recorder_.Poll();
+      if (recorder_.complete()) break;
+      if (StopRequested()) {
+        error = "interrupted at step " + std::to_string(recorder_.steps_recorded());
+        break;
+      }
+      error = CheckHealth(true);
+      if (!error.empty()) break;
+      const auto now = Clock::now();
+      if (recorder_.steps_recorded() != last_progress) {
+        last_progress = recorder_.steps_recorded();
+        last_progress_time = now;
+      } else if (Seconds(now - last_progress_time) > bench_.supervision.step_timeout_s) {
+        error = "lockstep stalled at step " + std::to_string(last_progress) + " for " +
+                std::to_string(bench_.supervision.step_timeout_s) + " s; last steps:";
+        for (const auto& [name, s] : recorder_.participants()) {
+          error += " " + name + " " + std::to_string(s.step);
+        }
+        break;
+      }
+      if (Seconds(now - last_print) > 5.0) {
+        last_print = now;
+        std::cout << tag << ": step " << last_progress << "/" << steps << " ("
+                  << static_cast<int>(100.0 * last_progress / steps) << " %), "
+                  << static_cast<int>(Seconds(now - t_start)) << " s\n"
+                  << std::flush;
+      }
+      recorder_.wakeup().WaitFor(std::chrono::milliseconds(50),
+                                 [&] { return recorder_.complete(); });
+    }
+  }
+  stats.run_s = Seconds(Clock::now() - t_start);
+  StopAll();
+  recorder_.Poll();
+  stats.steps = recorder_.steps_recorded();
+  stats.deadline_misses = recorder_.deadline_misses();
+  for (const auto& [name, s] : recorder_.participants()) stats.last_detail[name] = s.detail;
+  parts_.clear();
+  return error;
+}
+
+int AutoDomain() { return 1 + static_cast<int>(getpid() % 200); }
+
+}  // namespace
+
+int RunSession(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
+               const SessionOptions& options) {
+  const bool can = bench.actuator_path == bench::ActuatorPath::kCan;
+  if (can && !fs::exists("/sys/class/net/" + bench.can.interface)) {
+    std::cerr << "error: CAN interface " << bench.can.interface << " does not exist here\n";
+    return 1;
+  }
+  if (can && (std::string(kDdsBridgeExe).empty() || std::string(kServoEmulatorExe).empty())) {
+    std::cerr << "error: the bridge or the servo emulator was not built\n";
+    return 1;
+  }
+  const int domain = bench.dds.domain_id >= 0 ? bench.dds.domain_id : AutoDomain();
+  Recorder recorder(config, bench, domain);
+
+  std::vector<bench::RunResult> results;
+  std::vector<RunStats> stats;
+  std::string error;
+  bool interrupted = false;
+  const auto t0 = Clock::now();
+  for (std::size_t i = 0; i < config.controllers.size() && error.empty(); ++i) {
+    const bench::ControllerKind kind = config.controllers[i];
+    Run run(config, bench, options, recorder, domain);
+    RunStats s;
+    s.controller = kind;
+    error = run.Execute(static_cast<std::uint32_t>(i + 1), kind, s);
+    interrupted = run.interrupted();
+    results.push_back(recorder.Result());
+    s.error = error;
+    stats.push_back(s);
+    bench::WriteHistoryCsv(results.back(),
+                           options.out_dir + "/history_" + bench::ToString(kind) + ".csv");
+    if (!error.empty()) {
+      std::cerr << "error: " << bench::ToString(kind) << " run: " << error << "\n"
+                << "the record so far (" << results.back().control_steps
+                << " steps) is kept in " << options.out_dir << "\n";
+    }
+  }
+  const double wall_s = Seconds(Clock::now() - t0);
+  const nlohmann::json summary =
+      WriteSummary(config, bench, options, results, stats, domain, wall_s);
+  std::cout << "scenario " << config.name << " (" << config.source_path << "), "
+            << config.duration_s << " s, noise seed " << config.seed << ", lockstep over DDS"
+            << (can ? " and " + bench.can.interface : std::string(" (actuators in the plant)"))
+            << ", " << options.environment << ", " << wall_s << " s wall\n";
+  bench::PrintSigmaTable(std::cout, results);
+  PrintMilComparison(std::cout, summary);
+  if (error.empty()) RunPlots(options.out_dir);
+  std::cout << "results in " << options.out_dir << "/\n";
+  if (interrupted) return 130;
+  return error.empty() ? 0 : 1;
+}
+
+}  // namespace hgv::launcher

@@ -1,0 +1,80 @@
+#include "summary_extras.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+
+#include "executables.h"
+#include "hgv/bench/report.h"
+
+namespace hgv::launcher {
+
+nlohmann::json WriteSummary(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
+                            const SessionOptions& options,
+                            const std::vector<bench::RunResult>& results,
+                            const std::vector<RunStats>& stats, int domain_id, double wall_s) {
+  nlohmann::json j = bench::SummaryJson(config, results, "lockstep");
+  const bool can = bench.actuator_path == bench::ActuatorPath::kCan;
+  j["transport"] = "dds";
+  j["actuator_path"] = bench::ToString(bench.actuator_path);
+  j["can_interface"] = can ? nlohmann::json(bench.can.interface) : nlohmann::json();
+  j["environment"] = options.environment;
+  j["dds_domain_id"] = domain_id;
+  j["wall_time_s"] = wall_s;
+  bool complete = results.size() == config.controllers.size();
+  for (const auto& s : stats) {
+    nlohmann::json r;
+    r["ready_s"] = s.ready_s;
+    r["run_s"] = s.run_s;
+    r["steps_recorded"] = s.steps;
+    r["wall_s_per_step"] = s.steps > 0 ? s.run_s / s.steps : 0.0;
+    r["deadline_misses"] = s.deadline_misses;
+    r["error"] = s.error.empty() ? nlohmann::json() : nlohmann::json(s.error);
+    r["participants_last_detail"] = s.last_detail;
+    j["controllers"][bench::ToString(s.controller)]["bench"] = r;
+    if (!s.error.empty()) complete = false;
+  }
+  j["complete"] = complete;
+
+  // The same scenario, same seed, by the model-in-the-loop runner: what lockstep must reproduce.
+  nlohmann::json mil;
+  for (const auto& r : results) {
+    bench::RunOptions o = bench::DefaultRunOptions(config, r.controller);
+    o.record_history = false;
+    const bench::RunResult m = bench::RunClosedLoop(config, o);
+    nlohmann::json c;
+    c["sigma_deg"] = m.sigma_deg;
+    std::array<double, 3> diff{};
+    for (int i = 0; i < 3; ++i) diff[i] = 100.0 * (r.sigma_deg[i] - m.sigma_deg[i]) / m.sigma_deg[i];
+    c["lockstep_minus_mil_pct"] = diff;
+    mil[bench::ToString(r.controller)] = c;
+  }
+  j["model_in_the_loop"] = mil;
+  bench::WriteJson(j, options.out_dir + "/summary.json");
+  return j;
+}
+
+void PrintMilComparison(std::ostream& out, const nlohmann::json& summary) {
+  if (!summary.contains("model_in_the_loop")) return;
+  out << "lockstep vs model-in-the-loop (same seed): sigma difference in %\n";
+  for (const auto& [name, c] : summary["model_in_the_loop"].items()) {
+    char line[160];
+    const auto& d = c["lockstep_minus_mil_pct"];
+    std::snprintf(line, sizeof line, "  %-9s  mu %+8.4f %%   alpha %+8.4f %%   beta %+8.4f %%\n",
+                  name.c_str(), d[0].get<double>(), d[1].get<double>(), d[2].get<double>());
+    out << line;
+  }
+}
+
+bool RunPlots(const std::string& out_dir) {
+  const std::string cmd = std::string("/usr/bin/python3 ") + kSourceDir +
+                          "/bench/plot/plot_run.py '" + out_dir + "' >'" + out_dir +
+                          "/logs/plots.log' 2>&1";
+  if (std::system(cmd.c_str()) != 0) {
+    std::cerr << "warning: the figures failed, see " << out_dir << "/logs/plots.log\n";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace hgv::launcher
