@@ -52,3 +52,13 @@ target_link_libraries(hgv_servo_emulator PRIVATE hgv_servo_emulator_core CLI11::
 add_executable(hgv_can_bridge_probe apps/bridge_probe_main.cc apps/run_control.cc)
 target_link_libraries(hgv_can_bridge_probe PRIVATE hgv_can_bridge CLI11::CLI11
   nlohmann_json::nlohmann_json hgv_warnings)
+
+# CAN over UDP (cannelloni wire format), a backend for hosts without SocketCAN (issue 5).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cannelloni/CMakeLists.txt)
+  add_subdirectory(cannelloni)
+endif()
+
+# The DDS side of the bridge (issue 4): the bridge process, DDS <-> CAN.
+if(HGV_BUILD_DDS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dds_bridge/CMakeLists.txt)
+  add_subdirectory(dds_bridge)
+endif()

@@ -1,0 +1,106 @@
+#include "hgv/realtime/process_setup.h"
+
+#include <alloca.h>
+#include <pthread.h>
+#include <sched.h>
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+namespace hgv::realtime {
+namespace {
+
+std::string Why(int err) {
+  std::string s = std::strerror(err);
+  if (err == EPERM) s += " (needs CAP_SYS_NICE / CAP_IPC_LOCK or a higher rlimit)";
+  if (err == ENOMEM) s += " (RLIMIT_MEMLOCK too small)";
+  return s;
+}
+
+std::string CpuList(const std::vector<int>& cpus) {
+  std::string s = "{";
+  for (size_t i = 0; i < cpus.size(); ++i) s += (i ? "," : "") + std::to_string(cpus[i]);
+  return s + "}";
+}
+
+void PrefaultStack(size_t bytes) {
+  if (bytes == 0) return;
+  // volatile so the touches are not optimised away; the array lives on this frame only.
+  volatile unsigned char* probe = static_cast<volatile unsigned char*>(alloca(bytes));
+  for (size_t i = 0; i < bytes; i += 4096) probe[i] = 0;
+}
+
+}  // namespace
+
+void ValidateRealtimeOptions(const RealtimeOptions& options) {
+  if (options.fifo_priority != 0 &&
+      (options.fifo_priority < sched_get_priority_min(SCHED_FIFO) ||
+       options.fifo_priority > sched_get_priority_max(SCHED_FIFO))) {
+    throw std::invalid_argument("realtime.fifo_priority = " +
+                                std::to_string(options.fifo_priority) +
+                                ": must be 0 (off) or 1..99");
+  }
+  for (int cpu : options.cpu_affinity) {
+    if (cpu < 0 || cpu >= CPU_SETSIZE) {
+      throw std::invalid_argument("realtime.cpu_affinity contains " + std::to_string(cpu) +
+                                  ": must be in 0.." + std::to_string(CPU_SETSIZE - 1));
+    }
+  }
+  if (options.prefault_stack_bytes > 8u * 1024u * 1024u) {
+    throw std::invalid_argument("realtime.prefault_stack_bytes = " +
+                                std::to_string(options.prefault_stack_bytes) +
+                                ": more than the 8 MiB default stack");
+  }
+}
+
+RealtimeReport ApplyRealtimeOptions(const RealtimeOptions& options) {
+  ValidateRealtimeOptions(options);
+  RealtimeReport r;
+  if (options.lock_memory) {
+    if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0) {
+      r.memory_locked = true;
+    } else {
+      r.warnings.push_back("mlockall refused: " + Why(errno));
+    }
+  }
+  PrefaultStack(options.prefault_stack_bytes);
+  if (!options.cpu_affinity.empty()) {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    for (int cpu : options.cpu_affinity) CPU_SET(cpu, &set);
+    const int err = pthread_setaffinity_np(pthread_self(), sizeof set, &set);
+    if (err == 0) {
+      r.affinity_applied = true;
+      r.cpus = options.cpu_affinity;
+    } else {
+      r.warnings.push_back("CPU affinity " + CpuList(options.cpu_affinity) +
+                           " refused: " + Why(err));
+    }
+  }
+  if (options.fifo_priority != 0) {
+    sched_param param{};
+    param.sched_priority = options.fifo_priority;
+    const int err = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
+    if (err == 0) {
+      r.fifo_applied = true;
+      r.fifo_priority = options.fifo_priority;
+    } else {
+      r.warnings.push_back("SCHED_FIFO priority " + std::to_string(options.fifo_priority) +
+                           " refused: " + Why(err));
+    }
+  }
+  return r;
+}
+
+std::string RealtimeReport::Summary() const {
+  std::string s = memory_locked ? "memory locked" : "memory not locked";
+  s += fifo_applied ? ", SCHED_FIFO " + std::to_string(fifo_priority) : ", default scheduler";
+  s += affinity_applied ? ", CPUs " + CpuList(cpus) : ", any CPU";
+  for (const std::string& w : warnings) s += "; warning: " + w;
+  return s;
+}
+
+}  // namespace hgv::realtime
