@@ -58,7 +58,7 @@ EmulatorConfig LoadEmulatorConfig(const YamlReader& root) {
   if (!root.Has("emulator")) return c;
   const YamlReader r = root.Child("emulator");
   r.CheckKeys({"clock", "servo_period_s", "feedback_period_s", "bandwidth_radps",
-               "position_limit_deg", "rate_limit_degps", "command_timeout_failsafe",
+               "position_limit_deg", "rate_limit_degps", "command_timeout_s", "command_timeout_failsafe",
                "fault_profile", "fault_profiles"});
   c.clock = r.Choice("clock", {"lockstep", "realtime"}, "lockstep") == "lockstep"
                 ? EmulatorClock::kLockstep
@@ -70,6 +70,7 @@ EmulatorConfig LoadEmulatorConfig(const YamlReader& root) {
       r.PositiveDouble("position_limit_deg", c.params.position_limit_rad / kRadPerDeg) * kRadPerDeg;
   c.params.rate_limit_radps =
       r.PositiveDouble("rate_limit_degps", c.params.rate_limit_radps / kRadPerDeg) * kRadPerDeg;
+  c.command_timeout_s = r.PositiveDouble("command_timeout_s", c.command_timeout_s);
   c.command_timeout_mode =
       r.Choice("command_timeout_failsafe", {"hold_last", "neutral"}, "hold_last") == "neutral"
           ? FailSafeMode::kNeutral

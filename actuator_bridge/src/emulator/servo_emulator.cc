@@ -273,7 +273,7 @@ int64_t ServoEmulator::Service() {
     if (!n.enabled) continue;
     Flush(n);
     // Commands stopped: the servo's own fail-safe.
-    if (n.started && now - n.last_command_ns > Ns(t.command_timeout_s)) {
+    if (n.started && now - n.last_command_ns > Ns(config_.command_timeout_s)) {
       if (n.status.state == ServoState::kOperational) {
         ++n.counters.command_timeouts;
         n.status.state = config_.command_timeout_mode == FailSafeMode::kHoldLast
@@ -283,7 +283,7 @@ int64_t ServoEmulator::Service() {
       n.flags |= error_flags::kCommandTimeout;
     } else if (n.started) {
       n.flags &= static_cast<uint8_t>(~error_flags::kCommandTimeout);
-      next = std::min(next, n.last_command_ns + Ns(t.command_timeout_s) + 1);
+      next = std::min(next, n.last_command_ns + Ns(config_.command_timeout_s) + 1);
     }
     if (config_.clock == EmulatorClock::kRealtime && n.started) {
       const int64_t period = Ns(config_.servo_period_s);

@@ -62,7 +62,7 @@ struct TimingConfig {
   double heartbeat_period_s = 0.05;    // servo heartbeat period
   double heartbeat_timeout_s = 0.25;   // bridge: no heartbeat for this long -> servo silent
   double feedback_timeout_s = 0.25;    // bridge: commands sent but no valid feedback this long
-  double command_timeout_s = 0.25;     // bridge: upstream stopped; servo: bridge stopped
+  double command_timeout_s = 0.25;     // bridge: the caller stopped sending
 };
 
 struct FailSafeConfig {

@@ -34,7 +34,10 @@ struct EmulatorConfig {
   double servo_period_s = 0.001;
   double feedback_period_s = 0.002;  // kRealtime only
   actuator::ServoParams params{};
-  // What a servo does when the bridge's commands stop for command_timeout_s.
+  // What a servo does when the bridge's commands stop for command_timeout_s. The timeout must
+  // exceed the bridge's timing.command_timeout_s by its keepalive period (a quarter of it), so
+  // that a bridge in fail-safe keeps the servos fed.
+  double command_timeout_s = 0.5;
   FailSafeMode command_timeout_mode = FailSafeMode::kHoldLast;
   // Profiles by index (the fault command frame's profile_index). "none" is always index 0.
   std::vector<NamedFaultProfile> profiles;

@@ -1,0 +1,123 @@
+#include "bridge_node.h"
+
+#include <chrono>
+
+#include "hgv/can/bus_factory.h"
+
+namespace hgv::participants {
+
+namespace {
+std::chrono::nanoseconds ToNs(double s) {
+  return std::chrono::nanoseconds(static_cast<std::int64_t>(s * 1e9));
+}
+}  // namespace
+
+BridgeNode::BridgeNode(can::CanMappingConfig mapping, const dds::NodeOptions& options)
+    : node_("bridge", options),
+      command_(node_.participant(), dds::kSurfaceCommandTopic, &node_.wakeup()),
+      feedback_(node_.participant(), dds::kActuatorFeedbackTopic, &node_.wakeup()),
+      bridge_(mapping, can::MakeCanBus(mapping.bus, /*with_bitrate_emulation=*/false)) {
+  bridge_.Configure();
+  bridge_.Activate();
+}
+
+BridgeNode::~BridgeNode() { bridge_.Deactivate(); }
+
+// DDS matched and every servo heard (heartbeats) on the bus.
+bool BridgeNode::Ready() {
+  bridge_.Poll(std::chrono::nanoseconds(0));
+  return command_.matched() > 0 && feedback_.matched() > 0 &&
+         bridge_.state() == can::BridgeState::kOperational;
+}
+
+std::string BridgeNode::Missing() const {
+  std::string s;
+  if (command_.matched() == 0) s += "no writer of surface_command (controller); ";
+  if (feedback_.matched() == 0) s += "no reader of actuator_feedback (plant); ";
+  if (bridge_.state() != can::BridgeState::kOperational) {
+    s += std::string("CAN bridge ") + can::BridgeStateName(bridge_.state()) + " on " +
+         bridge_.config().bus.interface + " (servo heartbeats:";
+    for (int i = 0; i < can::kSurfaceCount; ++i) {
+      s += std::string(" ") + can::SurfaceName(i) +
+           (bridge_.Feedback()[i].heartbeat_seen ? " seen" : " missing");
+    }
+    s += "); ";
+  }
+  for (const std::string& e : {command_.error(), feedback_.error()}) {
+    if (!e.empty()) s += e + "; ";
+  }
+  return s;
+}
+
+int BridgeNode::Run() {
+  std::uint64_t step = 0;
+  try {
+    const msg::BenchControl start =
+        node_.WaitForStart([this] { return Ready(); }, [this] { return Missing(); });
+    RunSteps(start.steps());
+    step = start.steps();
+    // Keep serving the bus (heartbeats) until the launcher stops the run.
+    node_.WaitUntil(
+        [this] {
+          bridge_.Poll(std::chrono::nanoseconds(0));
+          return false;
+        },
+        3600.0, dds::NodeState::kDone, step, "stop");
+    return 0;
+  } catch (const std::exception& e) {
+    node_.Fail(e.what(), step);
+    return 1;
+  }
+}
+
+void BridgeNode::RunSteps(std::uint64_t steps) {
+  const double timeout_s = node_.options().step_timeout_s;
+  const std::uint32_t run = node_.options().run_id;
+  for (std::uint64_t k = 0; k < steps; ++k) {
+    bool have = false;
+    const auto ready = [&] {
+      while (!have && command_.Take(u_msg_)) have = u_msg_.stamp().step() == k;
+      if (!have) bridge_.Poll(std::chrono::nanoseconds(0));  // heartbeats, timeouts
+      return have;
+    };
+    // The plant may end early (diverged): the launcher then stops us while we wait.
+    if (!node_.WaitUntil(ready, 1e9, dds::NodeState::kRunning, k, "surface_command")) return;
+
+    const std::array<double, can::kSurfaceCount> u{u_msg_.command_rad()[0],
+                                                   u_msg_.command_rad()[1],
+                                                   u_msg_.command_rad()[2]};
+    if (!bridge_.SendCommand(static_cast<std::uint32_t>(k), u)) {
+      throw dds::NodeError(std::string("CAN bridge not active (") +
+                           can::BridgeStateName(bridge_.state()) + ") at step " +
+                           std::to_string(k));
+    }
+    if (!bridge_.WaitForStep(static_cast<std::uint32_t>(k), ToNs(timeout_s))) {
+      std::string who;
+      for (int i = 0; i < can::kSurfaceCount; ++i) {
+        if (bridge_.Feedback()[i].step != k) who += std::string(" ") + can::SurfaceName(i);
+      }
+      throw dds::NodeError("no CAN feedback of step " + std::to_string(k) + " within " +
+                           std::to_string(timeout_s) + " s from servo(s):" + who);
+    }
+    const auto& fb = bridge_.Feedback();
+    bool fail_safe = bridge_.state() == can::BridgeState::kFailSafe;
+    for (int i = 0; i < can::kSurfaceCount; ++i) {
+      fb_msg_.position_rad()[i] = fb[i].position_rad;
+      fb_msg_.servo_status()[i] = static_cast<std::uint32_t>(fb[i].heartbeat.state) |
+                                  (static_cast<std::uint32_t>(fb[i].heartbeat.fault) << 8) |
+                                  (static_cast<std::uint32_t>(fb[i].heartbeat.error_flags) << 16);
+      if (!fb[i].valid) fail_safe = true;
+    }
+    dds::FillStamp(fb_msg_.stamp(), k, k * bridge_.config().timing.command_period_s, run,
+                   feedback_seq_);
+    fb_msg_.frames_rejected(bridge_.Counters().RejectedTotal());
+    fb_msg_.fail_safe(fail_safe);
+    if (!feedback_.Write(fb_msg_)) {
+      throw dds::NodeError("actuator_feedback write refused at step " + std::to_string(k));
+    }
+    node_.Beat(dds::NodeState::kRunning, k + 1,
+               "rejected frames " + std::to_string(bridge_.Counters().RejectedTotal()));
+  }
+}
+
+}  // namespace hgv::participants

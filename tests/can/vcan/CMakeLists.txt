@@ -1,0 +1,1 @@
+# vcan tests: filled in below
