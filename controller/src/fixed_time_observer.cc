@@ -31,4 +31,15 @@ void FixedTimeObserver::Step(const Eigen::Vector3d& s, const Eigen::Vector3d& kn
   delta_hat_ += dt_s * delta_hat_rate;
 }
 
+void FixedTimeObserver::Advance(const Eigen::Vector3d& s0, const Eigen::Vector3d& s1,
+                                const Eigen::Vector3d& known0, const Eigen::Vector3d& known1,
+                                double dt_s, int substeps) {
+  const int n = substeps < 1 ? 1 : substeps;
+  const double h = dt_s / n;
+  for (int j = 0; j < n; ++j) {
+    const double tau = static_cast<double>(j) / n;
+    Step(s0 + tau * (s1 - s0), known0 + tau * (known1 - known0), h);
+  }
+}
+
 }  // namespace hgv::control

@@ -1,5 +1,6 @@
 #include "hgv/controller/ftc_controller.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -104,7 +105,20 @@ void FtcController::Initialise(const Eigen::Vector3d& y1, const Eigen::Vector3d&
   law_.Reset();
   prev_z2_.setZero();
   filtered_dz2_.setZero();
+  prev_y1_ = y1;
+  prev_y2_ = y2;
+  prev_known2_.setZero();
+  prev_dt_s_ = 0.0;
   initialized_ = true;
+}
+
+void FtcController::AdvanceObservers(const Eigen::Vector3d& y1, const Eigen::Vector3d& y2) {
+  const double h_max = gains_.observer.max_substep_s;
+  const int n =
+      h_max > 0.0 ? std::max(1, static_cast<int>(std::ceil(prev_dt_s_ / h_max - 1e-9))) : 1;
+  observer1_.Advance(prev_y1_, y1, prev_y2_, y2, prev_dt_s_, n);
+  // The command was held over the period; a and b are taken at its start, as explicit Euler does.
+  observer2_.Advance(prev_y2_, y2, prev_known2_, prev_known2_, prev_dt_s_, n);
 }
 
 Eigen::Vector3d FtcController::Dz2Estimate(const Eigen::Vector3d& z2,
@@ -141,7 +155,17 @@ const ControllerOutput& FtcController::Step(const ControllerInput& input, double
   const Eigen::Matrix3d g1 = NominalModel::G1(x1[1], x1[2]);
   const Eigen::Vector3d y1 = x1 - ref.x1d;
   const Eigen::Vector3d y2 = g1 * x2 - ref.x1d_dot;
-  if (!initialized_) Initialise(y1, y2);
+  if (!initialized_) {
+    Initialise(y1, y2);
+  } else if (gains_.use_observer) {
+    AdvanceObservers(y1, y2);
+    // Finite inputs cannot make the states non-finite short of overflow; restart cleanly if so.
+    if (!observer1_.s_hat().allFinite() || !observer1_.delta_hat().allFinite() ||
+        !observer2_.s_hat().allFinite() || !observer2_.delta_hat().allFinite()) {
+      Initialise(y1, y2);
+      ++out_.non_finite_replaced;
+    }
+  }
 
   Eigen::Vector3d z2 = Eigen::Vector3d::Zero(), z4 = Eigen::Vector3d::Zero();
   Eigen::Vector3d dz2 = Eigen::Vector3d::Zero();
@@ -176,21 +200,18 @@ const ControllerOutput& FtcController::Step(const ControllerInput& input, double
   }
   last_command_ = u;
 
-  // Advance the integral of (29) and the observers over the period with this command.
+  // The integral of (29) over the coming period; what the observers need for it.
   law_.Advance(tsm, dt_s);
-  if (gains_.use_observer) {
-    observer1_.Step(y1, y2, dt_s);
-    const Eigen::Vector3d known_rate = a + b * u;
-    if (known_rate.allFinite()) {
-      observer2_.Step(y2, known_rate, dt_s);
-    } else {
-      ++out_.non_finite_replaced;  // hold z3, z4 for this period
-    }
+  const Eigen::Vector3d known2 = a + b * u;
+  if (known2.allFinite()) {
+    prev_known2_ = known2;
+  } else {
+    ++out_.non_finite_replaced;  // keep the previous a + b u
   }
-  // Finite inputs cannot make the states non-finite short of overflow; restart cleanly if they do.
-  if (!law_.integral().allFinite() || !observer1_.s_hat().allFinite() ||
-      !observer1_.delta_hat().allFinite() || !observer2_.s_hat().allFinite() ||
-      !observer2_.delta_hat().allFinite() || !differentiator_.derivative().allFinite() ||
+  prev_y1_ = y1;
+  prev_y2_ = y2;
+  prev_dt_s_ = dt_s;
+  if (!law_.integral().allFinite() || !differentiator_.derivative().allFinite() ||
       !filtered_dz2_.allFinite()) {
     Initialise(y1, y2);
     ++out_.non_finite_replaced;

@@ -55,6 +55,8 @@ void ValidateGains(const ControllerGains& g, const std::string& where) {
   ValidateObserverPair(o.l1, o.l2, o.l3, o.L1, obs, "l1", "l2", "l3", "L1");
   ValidateObserverPair(o.l4, o.l5, o.l6, o.L2, obs, "l4", "l5", "l6", "L2");
   Require(std::isfinite(o.p) && o.p > 1.0, obs, "p", o.p, "observers (21)-(22) require p > 1");
+  Require(std::isfinite(o.max_substep_s) && o.max_substep_s >= 0.0, obs, "max_substep_s",
+          o.max_substep_s, "requires max_substep_s >= 0 (0: one step per control period)");
 
   RequirePositive(g.k1, where, "k1", "manifold (29)");
   RequirePositive(g.k2, where, "k2", "manifold (29)");

@@ -101,5 +101,56 @@ TEST(FixedTimeObserver, Eq22ConvergesWithinTheFixedTimeBound) {
   CheckFixedTime({g.l4, g.l5, g.l6, g.p}, g.L2, {&KnownRate, &Delta3, &Y2Signal}, "observer (22)");
 }
 
+// Mean and maximum of ||Delta_hat - Delta|| over the last second of 10 s with a constant Delta, the
+// observer advanced once per sampling period dt in `substeps` steps. Sampled once per period, a
+// switching cycle locked to the period shows as a constant offset: the mean alone would hide it.
+void SwitchingError(double dt, int substeps, double* mean_error, double* max_error) {
+  const ObserverGains g;
+  FixedTimeObserver obs({g.l1, g.l2, g.l3, g.p});
+  const Eigen::Vector3d delta(0.002, -0.004, 0.001), known(0.001, 0.0, 0.0);
+  Eigen::Vector3d s(0.01, 0.02, 0.0);
+  obs.Initialize(s);
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  *max_error = 0.0;
+  const long n = std::lround(10.0 / dt), n_last = std::lround(1.0 / dt);
+  for (long k = 0; k < n; ++k) {
+    const Eigen::Vector3d s_next = s + dt * (known + delta);  // exact: s is linear in t
+    obs.Advance(s, s_next, known, known, dt, substeps);
+    s = s_next;
+    if (k >= n - n_last) {
+      mean += obs.delta_hat() / n_last;
+      *max_error = std::fmax(*max_error, (obs.delta_hat() - delta).norm());
+    }
+  }
+  *mean_error = (mean - delta).norm();
+}
+
+TEST(FixedTimeObserver, AdvanceWithOneSubstepIsOneEulerStep) {
+  const ObserverGains g;
+  FixedTimeObserver a({g.l1, g.l2, g.l3, g.p}), b({g.l1, g.l2, g.l3, g.p});
+  a.SetState(Eigen::Vector3d(0.1, 0.2, 0.3), Eigen::Vector3d(0.01, 0.0, -0.01));
+  b = a;
+  const Eigen::Vector3d s0(0.0, 0.1, 0.2), s1(0.5, 0.5, 0.5), k0(1.0, 2.0, 3.0), k1(9, 9, 9);
+  a.Advance(s0, s1, k0, k1, 1e-3, 1);
+  b.Step(s0, k0, 1e-3);
+  EXPECT_EQ(a.s_hat(), b.s_hat());
+  EXPECT_EQ(a.delta_hat(), b.delta_hat());
+}
+
+TEST(FixedTimeObserver, SubstepsShrinkTheSwitchingOfTheEstimate) {
+  // One Euler step per 5 ms period: Delta_hat moves by l3 dt = 0.025 per step, more than the
+  // 0.0046 being estimated. 50 substeps of 0.1 ms on the interpolated samples bring the switching
+  // down to l3 h = 5e-4.
+  const double l3 = ObserverGains{}.l3;
+  double mean1, max1, mean50, max50;
+  SwitchingError(5e-3, 1, &mean1, &max1);
+  SwitchingError(5e-3, 50, &mean50, &max50);
+  std::printf("5 ms: one step: mean %.2e max %.2e; 50 substeps: mean %.2e max %.2e\n", mean1, max1,
+              mean50, max50);
+  EXPECT_LT(max1, 2.0 * l3 * 5e-3);
+  EXPECT_LT(max50, 3.0 * l3 * 1e-4);
+  EXPECT_LT(max50, 0.1 * max1);
+}
+
 }  // namespace
 }  // namespace hgv::control

@@ -67,10 +67,15 @@ TEST(FtcController, FirstStepIsTheLawWithZeroEstimatesAndInitialisesTheObservers
   EXPECT_EQ(out.delta1_hat, Eigen::Vector3d::Zero());
   EXPECT_EQ(out.delta3_hat, Eigen::Vector3d::Zero());
   EXPECT_EQ(out.non_finite_replaced, 0u);
-  // z1 = y1, z3 = y2 at the start, so e1 = e2 = 0 and one Euler step gives z1 = y1 + dt y2,
-  // z3 = y2 + dt (a + b u).
+  // z1 = y1, z3 = y2 at the start; with e1 = e2 = 0 the next sample has z1 = y1 + dt y2,
+  // z3 = y2 + dt (a + b u) and still z2 = z4 = 0.
+  EXPECT_EQ(c.z1(), y1);
+  EXPECT_EQ(c.z3(), y2);
+  const ControllerOutput& next = c.Step(in, dt);
   EXPECT_LT((c.z1() - (y1 + dt * y2)).norm(), 1e-15);
   EXPECT_LT((c.z3() - (y2 + dt * (a + b * u))).norm(), 1e-12);
+  EXPECT_EQ(next.delta1_hat, Eigen::Vector3d::Zero());
+  EXPECT_EQ(next.delta3_hat, Eigen::Vector3d::Zero());
 }
 
 TEST(FtcController, ComparisonControllerHasZeroEstimates) {
@@ -278,6 +283,20 @@ TEST_P(Dz2Sources, EveryDz2SourceClosesTheLoopAtEveryControlPeriod) {
     }
   }
 }
+TEST(FtcController, ObserverSubstepsRecoverTheAccuracyAtTheLongestPeriod) {
+  ControllerGains g;
+  g.r1_rule = R1Rule::kHomogeneous;
+  const double dt = 5e-3;
+  const LoopResult single = CloseTheLoop(g, dt, 10.0);
+  g.observer.max_substep_s = 1e-4;
+  const LoopResult substepped = CloseTheLoop(g, dt, 10.0);
+  Print("one observer step per period", dt, single);
+  Print("observer substeps of 0.1 ms", dt, substepped);
+  EXPECT_LT(substepped.z2_mean_error, 0.1 * single.z2_mean_error);
+  EXPECT_LT(substepped.y1_max, 0.1 * single.y1_max);
+  EXPECT_LT(substepped.y1_max, 0.05 * ComparisonEquilibrium(g).norm());
+}
+
 INSTANTIATE_TEST_SUITE_P(All, Dz2Sources,
                          ::testing::Values(Dz2Source::kFixedTimeDifferentiator,
                                            Dz2Source::kFilteredDerivative,

@@ -58,6 +58,8 @@ TEST(ValidateGains, RejectsEachViolationNamingTheKey) {
        "l5 > 0"},
       {"l6 <= 4 L2", [](ControllerGains& g) { g.observer.l6 = 3.6; },
        "controller.observer.l6 = 3.6", "l6 > 4 L2 = 3.6"},
+      {"observer substep < 0", [](ControllerGains& g) { g.observer.max_substep_s = -1e-4; },
+       "controller.observer.max_substep_s = -0.0001", "max_substep_s >= 0"},
       {"p <= 1", [](ControllerGains& g) { g.observer.p = 1.0; }, "controller.observer.p = 1",
        "p > 1"},
       {"k1 <= 0", [](ControllerGains& g) { g.k1 = 0.0; }, "controller.k1 = 0", "k1 > 0"},

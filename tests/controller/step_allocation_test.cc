@@ -72,10 +72,16 @@ TEST(StepAllocation, CounterSeesAnAllocation) {
 class StepAllocationPerSource : public ::testing::TestWithParam<Dz2Source> {};
 
 TEST_P(StepAllocationPerSource, ControllerAndReferenceStepsAllocateNothing) {
-  for (bool use_observer : {true, false}) {
+  struct Config {
+    bool use_observer;
+    double observer_substep_s;
+  };
+  for (const Config& config : {Config{true, 0.0}, Config{true, 2.5e-4}, Config{false, 0.0}}) {
+    const bool use_observer = config.use_observer;
     ControllerGains g;
     g.dz2_source = GetParam();
     g.use_observer = use_observer;
+    g.observer.max_substep_s = config.observer_substep_s;
     FtcController controller(g, plant::VehicleParams{});
     ReferenceGenerator reference(PaperReferenceProfile());
     ControllerInput in;
@@ -95,7 +101,8 @@ TEST_P(StepAllocationPerSource, ControllerAndReferenceStepsAllocateNothing) {
       }
       allocations = counter.count();
     }
-    EXPECT_EQ(allocations, 0) << "use_observer = " << use_observer;
+    EXPECT_EQ(allocations, 0) << "use_observer = " << use_observer << ", observer substep "
+                              << config.observer_substep_s;
     EXPECT_GT(controller.output().non_finite_replaced, 0u);
     EXPECT_GT(controller.output().singular_b_held, 0u);
   }

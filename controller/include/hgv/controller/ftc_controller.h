@@ -48,7 +48,8 @@ class FtcController {
                 const plant::AeroValidity& validity = {});
 
   // One control period of length dt_s: observers and the integral of (29) by explicit Euler.
-  // The command uses the states at the start of the period; the observers then advance with it.
+  // The observers first advance over the period that has just elapsed (from the previous sample,
+  // with the command applied since), then the command for the coming period is computed.
   // Non-finite inputs (and V <= 0, Q < 0) are replaced component-wise by the last good value (zero,
   // or zero dynamic pressure, before any), a non-finite command by the last good command; each
   // replacement is counted. A near-singular b keeps the last command. Throws
@@ -62,7 +63,7 @@ class FtcController {
   const ControllerGains& gains() const { return gains_; }
   const ControllerOutput& output() const { return out_; }
   const NominalModel& model() const { return model_; }
-  // z1 and z3 of (21)-(22) (the observers' copies of y1 and y2).
+  // z1 and z3 of (21)-(22) (the observers' copies of y1 and y2) at the last sample.
   const Eigen::Vector3d& z1() const { return observer1_.s_hat(); }
   const Eigen::Vector3d& z3() const { return observer2_.s_hat(); }
   // Back to the state before the first Step (counters included).
@@ -74,6 +75,8 @@ class FtcController {
   Eigen::Vector3d Dz2Estimate(const Eigen::Vector3d& z2, const Eigen::Vector3d& z2_rate,
                               double dt_s);
   void Initialise(const Eigen::Vector3d& y1, const Eigen::Vector3d& y2);
+  // Observers from the previous sample to this one (the period that has just elapsed).
+  void AdvanceObservers(const Eigen::Vector3d& y1, const Eigen::Vector3d& y2);
 
   ControllerGains gains_;
   NominalModel model_;
@@ -84,6 +87,10 @@ class FtcController {
   FixedTimeDifferentiator differentiator_;
   Eigen::Vector3d prev_z2_ = Eigen::Vector3d::Zero(), filtered_dz2_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d last_command_ = Eigen::Vector3d::Zero();
+  // The previous sample: y1, y2, a + b u applied over the period since, and its length.
+  Eigen::Vector3d prev_y1_ = Eigen::Vector3d::Zero(), prev_y2_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d prev_known2_ = Eigen::Vector3d::Zero();
+  double prev_dt_s_ = 0.0;
   ControllerInput in_{};         // this step's sanitised input
   ControllerInput last_good_{};  // last good value of every input component
   bool initialized_ = false;

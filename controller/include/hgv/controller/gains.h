@@ -20,6 +20,12 @@ struct ObserverGains {
   // Bounds on ||dDelta_1/dt|| and ||dDelta_3/dt|| that condition (23) uses (NOTES.md item 6).
   double L1 = 1.0;
   double L2 = 0.9;
+  // Longest Euler substep of the observers within a control period, on linearly interpolated
+  // measurements. 0: one explicit-Euler step per control period (the scheme NOTES.md's figures
+  // used). The observers' estimates switch by l3 dt (l6 dt) per step, and the mean of that
+  // switching is biased by up to that much: at 5 ms, l3 dt = 0.025 rad/s exceeds the HGV's
+  // Delta_1, so substeps matter at the longer control periods.
+  double max_substep_s = 0.0;
 };
 
 struct DifferentiatorGains {
