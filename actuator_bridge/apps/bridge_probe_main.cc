@@ -134,7 +134,7 @@ nlohmann::json Percentiles(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Drive the bridge's CAN half and report as JSON (see actuator_bridge/README.md)"};
-  std::string config_file, interface, json_file, command_text = "0,0,0";
+  std::string config_file, interface, json_file, command_text = "0,0,0", ready_file, pause_file;
   int64_t steps = 100, start_step = 0, stop_after = -1, pause_at = -1;
   double sine_amp_deg = 0.0, sine_freq_hz = 1.0, step_timeout_ms = 50.0, wait_servos_s = 2.0;
   double linger_s = 0.0, pause_s = 0.0, pace_s = 0.0;
@@ -159,6 +159,8 @@ int main(int argc, char** argv) {
   app.add_option("--linger-s", linger_s, "keep polling this long after the last step");
   app.add_flag("--listen-only", listen_only, "send nothing; poll for --linger-s");
   app.add_flag("--trace", trace, "include every step's feedback");
+  app.add_option("--ready-file", ready_file, "touch this file when the steps begin");
+  app.add_option("--pause-file", pause_file, "touch this file when the pause begins");
   app.add_option("--json", json_file, "write the report here (default: stdout)");
   CLI11_PARSE(app, argc, argv);
 
@@ -207,6 +209,7 @@ int main(int argc, char** argv) {
       note_state();
     }
     const bool servos_seen = bridge.state() == hgv::can::BridgeState::kOperational;
+    if (!ready_file.empty()) std::ofstream(ready_file) << "ready\n";
 
     nlohmann::json trace_rows = nlohmann::json::array();
     std::vector<double> rtt_us;
@@ -218,7 +221,10 @@ int main(int argc, char** argv) {
     for (int64_t k = 0; !listen_only && k < steps && !hgv::can::StopRequested(); ++k) {
       const int64_t step = start_step + k;
       if (stop_after >= 0 && step > stop_after) break;
-      if (step == pause_at) poll_for(pause_s);
+      if (step == pause_at) {
+        if (!pause_file.empty()) std::ofstream(pause_file) << step << "\n";
+        poll_for(pause_s);
+      }
       for (const FaultAt& f : faults) {
         if (f.step != step) continue;
         for (int i = 0; i < kSurfaceCount; ++i) {

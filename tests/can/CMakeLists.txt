@@ -1,5 +1,6 @@
 # CAN side of actuator_bridge: unit tests (label unit) and vcan integration tests (label vcan).
-set(HGV_CAN_TEST_DEFS HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+get_filename_component(HGV_REPO_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+set(HGV_CAN_TEST_DEFS HGV_SOURCE_DIR="${HGV_REPO_ROOT}")
 
 hgv_add_test(can_crc8_test LABEL unit SOURCES crc8_test.cc LIBS hgv_can_protocol)
 hgv_add_test(can_e2e_test LABEL unit SOURCES e2e_test.cc LIBS hgv_can_protocol)

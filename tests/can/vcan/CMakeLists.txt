@@ -1,1 +1,21 @@
-# vcan tests: filled in below
+# vcan integration tests (label vcan). Each runs through vcan_run.sh, which uses the host's vcan0
+# where there is one, and otherwise boots Debian's user-mode Linux kernel with vcan (see
+# shared/notes/vcan-anywhere.md); the output says which.
+add_executable(can_socketcan_vcan_test socketcan_vcan_test.cc)
+target_link_libraries(can_socketcan_vcan_test PRIVATE hgv_can_bus GTest::gtest GTest::gtest_main
+  hgv_warnings)
+
+set(VCAN_RUN ${CMAKE_CURRENT_SOURCE_DIR}/vcan_run.sh)
+set(VCAN_PY /usr/bin/python3)
+set(VCAN_ARGS --emulator $<TARGET_FILE:hgv_servo_emulator> --probe $<TARGET_FILE:hgv_can_bridge_probe>
+  --source-dir ${HGV_REPO_ROOT})
+
+add_test(NAME vcan_socketcan_bus
+  COMMAND ${VCAN_RUN} --timeout 60 $<TARGET_FILE:can_socketcan_vcan_test>)
+foreach(scenario servo_loop tools faults)
+  add_test(NAME vcan_${scenario}
+    COMMAND ${VCAN_RUN} --timeout 150 ${VCAN_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scenario_${scenario}.py
+            ${VCAN_ARGS})
+endforeach()
+set_tests_properties(vcan_socketcan_bus vcan_servo_loop vcan_tools vcan_faults PROPERTIES
+  LABELS vcan TIMEOUT 240 RUN_SERIAL TRUE)
