@@ -16,6 +16,10 @@ target_link_libraries(hgv_realtime PUBLIC nlohmann_json::nlohmann_json PRIVATE h
 add_executable(hgv_latency_report apps/latency_report_main.cc)
 target_link_libraries(hgv_latency_report PRIVATE hgv_realtime CLI11::CLI11 hgv_warnings)
 
+# The scheduler alone at a given rate: wake-up lateness and misses on this host.
+add_executable(hgv_rt_loop_probe apps/loop_probe_main.cc)
+target_link_libraries(hgv_rt_loop_probe PRIVATE hgv_realtime CLI11::CLI11 hgv_warnings)
+
 # CAN ping-pong on any CanBus backend (the latency benchmark's bare CAN hop), and its CLI over
 # cannelloni/UDP or SocketCAN.
 if(TARGET hgv_can_bus)

@@ -55,13 +55,15 @@ CannelloniBus::CannelloniBus(CannelloniOptions options) : options_(std::move(opt
   }
   if (options_.max_datagram_bytes < cannelloni::kHeaderBytes + cannelloni::kMaxFrameBytes ||
       options_.max_datagram_bytes > 65507) {
-    throw std::invalid_argument("cannelloni max_datagram_bytes = " +
-                                std::to_string(options_.max_datagram_bytes) +
-                                ": must hold one frame (18) and fit UDP (65507)");
+    throw std::invalid_argument(
+        "cannelloni max_datagram_bytes = " + std::to_string(options_.max_datagram_bytes) +
+        ": must hold one frame (18) and fit UDP (65507)");
   }
 }
 
-CannelloniBus::~CannelloniBus() { Close(); }
+CannelloniBus::~CannelloniBus() {
+  Close();
+}
 
 void CannelloniBus::SetRemote(const std::string& address, uint16_t port) {
   remote_ = ParseAddress(address, port, "remote", false);
@@ -80,8 +82,9 @@ void CannelloniBus::Open() {
   };
   fd_ = socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
   if (fd_ < 0) fail("socket(AF_INET, SOCK_DGRAM)");
+  // No SO_REUSEADDR: on UDP it would let two buses share a port silently (and UDP has no
+  // TIME_WAIT to wait out).
   const int on = 1;
-  if (setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &on, sizeof on) < 0) fail("SO_REUSEADDR");
   if (setsockopt(fd_, SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on) < 0) fail("SO_TIMESTAMPNS");
   if (options_.receive_buffer_bytes > 0 &&
       setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &options_.receive_buffer_bytes,
@@ -106,7 +109,9 @@ void CannelloniBus::Close() {
   rx_left_ = 0;
 }
 
-void CannelloniBus::SetFilters(const std::vector<CanFilter>& filters) { filters_ = filters; }
+void CannelloniBus::SetFilters(const std::vector<CanFilter>& filters) {
+  filters_ = filters;
+}
 
 bool CannelloniBus::Accepts(const CanFrame& frame) const {
   if (filters_.empty()) return true;
@@ -144,8 +149,8 @@ WriteStatus CannelloniBus::Flush() {
   pending_count_ = 0;
   ssize_t n;
   do {
-    n = sendto(fd_, tx_.data(), tx_used_, MSG_DONTWAIT,
-               reinterpret_cast<const sockaddr*>(&remote_), sizeof remote_);
+    n = sendto(fd_, tx_.data(), tx_used_, MSG_DONTWAIT, reinterpret_cast<const sockaddr*>(&remote_),
+               sizeof remote_);
   } while (n < 0 && errno == EINTR);
   if (n == static_cast<ssize_t>(tx_used_)) {
     ++tx_sequence_;
@@ -187,17 +192,17 @@ bool CannelloniBus::ReceiveDatagram() {
     }
     return false;
   }
-  if (!options_.accept_any_source && (source.sin_addr.s_addr != remote_.sin_addr.s_addr ||
-                                      source.sin_port != remote_.sin_port)) {
+  if (!options_.accept_any_source &&
+      (source.sin_addr.s_addr != remote_.sin_addr.s_addr || source.sin_port != remote_.sin_port)) {
     ++cstats_.datagrams_foreign;
-    last_reject_ = "datagram from " + Format(source) + ", which is not the remote " +
-                   Format(remote_);
+    last_reject_ =
+        "datagram from " + Format(source) + ", which is not the remote " + Format(remote_);
     return false;
   }
   ++cstats_.datagrams_received;
   const size_t size = static_cast<size_t>(n);
-  const cannelloni::DecodeStatus status = cannelloni::WalkDatagram(rx_.data(), size, nullptr,
-                                                                   nullptr);
+  const cannelloni::DecodeStatus status =
+      cannelloni::WalkDatagram(rx_.data(), size, nullptr, nullptr);
   if (!status.ok()) {
     Reject(status.error, status.detail);
     return false;
@@ -296,7 +301,9 @@ ReadResult CannelloniBus::Read(std::chrono::nanoseconds timeout) {
   }
 }
 
-int64_t CannelloniBus::NowNs() const { return ClockNs(CLOCK_MONOTONIC); }
+int64_t CannelloniBus::NowNs() const {
+  return ClockNs(CLOCK_MONOTONIC);
+}
 
 std::string CannelloniBus::name() const {
   return "cannelloni:" + Format(local_) + "->" + Format(remote_);

@@ -27,20 +27,28 @@ DecodeStatus Fail(DecodeStatus s, DecodeError e, std::string detail) {
 
 const char* DecodeErrorName(DecodeError e) {
   switch (e) {
-    case DecodeError::kNone: return "none";
-    case DecodeError::kShortHeader: return "short_header";
-    case DecodeError::kWrongVersion: return "wrong_version";
-    case DecodeError::kWrongOpCode: return "wrong_op_code";
-    case DecodeError::kTruncatedFrameHeader: return "truncated_frame_header";
-    case DecodeError::kLengthTooLong: return "length_too_long";
-    case DecodeError::kTruncatedData: return "truncated_data";
-    case DecodeError::kTrailingBytes: return "trailing_bytes";
+    case DecodeError::kNone:
+      return "none";
+    case DecodeError::kShortHeader:
+      return "short_header";
+    case DecodeError::kWrongVersion:
+      return "wrong_version";
+    case DecodeError::kWrongOpCode:
+      return "wrong_op_code";
+    case DecodeError::kTruncatedFrameHeader:
+      return "truncated_frame_header";
+    case DecodeError::kLengthTooLong:
+      return "length_too_long";
+    case DecodeError::kTruncatedData:
+      return "truncated_data";
+    case DecodeError::kTrailingBytes:
+      return "trailing_bytes";
   }
   return "unknown";
 }
 
-DecodeStatus WalkDatagram(const uint8_t* bytes, size_t size,
-                          void (*visit)(const WireFrame&, void*), void* context) {
+DecodeStatus WalkDatagram(const uint8_t* bytes, size_t size, void (*visit)(const WireFrame&, void*),
+                          void* context) {
   DecodeStatus s;
   if (size < kHeaderBytes) {
     return Fail(s, DecodeError::kShortHeader,
@@ -63,8 +71,8 @@ DecodeStatus WalkDatagram(const uint8_t* bytes, size_t size,
     const size_t frame_off = off;
     // Built only on failure: the good path allocates nothing.
     auto where = [&] {
-      return "frame " + std::to_string(i) + " of " + std::to_string(s.header.count) +
-             " at byte " + std::to_string(frame_off);
+      return "frame " + std::to_string(i) + " of " + std::to_string(s.header.count) + " at byte " +
+             std::to_string(frame_off);
     };
     if (size - off < kFrameHeaderBytes) {
       return Fail(s, DecodeError::kTruncatedFrameHeader,
@@ -99,8 +107,8 @@ DecodeStatus WalkDatagram(const uint8_t* bytes, size_t size,
   }
   if (off != size) {
     return Fail(s, DecodeError::kTrailingBytes,
-                std::to_string(size - off) + " bytes after the " +
-                    std::to_string(s.header.count) + " frames the header announces");
+                std::to_string(size - off) + " bytes after the " + std::to_string(s.header.count) +
+                    " frames the header announces");
   }
   return s;
 }

@@ -20,7 +20,9 @@
 namespace {
 
 std::atomic<bool> g_stop{false};
-void OnSignal(int) { g_stop = true; }
+void OnSignal(int) {
+  g_stop = true;
+}
 
 }  // namespace
 
@@ -36,7 +38,8 @@ int main(int argc, char** argv) {
   hgv::realtime::CanPingOptions ping;
   double timeout_ms = 100.0;
   std::string json_path;
-  app.add_option("--mode", mode, "self | ping | pong")->check(CLI::IsMember({"self", "ping", "pong"}));
+  app.add_option("--mode", mode, "self | ping | pong")
+      ->check(CLI::IsMember({"self", "ping", "pong"}));
   app.add_option("--backend", backend, "cannelloni | socketcan")
       ->check(CLI::IsMember({"cannelloni", "socketcan"}));
   app.add_option("--interface", interface, "SocketCAN interface");
@@ -86,8 +89,8 @@ int main(int argc, char** argv) {
       }
       pong_thread = std::thread([&] { hgv::realtime::RunCanPong(*ponger, ping, stop_pong); });
     }
-    std::cout << "ping on " << pinger->name() << ": " << ping.count << " pings at "
-              << ping.rate_hz << " Hz\n";
+    std::cout << "ping on " << pinger->name() << ": " << ping.count << " pings at " << ping.rate_hz
+              << " Hz\n";
     const hgv::realtime::CanPingResult r = hgv::realtime::RunCanPing(*pinger, ping);
     stop_pong = true;
     if (pong_thread.joinable()) pong_thread.join();

@@ -34,8 +34,8 @@ CanPingResult RunCanPing(can::CanBus& bus, const CanPingOptions& o) {
   CanPingResult result;
   MonotonicClock clock;
   const bool paced = o.rate_hz > 0.0;
-  PeriodicScheduler scheduler(
-      clock, {paced ? static_cast<int64_t>(1e9 / o.rate_hz) : 1'000'000, 0});
+  PeriodicScheduler scheduler(clock,
+                              {paced ? static_cast<int64_t>(1e9 / o.rate_hz) : 1'000'000, 0});
   scheduler.Start();
   const uint64_t total = o.warmup + o.count;
   for (uint64_t i = 0; i < total; ++i) {

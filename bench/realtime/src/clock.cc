@@ -12,7 +12,9 @@ int64_t MonotonicNowNs() {
   return static_cast<int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
 }
 
-int64_t MonotonicClock::NowNs() const { return MonotonicNowNs(); }
+int64_t MonotonicClock::NowNs() const {
+  return MonotonicNowNs();
+}
 
 void MonotonicClock::SleepUntilNs(int64_t deadline_ns) {
   if (deadline_ns <= 0) return;

@@ -11,7 +11,9 @@ namespace {
 
 constexpr int kTopExponent = 62;  // int64 values are < 2^63
 
-int Log2Floor(uint64_t v) { return 63 - __builtin_clzll(v); }
+int Log2Floor(uint64_t v) {
+  return 63 - __builtin_clzll(v);
+}
 
 }  // namespace
 
@@ -48,7 +50,9 @@ int64_t LatencyHistogram::BucketHigh(int index) {
 
 LatencyHistogram::LatencyHistogram() : buckets_(static_cast<size_t>(BucketCount()), 0) {}
 
-void LatencyHistogram::Record(int64_t value_ns) { RecordN(value_ns, 1); }
+void LatencyHistogram::Record(int64_t value_ns) {
+  RecordN(value_ns, 1);
+}
 
 void LatencyHistogram::RecordN(int64_t value_ns, uint64_t n) {
   if (n == 0) return;
@@ -103,6 +107,9 @@ int64_t LatencyHistogram::ValueAtPercentile(double p) const {
   const double exact_rank = p / 100.0 * static_cast<double>(count_);
   uint64_t rank = static_cast<uint64_t>(std::ceil(exact_rank - 1e-9));
   rank = std::clamp<uint64_t>(rank, 1, count_);
+  // The extremes are known exactly.
+  if (rank == 1) return min_;
+  if (rank == count_) return max_;
   uint64_t seen = 0;
   for (size_t i = 0; i < buckets_.size(); ++i) {
     seen += buckets_[i];

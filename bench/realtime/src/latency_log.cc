@@ -54,14 +54,13 @@ LatencyRecord DecodeLatencyRecord(const uint8_t in[kLatencyRecordBytes]) {
   return r;
 }
 
-LatencyLogWriter::LatencyLogWriter(const std::string& path, uint8_t source,
-                                   size_t buffer_records)
-    : path_(path), source_(source), buffer_((buffer_records ? buffer_records : 1) *
-                                            kLatencyRecordBytes) {
+LatencyLogWriter::LatencyLogWriter(const std::string& path, uint8_t source, size_t buffer_records)
+    : path_(path),
+      source_(source),
+      buffer_((buffer_records ? buffer_records : 1) * kLatencyRecordBytes) {
   fd_ = open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) {
-    throw std::runtime_error("latency log '" + path + "': cannot create: " +
-                             std::strerror(errno));
+    throw std::runtime_error("latency log '" + path + "': cannot create: " + std::strerror(errno));
   }
   uint8_t header[kLatencyLogHeaderBytes] = {};
   std::memcpy(header, kLatencyLogMagic, 8);
@@ -71,12 +70,14 @@ LatencyLogWriter::LatencyLogWriter(const std::string& path, uint8_t source,
     const int err = errno;
     close(fd_);
     fd_ = -1;
-    throw std::runtime_error("latency log '" + path + "': cannot write header: " +
-                             std::strerror(err));
+    throw std::runtime_error("latency log '" + path +
+                             "': cannot write header: " + std::strerror(err));
   }
 }
 
-LatencyLogWriter::~LatencyLogWriter() { Close(); }
+LatencyLogWriter::~LatencyLogWriter() {
+  Close();
+}
 
 void LatencyLogWriter::Mark(uint32_t step, LatencyEvent event, int64_t t_ns) {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -115,8 +116,8 @@ std::vector<LatencyRecord> ReadLatencyLog(const std::string& path) {
                                    std::istreambuf_iterator<char>());
   const std::string where = "latency log '" + path + "': ";
   if (bytes.size() < kLatencyLogHeaderBytes) {
-    throw std::runtime_error(where + "shorter than its " +
-                             std::to_string(kLatencyLogHeaderBytes) + "-byte header");
+    throw std::runtime_error(where + "shorter than its " + std::to_string(kLatencyLogHeaderBytes) +
+                             "-byte header");
   }
   if (std::memcmp(bytes.data(), kLatencyLogMagic, 8) != 0) {
     throw std::runtime_error(where + "bad magic (not an HGVLAT01 file)");

@@ -7,7 +7,9 @@
 namespace hgv::realtime {
 namespace {
 
-double Us(int64_t ns) { return static_cast<double>(ns) / 1000.0; }
+double Us(int64_t ns) {
+  return static_cast<double>(ns) / 1000.0;
+}
 
 }  // namespace
 
@@ -97,8 +99,8 @@ void PrintSummaryRow(std::ostream& os, const std::string& name, const LatencyHis
   const LatencySummary s = h.Summary();
   char line[200];
   std::snprintf(line, sizeof line, "%-34s %9llu %9.1f %9.1f %9.1f %9.1f %9.1f %9.1f\n",
-                name.c_str(), static_cast<unsigned long long>(s.count), Us(s.min_ns),
-                Us(s.p50_ns), Us(s.p90_ns), Us(s.p99_ns), Us(s.p99_9_ns), Us(s.max_ns));
+                name.c_str(), static_cast<unsigned long long>(s.count), Us(s.min_ns), Us(s.p50_ns),
+                Us(s.p90_ns), Us(s.p99_ns), Us(s.p99_9_ns), Us(s.max_ns));
   os << line;
 }
 

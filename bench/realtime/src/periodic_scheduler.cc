@@ -18,7 +18,9 @@ PeriodicScheduler::PeriodicScheduler(Clock& clock, SchedulerConfig config)
   }
 }
 
-void PeriodicScheduler::Start() { Start(clock_.NowNs()); }
+void PeriodicScheduler::Start() {
+  Start(clock_.NowNs());
+}
 
 void PeriodicScheduler::Start(int64_t start_ns) {
   start_ns_ = start_ns;
@@ -83,6 +85,8 @@ Cycle PeriodicScheduler::WaitNextCycle() {
   return c;
 }
 
-void PeriodicScheduler::Finish() { EndCycle(clock_.NowNs()); }
+void PeriodicScheduler::Finish() {
+  EndCycle(clock_.NowNs());
+}
 
 }  // namespace hgv::realtime

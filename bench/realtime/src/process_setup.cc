@@ -36,12 +36,11 @@ void PrefaultStack(size_t bytes) {
 }  // namespace
 
 void ValidateRealtimeOptions(const RealtimeOptions& options) {
-  if (options.fifo_priority != 0 &&
-      (options.fifo_priority < sched_get_priority_min(SCHED_FIFO) ||
-       options.fifo_priority > sched_get_priority_max(SCHED_FIFO))) {
-    throw std::invalid_argument("realtime.fifo_priority = " +
-                                std::to_string(options.fifo_priority) +
-                                ": must be 0 (off) or 1..99");
+  if (options.fifo_priority != 0 && (options.fifo_priority < sched_get_priority_min(SCHED_FIFO) ||
+                                     options.fifo_priority > sched_get_priority_max(SCHED_FIFO))) {
+    throw std::invalid_argument(
+        "realtime.fifo_priority = " + std::to_string(options.fifo_priority) +
+        ": must be 0 (off) or 1..99");
   }
   for (int cpu : options.cpu_affinity) {
     if (cpu < 0 || cpu >= CPU_SETSIZE) {
@@ -50,9 +49,9 @@ void ValidateRealtimeOptions(const RealtimeOptions& options) {
     }
   }
   if (options.prefault_stack_bytes > 8u * 1024u * 1024u) {
-    throw std::invalid_argument("realtime.prefault_stack_bytes = " +
-                                std::to_string(options.prefault_stack_bytes) +
-                                ": more than the 8 MiB default stack");
+    throw std::invalid_argument(
+        "realtime.prefault_stack_bytes = " + std::to_string(options.prefault_stack_bytes) +
+        ": more than the 8 MiB default stack");
   }
 }
 

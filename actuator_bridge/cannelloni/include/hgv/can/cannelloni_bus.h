@@ -40,7 +40,7 @@ struct CannelloniStats {
   uint64_t datagrams_malformed = 0;
   uint64_t datagrams_foreign = 0;  // from an address other than the remote
   uint64_t canfd_frames_dropped = 0;
-  uint64_t frames_filtered = 0;     // did not pass SetFilters
+  uint64_t frames_filtered = 0;  // did not pass SetFilters
   uint64_t sequence_breaks = 0;  // a datagram whose sequence number did not follow (loss, reorder)
   uint64_t malformed_by_reason[8] = {};  // indexed by cannelloni::DecodeError
 };

@@ -38,13 +38,13 @@ inline constexpr size_t kDefaultMaxDatagramBytes = 1472;
 
 enum class DecodeError {
   kNone,
-  kShortHeader,         // fewer than 5 bytes
-  kWrongVersion,        // version byte != 2
-  kWrongOpCode,         // not DATA
+  kShortHeader,           // fewer than 5 bytes
+  kWrongVersion,          // version byte != 2
+  kWrongOpCode,           // not DATA
   kTruncatedFrameHeader,  // count says more frames than the bytes hold
-  kLengthTooLong,       // classical len > 8 or CAN FD len > 64
-  kTruncatedData,       // data runs past the end
-  kTrailingBytes,       // bytes left after `count` frames
+  kLengthTooLong,         // classical len > 8 or CAN FD len > 64
+  kTruncatedData,         // data runs past the end
+  kTrailingBytes,         // bytes left after `count` frames
 };
 const char* DecodeErrorName(DecodeError e);
 
@@ -77,8 +77,8 @@ template <typename OnFrame>
 DecodeStatus DecodeDatagram(const uint8_t* bytes, size_t size, OnFrame&& on_frame);
 
 // Walks the datagram; with `visit` == nullptr it only validates. Used by DecodeDatagram.
-DecodeStatus WalkDatagram(const uint8_t* bytes, size_t size,
-                          void (*visit)(const WireFrame&, void*), void* context);
+DecodeStatus WalkDatagram(const uint8_t* bytes, size_t size, void (*visit)(const WireFrame&, void*),
+                          void* context);
 
 // Reads the frame at `offset` of a datagram WalkDatagram has accepted; returns the next offset.
 size_t ReadValidatedFrame(const uint8_t* bytes, size_t offset, WireFrame* out);

@@ -16,9 +16,9 @@ namespace hgv::realtime {
 struct CanPingOptions {
   uint32_t ping_id = 0x7E0;
   uint32_t pong_id = 0x7E1;
-  uint64_t count = 10000;       // timed pings
-  uint64_t warmup = 100;        // untimed pings first (caches, ARP, scheduler)
-  double rate_hz = 1000.0;      // pings on absolute deadlines; 0: back to back
+  uint64_t count = 10000;            // timed pings
+  uint64_t warmup = 100;             // untimed pings first (caches, ARP, scheduler)
+  double rate_hz = 1000.0;           // pings on absolute deadlines; 0: back to back
   int64_t timeout_ns = 100'000'000;  // a ping unanswered this long is lost
 };
 
@@ -26,8 +26,8 @@ struct CanPingResult {
   LatencyHistogram rtt;         // user space: before Write -> Read returned the answer
   LatencyHistogram rtt_kernel;  // before Write -> the answer's receive timestamp
   uint64_t sent = 0;
-  uint64_t lost = 0;           // no answer within timeout
-  uint64_t stray = 0;          // frames that were not the awaited answer (late answers, noise)
+  uint64_t lost = 0;   // no answer within timeout
+  uint64_t stray = 0;  // frames that were not the awaited answer (late answers, noise)
   uint64_t write_failures = 0;
 };
 

@@ -42,8 +42,7 @@ inline constexpr std::array<LatencyEventInfo, kLatencyEventCount> kLatencyEvents
      "plant release -> measurements published (plant step)"},
     {LatencyEvent::kControllerReceivesMeasurements, "controller_receives_measurements",
      "DDS measurements, plant -> controller"},
-    {LatencyEvent::kControllerPublishesCommand, "controller_publishes_command",
-     "controller step"},
+    {LatencyEvent::kControllerPublishesCommand, "controller_publishes_command", "controller step"},
     {LatencyEvent::kBridgeReceivesCommand, "bridge_receives_command",
      "DDS command, controller -> bridge"},
     {LatencyEvent::kCanCommandSent, "can_command_sent", "bridge encodes and writes CAN"},
@@ -56,7 +55,9 @@ inline constexpr std::array<LatencyEventInfo, kLatencyEventCount> kLatencyEvents
      "DDS feedback, bridge -> plant"},
 }};
 
-inline constexpr int EventIndex(LatencyEvent e) { return static_cast<int>(e); }
+inline constexpr int EventIndex(LatencyEvent e) {
+  return static_cast<int>(e);
+}
 inline constexpr std::string_view EventName(LatencyEvent e) {
   return kLatencyEvents[static_cast<size_t>(e)].name;
 }

@@ -45,8 +45,8 @@ class LatencyHistogram {
   int64_t max_ns() const { return count_ ? max_ : 0; }
   double mean_ns() const;
   // Nearest-rank percentile, p in [0, 100]: the value of the sample of rank ceil(p/100*count)
-  // (at least 1), within kMaxRelativeError. 0 for an empty histogram. Throws
-  // std::invalid_argument for p outside [0, 100].
+  // (at least 1), within kMaxRelativeError; ranks 1 and count give min and max exactly. 0 for an
+  // empty histogram. Throws std::invalid_argument for p outside [0, 100].
   int64_t ValueAtPercentile(double p) const;
   LatencySummary Summary() const;
 

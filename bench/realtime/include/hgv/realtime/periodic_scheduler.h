@@ -32,14 +32,14 @@ struct SchedulerConfig {
 struct Cycle {
   uint64_t release_index = 0;  // k: this cycle's release is start + k*period
   int64_t release_ns = 0;
-  int64_t wake_ns = 0;          // when WaitNextCycle returned
-  uint64_t missed_before = 0;   // releases skipped since the previous cycle
+  int64_t wake_ns = 0;         // when WaitNextCycle returned
+  uint64_t missed_before = 0;  // releases skipped since the previous cycle
   bool in_grace = false;
 };
 
 struct SchedulerStats {
   // After the grace period.
-  uint64_t releases = 0;         // releases that have passed: cycles run + missed
+  uint64_t releases = 0;  // releases that have passed: cycles run + missed
   uint64_t cycles_run = 0;
   uint64_t overruns = 0;
   uint64_t missed_releases = 0;

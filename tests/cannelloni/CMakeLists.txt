@@ -1,0 +1,12 @@
+hgv_add_test(cannelloni_codec_test LABEL unit
+  SOURCES cannelloni_codec_test.cc
+  LIBS hgv_can_cannelloni)
+
+# Real UDP sockets on 127.0.0.1 (no AF_CAN needed).
+hgv_add_test(cannelloni_bus_test LABEL integration
+  SOURCES cannelloni_bus_test.cc udp_peer.h
+  LIBS hgv_can_cannelloni)
+
+hgv_add_test(cannelloni_ping_test LABEL integration
+  SOURCES cannelloni_ping_test.cc
+  LIBS hgv_can_cannelloni hgv_can_ping)

@@ -1,0 +1,22 @@
+hgv_add_test(periodic_scheduler_test LABEL unit
+  SOURCES periodic_scheduler_test.cc
+  LIBS hgv_realtime)
+
+hgv_add_test(latency_histogram_test LABEL unit
+  SOURCES latency_histogram_test.cc
+  LIBS hgv_realtime)
+
+hgv_add_test(latency_recorder_test LABEL unit
+  SOURCES latency_recorder_test.cc latency_log_test.cc latency_report_test.cc
+  LIBS hgv_realtime)
+target_compile_definitions(latency_recorder_test PRIVATE
+  HGV_LATENCY_SCRIPT="${PROJECT_SOURCE_DIR}/bench/realtime/scripts/latency_log.py")
+
+hgv_add_test(process_setup_test LABEL unit
+  SOURCES process_setup_test.cc
+  LIBS hgv_realtime)
+
+# Counts heap allocations (global operator new replaced in this binary only).
+hgv_add_test(realtime_alloc_test LABEL unit
+  SOURCES alloc_test.cc
+  LIBS hgv_realtime)
