@@ -149,7 +149,7 @@ int main(int argc, char** argv) {
   app.add_option("--sine-freq-hz", sine_freq_hz, "its frequency (time = step x command_period_s)");
   app.add_flag("--lockstep", lockstep, "wait for the feedback of each step before the next");
   app.add_option("--step-timeout-ms", step_timeout_ms, "lockstep: longest wait for one step");
-  app.add_option("--pace-s", pace_s, "free-running: time between steps (0: command_period_s)");
+  app.add_option("--pace-s", pace_s, "time between steps (free-running default: command_period_s)");
   app.add_option("--wait-servos-s", wait_servos_s, "wait this long for every heartbeat first");
   app.add_option("--fault", fault_specs,
                  "STEP:SURFACE|all:clear|gain_bias:G:BIAS_DEG|profile:N|stuck|floating");
@@ -243,6 +243,12 @@ int main(int argc, char** argv) {
       bool ok;
       if (lockstep) {
         ok = bridge.WaitForStep(static_cast<uint32_t>(step), step_timeout);
+        if (pace_s > 0) {  // and no faster than the pace
+          next_send += static_cast<int64_t>(pace_s * 1e9);
+          while (bus.NowNs() < next_send) {
+            bridge.Poll(std::chrono::nanoseconds(std::max<int64_t>(0, next_send - bus.NowNs())));
+          }
+        }
       } else {
         next_send += static_cast<int64_t>(pace * 1e9);
         while (bus.NowNs() < next_send) {

@@ -194,3 +194,23 @@ TEST(E2eChecker, ResyncAcceptsAnyCounterOnce) {
 
 }  // namespace
 }  // namespace hgv::can
+
+#include "hgv/can/servo_codec.h"
+
+namespace hgv::can {
+namespace {
+
+// The worked example of actuator_bridge/README.md, byte for byte.
+TEST(ReadmeExample, AileronCommandFrame) {
+  const CanMappingConfig map = DefaultCanMapping();
+  Frame f{};
+  ServoCodec(map.servos[0]).EncodeCommand({12.34 * 3.14159265358979323846 / 180.0, 5,
+                                           CommandMode::kNormal}, f.data());
+  E2eProtector(map.e2e, map.servos[0].command).Protect(f.data(), 8);
+  const Frame expected = {0xBA, 0x30, 0xD2, 0x04, 0x05, 0x00, 0x00, 0x00};
+  EXPECT_EQ(f, expected);
+  EXPECT_EQ(map.servos[0].command.can_id, 0x110u);
+}
+
+}  // namespace
+}  // namespace hgv::can

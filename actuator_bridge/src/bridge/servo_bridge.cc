@@ -125,6 +125,8 @@ void CanServoBridge::WriteCommand(int surface, uint32_t step, double deflection_
 void CanServoBridge::FlushChannel(int surface) {
   Channel& ch = channels_[surface];
   if (!ch.command_tx.pending()) return;
+  // Taken before the write: on one CPU the servo may answer before write() returns.
+  const int64_t now = bus_->NowNs();
   const WriteStatus s = ch.command_tx.Flush(*bus_);
   if (s == WriteStatus::kWouldBlock) {
     ++counters_.tx_would_block;
@@ -134,7 +136,6 @@ void CanServoBridge::FlushChannel(int surface) {
     ++counters_.tx_errors;
     return;
   }
-  const int64_t now = bus_->NowNs();
   ++counters_.surfaces[surface].commands_sent;
   ch.sent_ns[ch.pending_step % 64] = now;
   ch.sent_step[ch.pending_step % 64] = ch.pending_step;

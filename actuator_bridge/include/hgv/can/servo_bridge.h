@@ -48,7 +48,7 @@ struct SurfaceFeedback {
   double rate_radps = 0.0;
   uint32_t step = 0;            // the bridge step the servo echoed (16-bit echo, unwrapped)
   int64_t rx_time_ns = 0;       // kernel receive time (bus clock, monotonic)
-  int64_t round_trip_ns = -1;   // rx_time_ns - time the command of `step` was written; -1: unknown
+  int64_t round_trip_ns = -1;   // rx_time_ns - when the command of `step` was handed to the bus
   bool silent = false;          // heartbeat timed out
   bool feedback_stopped = false;
   bool heartbeat_seen = false;
