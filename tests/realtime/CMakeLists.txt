@@ -20,3 +20,13 @@ hgv_add_test(process_setup_test LABEL unit
 hgv_add_test(realtime_alloc_test LABEL unit
   SOURCES alloc_test.cc
   LIBS hgv_realtime)
+
+# The run-folder tools end to end: hgv_latency_report merges logs into latency.json and the
+# histogram dump, scripts/latency_log.py draws the PNG from either.
+hgv_add_test(latency_tools_test LABEL integration
+  SOURCES latency_tools_test.cc
+  LIBS hgv_realtime)
+target_compile_definitions(latency_tools_test PRIVATE
+  HGV_LATENCY_SCRIPT="${PROJECT_SOURCE_DIR}/bench/realtime/scripts/latency_log.py"
+  HGV_LATENCY_REPORT="$<TARGET_FILE:hgv_latency_report>")
+add_dependencies(latency_tools_test hgv_latency_report)

@@ -7,6 +7,7 @@
 #include <pthread.h>
 #include <sched.h>
 #include <sys/mman.h>
+#include <sys/prctl.h>
 
 #include <fstream>
 #include <stdexcept>
@@ -67,6 +68,21 @@ TEST(ProcessSetup, SchedulerAndAffinityMatchTheReport) {
     }
   });
   t.join();
+}
+
+TEST(ProcessSetup, TimerSlackIsWhatTheKernelReports) {
+  std::thread t([] {
+    RealtimeOptions o;
+    o.lock_memory = false;
+    o.timer_slack_ns = 1;
+    const RealtimeReport r = ApplyRealtimeOptions(o);
+    ASSERT_TRUE(r.timer_slack_applied);  // unprivileged: any thread may lower its own slack
+    EXPECT_EQ(prctl(PR_GET_TIMERSLACK, 0, 0, 0, 0), 1);
+  });
+  t.join();
+  RealtimeOptions bad;
+  bad.timer_slack_ns = -2;
+  EXPECT_NE(InvalidArgumentOf(bad).find("timer_slack_ns = -2"), std::string::npos);
 }
 
 TEST(ProcessSetup, MemoryLockIsReportedAsTheKernelSeesIt) {

@@ -306,7 +306,9 @@ int64_t CannelloniBus::NowNs() const {
 }
 
 std::string CannelloniBus::name() const {
-  return "cannelloni:" + Format(local_) + "->" + Format(remote_);
+  sockaddr_in local = local_;
+  if (fd_ >= 0) local.sin_port = htons(bound_port());  // the real port when 0 was asked for
+  return "cannelloni:" + Format(local) + "->" + Format(remote_);
 }
 
 uint16_t CannelloniBus::bound_port() const {

@@ -16,6 +16,7 @@
 #include "hgv/can/socketcan_bus.h"
 #include "hgv/realtime/can_ping.h"
 #include "hgv/realtime/latency_report.h"
+#include "hgv/realtime/process_setup.h"
 
 namespace {
 
@@ -38,6 +39,8 @@ int main(int argc, char** argv) {
   hgv::realtime::CanPingOptions ping;
   double timeout_ms = 100.0;
   std::string json_path;
+  hgv::realtime::RealtimeOptions rt;
+  rt.lock_memory = false;
   app.add_option("--mode", mode, "self | ping | pong")
       ->check(CLI::IsMember({"self", "ping", "pong"}));
   app.add_option("--backend", backend, "cannelloni | socketcan")
@@ -54,12 +57,15 @@ int main(int argc, char** argv) {
   app.add_option("--ping-id", ping.ping_id, "CAN id of the ping");
   app.add_option("--pong-id", ping.pong_id, "CAN id of the answer");
   app.add_option("--json", json_path, "write the figures as JSON here");
+  app.add_option("--fifo", rt.fifo_priority, "SCHED_FIFO priority (0: off; threads inherit it)");
+  app.add_flag("--mlock", rt.lock_memory, "lock memory");
   CLI11_PARSE(app, argc, argv);
   ping.timeout_ns = static_cast<int64_t>(timeout_ms * 1e6);
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
 
   try {
+    std::cout << "real-time set-up: " << hgv::realtime::ApplyRealtimeOptions(rt).Summary() << "\n";
     auto make = [&](const hgv::can::CannelloniOptions& o) -> std::unique_ptr<hgv::can::CanBus> {
       if (backend == "socketcan") return std::make_unique<hgv::can::SocketCanBus>(interface);
       return std::make_unique<hgv::can::CannelloniBus>(o);

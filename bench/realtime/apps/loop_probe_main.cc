@@ -62,9 +62,9 @@ int main(int argc, char** argv) {
     const hgv::realtime::SchedulerStats& st = s.stats();
     hgv::realtime::PrintSummaryHeader(std::cout);
     hgv::realtime::PrintSummaryRow(std::cout, "wake-up lateness", s.lateness());
-    std::cout << "cycles " << st.releases << " at " << period_ns / 1000.0 << " us: "
-              << st.deadline_misses() << " deadline misses (" << st.overruns << " overruns, "
-              << st.missed_releases << " missed releases), rate "
+    std::cout << "cycles " << st.releases << " at " << period_ns / 1000.0
+              << " us: " << st.deadline_misses() << " deadline misses (" << st.overruns
+              << " overruns, " << st.missed_releases << " missed releases), rate "
               << (st.releases ? 100.0 * static_cast<double>(st.deadline_misses()) /
                                     static_cast<double>(st.releases)
                               : 0.0)

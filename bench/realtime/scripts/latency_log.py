@@ -128,18 +128,20 @@ def cmd_plot(args):
     hi = max(x for s in series.values() for x, _ in s)
     lo, hi = max(lo, 1e-3), max(hi, lo * 10)
     bins = [lo * (hi / lo) ** (i / 120.0) for i in range(121)]
-    for name, points in sorted(series.items(), key=lambda kv: kv[0] != "loop"):
+    colors = plt.get_cmap("tab20").colors  # 11 series: tab10 would repeat a colour
+    for i, (name, points) in enumerate(sorted(series.items(), key=lambda kv: kv[0] != "loop")):
         xs = [x for x, _ in points]
         ws = [c for _, c in points]
-        ax.hist(xs, bins=bins, weights=ws, histtype="step", linewidth=2.0 if name == "loop" else 1.0,
-                label=name)
+        loop = name == "loop"
+        ax.hist(xs, bins=bins, weights=ws, histtype="step", linewidth=2.0 if loop else 1.0,
+                color="black" if loop else colors[(2 * i) % 20 + (i // 10)], label=name)
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("latency [us]")
     ax.set_ylabel("samples")
     ax.set_title(args.title)
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=7, loc="upper left")
     fig.tight_layout()
     fig.savefig(args.out, dpi=120)
 

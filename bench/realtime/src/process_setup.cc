@@ -3,6 +3,7 @@
 #include <alloca.h>
 #include <pthread.h>
 #include <sched.h>
+#include <sys/prctl.h>
 #include <sys/mman.h>
 #include <unistd.h>
 
@@ -48,6 +49,11 @@ void ValidateRealtimeOptions(const RealtimeOptions& options) {
                                   ": must be in 0.." + std::to_string(CPU_SETSIZE - 1));
     }
   }
+  if (options.timer_slack_ns < -1) {
+    throw std::invalid_argument("realtime.timer_slack_ns = " +
+                                std::to_string(options.timer_slack_ns) +
+                                ": must be -1 (kernel default) or >= 0");
+  }
   if (options.prefault_stack_bytes > 8u * 1024u * 1024u) {
     throw std::invalid_argument(
         "realtime.prefault_stack_bytes = " + std::to_string(options.prefault_stack_bytes) +
@@ -66,6 +72,15 @@ RealtimeReport ApplyRealtimeOptions(const RealtimeOptions& options) {
     }
   }
   PrefaultStack(options.prefault_stack_bytes);
+  if (options.timer_slack_ns >= 0) {
+    if (prctl(PR_SET_TIMERSLACK, static_cast<unsigned long>(options.timer_slack_ns), 0, 0, 0) ==
+        0) {
+      r.timer_slack_applied = true;
+    } else {
+      r.warnings.push_back("timer slack " + std::to_string(options.timer_slack_ns) +
+                           " ns refused: " + Why(errno));
+    }
+  }
   if (!options.cpu_affinity.empty()) {
     cpu_set_t set;
     CPU_ZERO(&set);
@@ -98,6 +113,7 @@ std::string RealtimeReport::Summary() const {
   std::string s = memory_locked ? "memory locked" : "memory not locked";
   s += fifo_applied ? ", SCHED_FIFO " + std::to_string(fifo_priority) : ", default scheduler";
   s += affinity_applied ? ", CPUs " + CpuList(cpus) : ", any CPU";
+  if (timer_slack_applied) s += ", timer slack minimal";
   for (const std::string& w : warnings) s += "; warning: " + w;
   return s;
 }

@@ -1,8 +1,10 @@
 #pragma once
 // CAN over UDP in the cannelloni wire format (see cannelloni_codec.h): the CAN backend for hosts
 // without SocketCAN, and the way to reach a real bus through a cannelloni gateway
-// (`cannelloni -I can0 -R <this host> -r <local_port> -l <remote_port>`; give the gateway a
-// small -t buffer timeout, its default of 100 ms would dominate every latency figure).
+// (`cannelloni -I can0 -R <this host> -r <local_port> -l <remote_port> -t 100`: -t is the
+// gateway's batching timeout in us, and its default of 100000 us would dominate every latency
+// figure). Unlike cannelloni, which checks only the peer's address, the source port is checked
+// too, so that several buses on one host cannot take each other's datagrams.
 //
 // One UDP socket, bound to local_address:local_port, sending to remote_address:remote_port.
 // Non-blocking: Write never waits (a full socket buffer is kWouldBlock); Read waits in poll()

@@ -14,6 +14,9 @@ struct RealtimeOptions {
   bool lock_memory = true;        // mlockall(MCL_CURRENT | MCL_FUTURE)
   int fifo_priority = 0;          // 0: keep the default scheduler; 1..99: SCHED_FIFO
   std::vector<int> cpu_affinity;  // empty: any CPU
+  // prctl(PR_SET_TIMERSLACK): the kernel may delay a normal thread's timer by up to this much
+  // (default 50 us) to batch wake-ups; 1 ns asks for none. -1 keeps the default.
+  long timer_slack_ns = 1;
   // Touch this much stack once so the loop's first deep call does not page-fault.
   size_t prefault_stack_bytes = 64 * 1024;
 };
@@ -22,6 +25,7 @@ struct RealtimeReport {
   bool memory_locked = false;
   bool fifo_applied = false;
   bool affinity_applied = false;
+  bool timer_slack_applied = false;
   int fifo_priority = 0;  // as applied
   std::vector<int> cpus;  // as applied
   std::vector<std::string> warnings;
