@@ -12,7 +12,8 @@
 // datagram is full or Flush() is called; with 1 (default) each Write sends at once.
 // Datagrams from another source than the remote, and malformed ones, are counted and dropped
 // with the reason kept in last_reject(); nothing the network sends can crash or hang the reader.
-// Write/Read/Flush allocate nothing (buffers are sized at Open).
+// Write/Read/Flush allocate nothing (buffers are sized at Open). As with SocketCanBus, one thread
+// may read while another writes (their state is disjoint); SetRemote/SetFilters are for set-up.
 
 #include <netinet/in.h>
 
