@@ -31,3 +31,10 @@ if(TARGET hgv_can_cannelloni)
   target_link_libraries(hgv_cannelloni_ping PRIVATE hgv_can_ping hgv_can_cannelloni CLI11::CLI11
                                                     hgv_warnings)
 endif()
+
+if(HGV_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(hgv_realtime_microbench apps/realtime_microbench.cc)
+  target_link_libraries(hgv_realtime_microbench PRIVATE hgv_realtime benchmark::benchmark
+                                                        hgv_warnings)
+endif()
