@@ -10,3 +10,7 @@ hgv_add_test(cannelloni_bus_test LABEL integration
 hgv_add_test(cannelloni_ping_test LABEL integration
   SOURCES cannelloni_ping_test.cc
   LIBS hgv_can_cannelloni hgv_can_ping)
+
+hgv_add_test(candump_log_test LABEL unit
+  SOURCES candump_log_test.cc
+  LIBS hgv_can_cannelloni)
