@@ -134,7 +134,8 @@ nlohmann::json Percentiles(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Drive the bridge's CAN half and report as JSON (see actuator_bridge/README.md)"};
-  std::string config_file, interface, json_file, command_text = "0,0,0", ready_file, pause_file;
+  std::string config_file, interface, json_file, command_text = "0,0,0", ready_file, pause_file,
+      resume_file;
   int64_t steps = 100, start_step = 0, stop_after = -1, pause_at = -1;
   double sine_amp_deg = 0.0, sine_freq_hz = 1.0, step_timeout_ms = 50.0, wait_servos_s = 2.0;
   double linger_s = 0.0, pause_s = 0.0, pace_s = 0.0;
@@ -161,6 +162,7 @@ int main(int argc, char** argv) {
   app.add_flag("--trace", trace, "include every step's feedback");
   app.add_option("--ready-file", ready_file, "touch this file when the steps begin");
   app.add_option("--pause-file", pause_file, "touch this file when the pause begins");
+  app.add_option("--resume-file", resume_file, "end the pause early when this file appears");
   app.add_option("--json", json_file, "write the report here (default: stdout)");
   CLI11_PARSE(app, argc, argv);
 
@@ -214,6 +216,7 @@ int main(int argc, char** argv) {
     nlohmann::json trace_rows = nlohmann::json::array();
     std::vector<double> rtt_us;
     std::array<std::vector<double>, kSurfaceCount> rtt_surface_us;
+    std::array<int64_t, kSurfaceCount> rtt_step{-1, -1, -1};
     int64_t answered = 0, sent = 0;
     const auto step_timeout = std::chrono::nanoseconds(static_cast<int64_t>(step_timeout_ms * 1e6));
     const double pace = pace_s > 0 ? pace_s : period;
@@ -223,7 +226,12 @@ int main(int argc, char** argv) {
       if (stop_after >= 0 && step > stop_after) break;
       if (step == pause_at) {
         if (!pause_file.empty()) std::ofstream(pause_file) << step << "\n";
-        poll_for(pause_s);
+        // Until the resume file appears (if given), at most pause_s.
+        const int64_t pause_end = bus.NowNs() + static_cast<int64_t>(pause_s * 1e9);
+        while (bus.NowNs() < pause_end && !hgv::can::StopRequested() &&
+               (resume_file.empty() || !std::ifstream(resume_file).good())) {
+          poll_for(0.01);
+        }
       }
       for (const FaultAt& f : faults) {
         if (f.step != step) continue;
@@ -258,7 +266,12 @@ int main(int argc, char** argv) {
         for (const auto& fb : bridge.Feedback()) ok = ok && fb.valid && fb.step == step;
       }
       note_state();
-      if (ok) ++answered;
+      (void)ok;  // WaitForStep does not wait for silent servos: count only real answers
+      bool all_answered = true;
+      for (const auto& f : bridge.Feedback()) {
+        all_answered = all_answered && f.rx_time_ns > 0 && f.step == static_cast<uint32_t>(step);
+      }
+      if (all_answered) ++answered;
       const auto& fb = bridge.Feedback();
       nlohmann::json row = {step, t};
       for (int i = 0; i < kSurfaceCount; ++i) row.push_back(bridge.sent_deflections_rad()[i] * kDegPerRad);
@@ -267,7 +280,10 @@ int main(int argc, char** argv) {
       }
       for (int i = 0; i < kSurfaceCount; ++i) {
         row.push_back(fb[i].rx_time_ns > 0 ? nlohmann::json(fb[i].step) : nlohmann::json());
-        if (fb[i].valid && fb[i].step == step && fb[i].round_trip_ns >= 0) {
+        // One sample per newly answered step, late answers included.
+        if (fb[i].rx_time_ns > 0 && fb[i].round_trip_ns >= 0 &&
+            (rtt_step[i] < 0 || static_cast<int64_t>(fb[i].step) != rtt_step[i])) {
+          rtt_step[i] = fb[i].step;
           rtt_us.push_back(fb[i].round_trip_ns * 1e-3);
           rtt_surface_us[i].push_back(fb[i].round_trip_ns * 1e-3);
         }

@@ -137,8 +137,8 @@ void CanServoBridge::FlushChannel(int surface) {
     return;
   }
   ++counters_.surfaces[surface].commands_sent;
-  ch.sent_ns[ch.pending_step % 64] = now;
-  ch.sent_step[ch.pending_step % 64] = ch.pending_step;
+  ch.sent_ns[ch.pending_step % Channel::kSentRing] = now;
+  ch.sent_step[ch.pending_step % Channel::kSentRing] = ch.pending_step;
   ch.last_written_step = ch.pending_step;
   ch.any_sent = true;
   if (ch.unanswered_since_ns < 0) ch.unanswered_since_ns = now;
@@ -264,7 +264,9 @@ void CanServoBridge::HandleFeedback(int surface, const CanFrame& f) {
   fb.step = step;
   fb.rx_time_ns = f.timestamp_ns > 0 ? f.timestamp_ns : bus_->NowNs();
   fb.round_trip_ns =
-      ch.sent_step[step % 64] == step ? fb.rx_time_ns - ch.sent_ns[step % 64] : -1;
+      ch.sent_step[step % Channel::kSentRing] == step
+          ? fb.rx_time_ns - ch.sent_ns[step % Channel::kSentRing]
+          : -1;
   ch.any_feedback = true;
   ch.unanswered_since_ns = -1;
   fb.feedback_stopped = false;

@@ -95,8 +95,10 @@ class CanServoBridge {
     E2eTxSlot fault_tx;
     E2eChecker feedback_rx;
     E2eChecker heartbeat_rx;
-    std::array<int64_t, 64> sent_ns{};  // write time of step s at [s % 64]
-    std::array<uint32_t, 64> sent_step{};
+    // Write time of step s at [s % kSentRing], for the round trip of late answers too.
+    static constexpr uint32_t kSentRing = 256;
+    std::array<int64_t, kSentRing> sent_ns{};
+    std::array<uint32_t, kSentRing> sent_step{};
     uint32_t pending_step = 0;          // step of the command in command_tx
     uint32_t last_written_step = 0;
     bool any_sent = false;
