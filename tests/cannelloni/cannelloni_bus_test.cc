@@ -121,6 +121,21 @@ TEST(CannelloniBus, FullDatagramIsSentBeforeTheFrameThatWouldNotFit) {
   EXPECT_EQ(second[2], static_cast<uint8_t>(first[2] + 1));  // sequence number counts datagrams
 }
 
+TEST(CannelloniBus, CloseSendsWhatIsStillBatched) {
+  CannelloniOptions batched = Loopback();
+  batched.max_frames_per_datagram = 8;
+  UdpPeer peer;
+  CannelloniBus bus(batched);
+  bus.Open();
+  bus.SetRemote("127.0.0.1", peer.port());
+  bus.Write(Frame(0x321, false, 2, 0xA0));
+  bus.Close();
+  const std::vector<uint8_t> d = peer.Receive();
+  const std::vector<uint8_t> expected = {0x02, 0x00, 0x00, 0x00, 0x01, 0x00,
+                                         0x00, 0x03, 0x21, 0x02, 0xA0, 0xA1};
+  EXPECT_EQ(d, expected);
+}
+
 TEST(CannelloniBus, MalformedDatagramsAreCountedWithTheirReasonAndDropped) {
   UdpPeer peer;
   CannelloniBus bus(Loopback());

@@ -103,6 +103,7 @@ void CannelloniBus::Open() {
 }
 
 void CannelloniBus::Close() {
+  if (fd_ >= 0 && pending_count_ > 0) Flush();
   if (fd_ >= 0) close(fd_);
   fd_ = -1;
   pending_count_ = 0;

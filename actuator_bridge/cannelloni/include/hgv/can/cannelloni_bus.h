@@ -9,7 +9,9 @@
 // One UDP socket, bound to local_address:local_port, sending to remote_address:remote_port.
 // Non-blocking: Write never waits (a full socket buffer is kWouldBlock); Read waits in poll()
 // at most its timeout. With max_frames_per_datagram > 1 written frames are batched until the
-// datagram is full or Flush() is called; with 1 (default) each Write sends at once.
+// datagram is full or Flush() (or Close) is called; then Write's kOk means "queued", and a send
+// that fails drops the whole batch and counts its frames (write_would_block / write_errors).
+// With 1 (default) each Write sends at once and returns the send's outcome.
 // Datagrams from another source than the remote, and malformed ones, are counted and dropped
 // with the reason kept in last_reject(); nothing the network sends can crash or hang the reader.
 // Write/Read/Flush allocate nothing (buffers are sized at Open). As with SocketCanBus, one thread
