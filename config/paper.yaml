@@ -86,7 +86,9 @@ noise:                        # NOTES.md erratum 11: std 0.1 deg and 0.1 deg/s
 controller:                   # shared by both controllers: the comparison is fair
   k1: 4.0
   k2: 4.0
-  r2: 0.8                     # r1 = 2 r2 / (2 - r2)
+  r2: 0.8
+  r1_rule: paper              # paper: r1 = 2 r2/(2 - r2) as printed; homogeneous: r1 = r2/(2 - r2),
+                              # the exponent for which (37) is homogeneous, hence finite-time
   eta1: 2.0
   eta2: 0.5
   r3: 0.8
@@ -101,11 +103,13 @@ controller:                   # shared by both controllers: the comparison is fa
     p: 1.5
     L1: 1.0
     L2: 0.9
+    max_substep_s: 0.0        # 0: one explicit Euler step per control period, as specified
   differentiator:             # Remark 13
     k1: 15.0
     k2: 60.0
     mu: 1.0
-    filter_tau_s: 0.02
+    filter_tau_s: 0.02        # for dz2_source: filtered_derivative
+    max_substep_s: 0.0002     # internal Euler substeps of the differentiator
 
 controllers: [proposed, baseline]
 

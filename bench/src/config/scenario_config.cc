@@ -192,6 +192,16 @@ void ReadGains(YamlMap m, control::ControllerGains& g) {
   g.r3 = m.Number("r3");
   g.dz2_source = ParseDz2Source(m);
   {
+    const std::string rule = m.String("r1_rule");
+    if (rule == "paper") {
+      g.r1_rule = control::R1Rule::kPaper;
+    } else if (rule == "homogeneous") {
+      g.r1_rule = control::R1Rule::kHomogeneous;
+    } else {
+      m.Fail("r1_rule", "unknown value '" + rule + "' (paper, homogeneous)");
+    }
+  }
+  {
     YamlMap o = m.Map("observer");
     g.observer.l1 = o.Number("l1");
     g.observer.l2 = o.Number("l2");
@@ -202,6 +212,8 @@ void ReadGains(YamlMap m, control::ControllerGains& g) {
     g.observer.p = o.Number("p");
     g.observer.L1 = o.Number("L1");
     g.observer.L2 = o.Number("L2");
+    g.observer.max_substep_s = o.Number("max_substep_s");
+    if (g.observer.max_substep_s < 0.0) o.Fail("max_substep_s", "must be >= 0 (0: one Euler step)");
     o.Finish();
   }
   {
@@ -210,6 +222,7 @@ void ReadGains(YamlMap m, control::ControllerGains& g) {
     g.differentiator.k2 = d.Number("k2");
     g.differentiator.mu = d.Number("mu");
     g.differentiator.filter_tau_s = d.Number("filter_tau_s");
+    g.differentiator.max_substep_s = d.PositiveNumber("max_substep_s");
     d.Finish();
   }
   m.Finish();
