@@ -9,16 +9,17 @@ add_executable(hil_launcher
   recorder.cc
   child_process.cc
   summary_extras.cc
-  servo_emulator_args.cc
+  can_setup.cc
   uml_guest.cc)
-target_link_libraries(hil_launcher PRIVATE hgv_bench_dds_config hgv_mil hgv_dds_node hgv_warnings)
+target_link_libraries(hil_launcher PRIVATE hgv_bench_dds_config hgv_mil hgv_dds_node
+                                           hgv_servo_emulator_core hgv_warnings)
 set(HGV_BRIDGE_EXE "")
 if(TARGET hil_dds_bridge)
   set(HGV_BRIDGE_EXE $<TARGET_FILE:hil_dds_bridge>)
 endif()
 set(HGV_EMULATOR_EXE "")
-if(TARGET hil_servo_emulator)
-  set(HGV_EMULATOR_EXE $<TARGET_FILE:hil_servo_emulator>)
+if(TARGET hgv_servo_emulator)
+  set(HGV_EMULATOR_EXE $<TARGET_FILE:hgv_servo_emulator>)
 endif()
 target_compile_definitions(hil_launcher PRIVATE
   HGV_PLANT_NODE_EXE="$<TARGET_FILE:hil_plant_node>"

@@ -146,6 +146,7 @@ BenchConfig ParseBenchConfig(const ScenarioConfig& config) {
   if (!std::filesystem::is_regular_file(b.dds.qos_profiles)) {
     dds.Fail("qos_profiles", "file not found: " + b.dds.qos_profiles);
   }
+  b.dds.participant_profile = dds.String("participant_profile", "hgv_participant_shm");
   dds.Finish();
 
   Section can = root.Sub("can");
@@ -156,8 +157,8 @@ BenchConfig ParseBenchConfig(const ScenarioConfig& config) {
   b.can.environment = can.Enum<CanEnvironment>(
       "environment", CanEnvironment::kAuto,
       {{"auto", CanEnvironment::kAuto}, {"host", CanEnvironment::kHost}, {"uml", CanEnvironment::kUml}});
-  b.can.mapping = Resolve(can.String("mapping", ""), file);
-  if (!b.can.mapping.empty() && !std::filesystem::is_regular_file(b.can.mapping)) {
+  b.can.mapping = Resolve(can.String("mapping", "can/emulated_servos.yaml"), file);
+  if (!std::filesystem::is_regular_file(b.can.mapping)) {
     can.Fail("mapping", "file not found: " + b.can.mapping);
   }
   b.can.candump = can.Bool("candump", true);
@@ -182,6 +183,10 @@ BenchConfig ParseBenchConfig(const ScenarioConfig& config) {
 
   Section rec = root.Sub("record");
   b.record.history_period_s = rec.Number("history_period_s", 0.01, 1e-6, 10.0);
+  b.record.batch_steps = static_cast<int>(rec.Number("batch_steps", 50, 1, 100));
+  if (b.record.batch_steps != rec.Number("batch_steps", 50, 1, 100)) {
+    rec.Fail("batch_steps", "must be an integer");
+  }
   rec.Finish();
 
   Section uml = root.Sub("uml");

@@ -32,12 +32,15 @@ struct BenchConfig {
   struct Dds {
     int domain_id = -1;  // -1: "auto", picked by the launcher so that parallel runs do not meet
     std::string qos_profiles;  // absolute; default <config dir>/qos/hgv_qos.xml
+    // Participant profile of every node: hgv_participant_shm (shared memory only: one machine,
+    // and the fastest inside user-mode Linux) or hgv_participant (shared memory and UDP).
+    std::string participant_profile = "hgv_participant_shm";
   } dds;
 
   struct Can {
     std::string interface = "vcan0";
     CanEnvironment environment = CanEnvironment::kAuto;
-    std::string mapping;  // CAN mapping YAML for bridge and servos; empty: the protocol defaults
+    std::string mapping;  // CAN mapping YAML; default <config dir>/can/emulated_servos.yaml
     bool candump = true;  // record the bus with candump -L
   } can;
 
@@ -57,6 +60,7 @@ struct BenchConfig {
 
   struct Record {
     double history_period_s = 0.01;  // decimation of the time histories (as the MIL runner)
+    int batch_steps = 50;  // steps per record sample (1..100, the IDL's bound)
   } record;
 
   struct Uml {

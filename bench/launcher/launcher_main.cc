@@ -12,6 +12,7 @@
 #include "hgv/bench/scenario_config.h"
 #include "hgv/dds/bench_node.h"
 #include "hgv/dds/participant.h"
+#include "can_setup.h"
 #include "session.h"
 #include "uml_guest.h"
 
@@ -50,7 +51,7 @@ int main(int argc, char** argv) {
     }
     config = hgv::bench::LoadScenarioConfig(config_path);
     bench = hgv::bench::ParseBenchConfig(config);
-    hgv::dds::CheckQosProfiles(bench.dds.qos_profiles);
+    hgv::dds::CheckQosProfiles(bench.dds.qos_profiles, bench.dds.participant_profile);
   } catch (const std::exception& e) {
     std::cerr << "config error: " << e.what() << "\nnothing was started\n";
     return 2;
@@ -64,14 +65,24 @@ int main(int argc, char** argv) {
                                    fs::copy_options::overwrite_existing);
 
     const bool can = bench.actuator_path == hgv::bench::ActuatorPath::kCan;
+    if (can) {
+      try {
+        hgv::launcher::PrepareCanMapping(config, bench, out);
+      } catch (const hgv::bench::ConfigError& e) {
+        std::cerr << "config error: " << e.what() << "\nnothing was started\n";
+        return 2;
+      }
+    }
     hgv::launcher::SessionOptions options{config_path, out, "host", stop_file};
     if (inside_uml) {
       options.environment = "user-mode-linux";
-    } else if (can) {
-      const bool host = bench.can.environment == hgv::bench::CanEnvironment::kHost ||
-                        (bench.can.environment == hgv::bench::CanEnvironment::kAuto &&
-                         hgv::launcher::HostHasCanInterface(bench.can.interface));
-      if (!host) return hgv::launcher::RunInsideUml(bench, config_path, out);
+    } else {
+      // The guest when asked for, or when the CAN path needs an interface this host cannot have.
+      const auto env = bench.can.environment;
+      const bool uml = env == hgv::bench::CanEnvironment::kUml ||
+                       (can && env == hgv::bench::CanEnvironment::kAuto &&
+                        !hgv::launcher::HostHasCanInterface(bench.can.interface));
+      if (uml) return hgv::launcher::RunInsideUml(bench, config_path, out);
     }
     return hgv::launcher::RunSession(config, bench, options);
   } catch (const std::exception& e) {

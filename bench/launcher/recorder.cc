@@ -15,7 +15,7 @@ Recorder::Recorder(const bench::ScenarioConfig& config, const bench::BenchConfig
       g2_source_(config.gains, config.vehicle, config.aero_validity),
       dt_s_(config.steps.control_period_s),
       record_every_(std::max(1L, std::lround(bench.record.history_period_s / dt_s_))),
-      participant_(bench.dds.qos_profiles, domain_id, "launcher"),
+      participant_(bench.dds.qos_profiles, bench.dds.participant_profile, domain_id, "launcher"),
       control_(participant_, dds::kBenchControlTopic, &wakeup_),
       heartbeat_(participant_, dds::kHeartbeatTopic, &wakeup_),
       true_state_(participant_, dds::kTrueStateTopic, &wakeup_),
@@ -78,21 +78,20 @@ void Recorder::Poll() {
     s.last_heard = std::chrono::steady_clock::now();
     s.heard = true;
   }
-  msg::TrueState x;
-  while (true_state_.Take(x)) {
-    if (x.stamp().run_id() != run_id_) continue;
-    if (x.end_of_run()) {
+  msg::TrueStateBatch xb;
+  while (true_state_.Take(xb)) {
+    if (xb.stamp().run_id() != run_id_) continue;
+    for (const msg::TrueState& x : xb.samples()) pending_x_.emplace(x.stamp().step(), x);
+    if (xb.end_of_run()) {
       end_seen_ = true;
-      end_step_ = x.stamp().step();
-      diverged_ = x.diverged();
-      continue;
+      end_step_ = xb.end_step();
+      diverged_ = xb.diverged();
     }
-    pending_x_.emplace(x.stamp().step(), x);
   }
-  msg::ObserverEstimate e;
-  while (estimate_.Take(e)) {
-    if (e.stamp().run_id() != run_id_) continue;
-    pending_e_.emplace(e.stamp().step(), e);
+  msg::ObserverEstimateBatch eb;
+  while (estimate_.Take(eb)) {
+    if (eb.stamp().run_id() != run_id_) continue;
+    for (const msg::ObserverEstimate& e : eb.samples()) pending_e_.emplace(e.stamp().step(), e);
   }
   Join();
 }

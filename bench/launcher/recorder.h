@@ -70,8 +70,8 @@ class Recorder {
   dds::DdsParticipant participant_;
   dds::TopicWriter<msg::BenchControlPubSubType> control_;
   dds::TopicReader<msg::HeartbeatPubSubType> heartbeat_;
-  dds::TopicReader<msg::TrueStatePubSubType> true_state_;
-  dds::TopicReader<msg::ObserverEstimatePubSubType> estimate_;
+  dds::TopicReader<msg::TrueStateBatchPubSubType> true_state_;
+  dds::TopicReader<msg::ObserverEstimateBatchPubSubType> estimate_;
   std::uint64_t control_seq_ = 0;
 
   std::uint32_t run_id_ = 0;

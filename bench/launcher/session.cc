@@ -14,7 +14,7 @@
 #include "hgv/bench/report.h"
 #include "hgv/dds/bench_node.h"
 #include "recorder.h"
-#include "servo_emulator_args.h"
+#include "can_setup.h"
 #include "summary_extras.h"
 
 namespace hgv::launcher {
@@ -35,9 +35,10 @@ struct Participant {
 class Run {
  public:
   Run(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
-      const SessionOptions& options, Recorder& recorder, int domain_id)
+      const SessionOptions& options, Recorder& recorder, int domain_id,
+      std::string mapping_path)
       : config_(config), bench_(bench), options_(options), recorder_(recorder),
-        domain_id_(domain_id) {}
+        domain_id_(domain_id), mapping_path_(std::move(mapping_path)) {}
 
   // Returns "" on success, else what went wrong (naming the participant).
   std::string Execute(std::uint32_t run_id, bench::ControllerKind kind, RunStats& stats);
@@ -55,6 +56,7 @@ class Run {
   const SessionOptions& options_;
   Recorder& recorder_;
   int domain_id_;
+  std::string mapping_path_;
   std::vector<Participant> parts_;
   bool interrupted_ = false;
 };
@@ -64,6 +66,7 @@ std::vector<std::string> Run::NodeArgs(const char* exe, std::uint32_t run_id) co
   return {exe,
           "--config", config_.source_path,
           "--qos", bench_.dds.qos_profiles,
+          "--participant-profile", bench_.dds.participant_profile,
           "--domain", std::to_string(domain_id_),
           "--run-id", std::to_string(run_id),
           "--heartbeat-period", std::to_string(s.heartbeat_period_s),
@@ -91,15 +94,11 @@ void Run::Start(std::uint32_t run_id, const std::string& tag) {
           {"/usr/bin/candump", "-L", bench_.can.interface},
           options_.out_dir + "/candump_" + tag + ".log");
     }
-    std::vector<std::string> emulator{kServoEmulatorExe, "--interface", bench_.can.interface};
-    if (!bench_.can.mapping.empty()) {
-      emulator.insert(emulator.end(), {"--mapping", bench_.can.mapping});
-    }
-    AddServoEmulatorArgs(config_, options_.out_dir, emulator);
-    add("servo_emulator", false, bench_.participants.servo_emulator, emulator);
+    add("servo_emulator", false, bench_.participants.servo_emulator,
+        {kServoEmulatorExe, "--config", mapping_path_, "--interface", bench_.can.interface,
+         "--clock", "lockstep", "--fault-profile", kScenarioFaultProfile});
     std::vector<std::string> bridge = NodeArgs(kDdsBridgeExe, run_id);
-    bridge.insert(bridge.end(), {"--interface", bench_.can.interface});
-    if (!bench_.can.mapping.empty()) bridge.insert(bridge.end(), {"--mapping", bench_.can.mapping});
+    bridge.insert(bridge.end(), {"--interface", bench_.can.interface, "--mapping", mapping_path_});
     add("bridge", true, bench_.participants.bridge, bridge);
   }
   add("controller", true, bench_.participants.controller, NodeArgs(kControllerNodeExe, run_id));
@@ -280,6 +279,7 @@ int RunSession(const bench::ScenarioConfig& config, const bench::BenchConfig& be
     return 1;
   }
   const int domain = bench.dds.domain_id >= 0 ? bench.dds.domain_id : AutoDomain();
+  const std::string mapping = can ? PrepareCanMapping(config, bench, options.out_dir) : "";
   Recorder recorder(config, bench, domain);
 
   std::vector<bench::RunResult> results;
@@ -289,7 +289,7 @@ int RunSession(const bench::ScenarioConfig& config, const bench::BenchConfig& be
   const auto t0 = Clock::now();
   for (std::size_t i = 0; i < config.controllers.size() && error.empty(); ++i) {
     const bench::ControllerKind kind = config.controllers[i];
-    Run run(config, bench, options, recorder, domain);
+    Run run(config, bench, options, recorder, domain, mapping);
     RunStats s;
     s.controller = kind;
     error = run.Execute(static_cast<std::uint32_t>(i + 1), kind, s);

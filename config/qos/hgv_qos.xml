@@ -17,6 +17,29 @@
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>hgv_shm</transport_id>
+        <type>SHM</type>
+      </transport_descriptor>
+    </transport_descriptors>
+
+    <!-- One machine (the default): shared memory only. Inside user-mode Linux every UDP packet
+         costs guest context switches; shared memory halves the wall time per lockstep step. -->
+    <participant profile_name="hgv_participant_shm">
+      <rtps>
+        <userTransports><transport_id>hgv_shm</transport_id></userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>10</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <!-- Participants on several machines: the built-in transports (shared memory and UDPv4). -->
     <participant profile_name="hgv_participant">
       <rtps>
         <builtin>

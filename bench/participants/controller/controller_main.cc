@@ -15,8 +15,9 @@ int main(int argc, char** argv) {
   hgv::dds::InstallStopSignals();
   try {
     const hgv::bench::ScenarioConfig config = hgv::bench::LoadScenarioConfig(options.config_path);
-    hgv::bench::ParseBenchConfig(config);  // a bad bench section stops every node alike
-    hgv::participants::ControllerNode node(config, options);
+    const hgv::bench::BenchConfig bench = hgv::bench::ParseBenchConfig(config);
+    hgv::participants::ControllerNode node(
+        config, static_cast<std::size_t>(bench.record.batch_steps), options);
     return node.Run();
   } catch (const std::exception& e) {
     std::cerr << "controller: " << e.what() << "\n";

@@ -2,12 +2,26 @@
 
 namespace hgv::participants {
 
-ControllerNode::ControllerNode(const bench::ScenarioConfig& config, const dds::NodeOptions& options)
+ControllerNode::ControllerNode(const bench::ScenarioConfig& config, std::size_t batch_steps,
+                               const dds::NodeOptions& options)
     : config_(config),
       node_("controller", options),
       measurement_(node_.participant(), dds::kMeasurementTopic, &node_.wakeup()),
       command_(node_.participant(), dds::kSurfaceCommandTopic, &node_.wakeup()),
-      estimate_(node_.participant(), dds::kObserverEstimateTopic, &node_.wakeup()) {}
+      estimate_(node_.participant(), dds::kObserverEstimateTopic, &node_.wakeup()),
+      batch_steps_(batch_steps) {
+  batch_.samples().reserve(batch_steps_);
+}
+
+void ControllerNode::FlushRecord() {
+  if (batch_.samples().empty()) return;
+  const std::uint64_t first = batch_.samples().front().stamp().step();
+  dds::FillStamp(batch_.stamp(), first, batch_.samples().front().stamp().sim_time_s(),
+                 node_.options().run_id, batch_seq_);
+  const bool ok = estimate_.Write(batch_);
+  batch_.samples().clear();
+  if (!ok) throw dds::NodeError("observer_estimate write refused at step " + std::to_string(first));
+}
 
 bool ControllerNode::Matched() const {
   return measurement_.matched() > 0 && command_.matched() > 0 && estimate_.matched() > 0;
@@ -63,7 +77,17 @@ void ControllerNode::RunSteps(std::uint64_t steps, bench::ControllerKind kind) {
       return have;
     };
     // The plant may stop early (diverged): then no more measurements come and the launcher stops us.
-    if (!node_.WaitUntil(ready, 1e9, dds::NodeState::kRunning, k, "measurement")) return;
+    bool got = false;
+    try {
+      got = node_.WaitUntil(ready, 1e9, dds::NodeState::kRunning, k, "measurement");
+    } catch (...) {
+      FlushRecord();
+      throw;
+    }
+    if (!got) {
+      FlushRecord();
+      return;
+    }
     const double t = k * dt;
     const control::Reference& r = reference.current();
     const control::ControllerInput input{
@@ -86,12 +110,12 @@ void ControllerNode::RunSteps(std::uint64_t steps, bench::ControllerKind kind) {
     dds::ToArray(r.x1d, e_msg_.x1d_rad());
     dds::ToArray(out.y1, e_msg_.y1_rad());
     e_msg_.non_finite_replaced(out.non_finite_replaced);
-    if (!estimate_.Write(e_msg_)) {
-      throw dds::NodeError("observer_estimate write refused at step " + std::to_string(k));
-    }
+    batch_.samples().push_back(e_msg_);  // within the reserved capacity: no allocation
+    if (batch_.samples().size() >= batch_steps_) FlushRecord();
     reference.Step(t, dt);
     node_.Beat(dds::NodeState::kRunning, k + 1);
   }
+  FlushRecord();
 }
 
 }  // namespace hgv::participants

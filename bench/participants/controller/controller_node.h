@@ -12,11 +12,13 @@ namespace hgv::participants {
 
 class ControllerNode {
  public:
-  ControllerNode(const bench::ScenarioConfig& config, const dds::NodeOptions& options);
+  ControllerNode(const bench::ScenarioConfig& config, std::size_t batch_steps,
+                 const dds::NodeOptions& options);
   int Run();
 
  private:
   void RunSteps(std::uint64_t steps, bench::ControllerKind kind);
+  void FlushRecord();
   bool Matched() const;
   std::string Missing() const;
 
@@ -24,11 +26,13 @@ class ControllerNode {
   dds::BenchNode node_;
   dds::TopicReader<msg::MeasurementPubSubType> measurement_;
   dds::TopicWriter<msg::SurfaceCommandPubSubType> command_;
-  dds::TopicWriter<msg::ObserverEstimatePubSubType> estimate_;
-  std::uint64_t command_seq_ = 0, estimate_seq_ = 0;
+  dds::TopicWriter<msg::ObserverEstimateBatchPubSubType> estimate_;
+  std::uint64_t command_seq_ = 0, estimate_seq_ = 0, batch_seq_ = 0;
   msg::Measurement m_msg_;
   msg::SurfaceCommand u_msg_;
   msg::ObserverEstimate e_msg_;
+  msg::ObserverEstimateBatch batch_;
+  std::size_t batch_steps_;
 };
 
 }  // namespace hgv::participants

@@ -33,8 +33,10 @@ PlantNode::PlantNode(const bench::ScenarioConfig& config, const bench::BenchConf
       dt_s_(config.steps.control_period_s),
       node_("plant", options),
       measurement_(node_.participant(), dds::kMeasurementTopic, &node_.wakeup()),
-      true_state_(node_.participant(), dds::kTrueStateTopic, &node_.wakeup()) {
+      true_state_(node_.participant(), dds::kTrueStateTopic, &node_.wakeup()),
+      batch_steps_(static_cast<std::size_t>(bench.record.batch_steps)) {
   actuators_.Reset(Eigen::Vector3d::Zero());
+  batch_.samples().reserve(batch_steps_);
   if (bench.actuator_path == bench::ActuatorPath::kCan) {
     feedback_ = std::make_unique<dds::TopicReader<msg::ActuatorFeedbackPubSubType>>(
         node_.participant(), dds::kActuatorFeedbackTopic, &node_.wakeup());
@@ -101,26 +103,34 @@ Eigen::Vector3d PlantNode::AwaitPositions(std::uint64_t k, double t_s) {
   return actuators_.Step(dds::ToVector(cmd_msg_.command_rad()), t_s, dt_s_);
 }
 
-void PlantNode::PublishTrueState(std::uint64_t k, double t_s, const plant::Measurement& m,
-                                 bool end_of_run, bool diverged) {
+void PlantNode::RecordTrueState(std::uint64_t k, double t_s, const plant::Measurement& m) {
   dds::FillStamp(x_msg_.stamp(), k, t_s, node_.options().run_id, true_state_seq_);
   for (int i = 0; i < plant::kStateSize; ++i) x_msg_.x()[i] = x_[i];
   dds::ToArray(deflection_rad_, x_msg_.deflection_rad());
   dds::ToArray(m.attitude_rad, x_msg_.attitude_measured_rad());
-  x_msg_.end_of_run(end_of_run);
-  x_msg_.diverged(diverged);
-  if (!end_of_run) {
-    dds::ToArray(truth_.TrueDelta1(x_, deflection_rad_), x_msg_.delta1_true());
-    // As the model-in-the-loop runner counts it: the nominal geometry, the positions acting now.
-    const plant::AirData air = truth_.ComputeAirData(x_);
-    x_msg_.aero_clamped(plant::WingedConeCoefficients(
-                            air.mach, x_[plant::kAlpha], x_[plant::kBeta], x_.segment<3>(plant::kP),
-                            x_[plant::kV], config_.vehicle.span_m, config_.vehicle.chord_m,
-                            deflection_rad_, config_.aero_validity)
-                            .clamped);
-  }
-  if (!true_state_.Write(x_msg_)) throw dds::NodeError("true_state write refused at step " +
-                                                       std::to_string(k));
+  dds::ToArray(truth_.TrueDelta1(x_, deflection_rad_), x_msg_.delta1_true());
+  // As the model-in-the-loop runner counts it: the nominal geometry, the positions acting now.
+  const plant::AirData air = truth_.ComputeAirData(x_);
+  x_msg_.aero_clamped(plant::WingedConeCoefficients(
+                          air.mach, x_[plant::kAlpha], x_[plant::kBeta], x_.segment<3>(plant::kP),
+                          x_[plant::kV], config_.vehicle.span_m, config_.vehicle.chord_m,
+                          deflection_rad_, config_.aero_validity)
+                          .clamped);
+  batch_.samples().push_back(x_msg_);  // within the reserved capacity: no allocation
+  if (batch_.samples().size() >= batch_steps_) FlushRecord(false, false, 0);
+}
+
+void PlantNode::FlushRecord(bool end_of_run, bool diverged, std::uint64_t end_step) {
+  if (batch_.samples().empty() && !end_of_run) return;
+  const std::uint64_t first =
+      batch_.samples().empty() ? end_step : batch_.samples().front().stamp().step();
+  dds::FillStamp(batch_.stamp(), first, first * dt_s_, node_.options().run_id, batch_seq_);
+  batch_.end_of_run(end_of_run);
+  batch_.diverged(diverged);
+  batch_.end_step(end_step);
+  const bool ok = true_state_.Write(batch_);
+  batch_.samples().clear();
+  if (!ok) throw dds::NodeError("true_state write refused at step " + std::to_string(first));
 }
 
 void PlantNode::RunSteps(std::uint64_t steps) {
@@ -129,7 +139,10 @@ void PlantNode::RunSteps(std::uint64_t steps) {
   std::uint64_t k = 0;
   plant::Measurement m;
   for (; k < steps; ++k) {
-    if (node_.stop_requested()) throw dds::NodeError("stopped at step " + std::to_string(k));
+    if (node_.stop_requested()) {
+      FlushRecord(false, false, 0);  // what was recorded reaches the launcher
+      throw dds::NodeError("stopped at step " + std::to_string(k));
+    }
     const double t = k * dt_s_;
     const plant::AirData air = truth_.ComputeAirData(x_);
     m = noise_.Measure(x_, air);
@@ -144,9 +157,14 @@ void PlantNode::RunSteps(std::uint64_t steps) {
     if (!measurement_.Write(m_msg_)) {
       throw dds::NodeError("measurement write refused at step " + std::to_string(k));
     }
-    PublishTrueState(k, t, m, false, false);
+    RecordTrueState(k, t, m);
 
-    deflection_rad_ = AwaitPositions(k, t);
+    try {
+      deflection_rad_ = AwaitPositions(k, t);
+    } catch (...) {
+      FlushRecord(false, false, 0);
+      throw;
+    }
     const auto f = [this](double, const plant::StateVector& s) {
       return truth_.Derivatives(s, deflection_rad_);
     };
@@ -158,7 +176,7 @@ void PlantNode::RunSteps(std::uint64_t steps) {
       break;
     }
   }
-  PublishTrueState(k, k * dt_s_, m, true, diverged);
+  FlushRecord(true, diverged, k);
 }
 
 }  // namespace hgv::participants

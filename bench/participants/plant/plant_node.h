@@ -27,8 +27,10 @@ class PlantNode {
   // The positions that act over step k: from the bridge's feedback (CAN path) or from the
   // actuator model run here on the controller's command (plant path).
   Eigen::Vector3d AwaitPositions(std::uint64_t k, double t_s);
-  void PublishTrueState(std::uint64_t k, double t_s, const plant::Measurement& m,
-                        bool end_of_run, bool diverged);
+  // Adds step k to the record batch; writes the batch when full.
+  void RecordTrueState(std::uint64_t k, double t_s, const plant::Measurement& m);
+  // Writes the batch so far (with the end-of-run mark when the run is over).
+  void FlushRecord(bool end_of_run, bool diverged, std::uint64_t end_step);
   bool Matched() const;
   std::string Missing() const;
 
@@ -43,13 +45,15 @@ class PlantNode {
 
   dds::BenchNode node_;
   dds::TopicWriter<msg::MeasurementPubSubType> measurement_;
-  dds::TopicWriter<msg::TrueStatePubSubType> true_state_;
+  dds::TopicWriter<msg::TrueStateBatchPubSubType> true_state_;
   std::unique_ptr<dds::TopicReader<msg::ActuatorFeedbackPubSubType>> feedback_;
   std::unique_ptr<dds::TopicReader<msg::SurfaceCommandPubSubType>> command_;
-  std::uint64_t measurement_seq_ = 0, true_state_seq_ = 0;
+  std::uint64_t measurement_seq_ = 0, true_state_seq_ = 0, batch_seq_ = 0;
   // Samples reused every step: the loop allocates nothing.
   msg::Measurement m_msg_;
   msg::TrueState x_msg_;
+  msg::TrueStateBatch batch_;
+  std::size_t batch_steps_;
   msg::ActuatorFeedback fb_msg_;
   msg::SurfaceCommand cmd_msg_;
 };

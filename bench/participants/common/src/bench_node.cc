@@ -24,6 +24,8 @@ bool StopSignalled() { return g_stop.load(); }
 void AddNodeOptions(CLI::App& app, NodeOptions& o) {
   app.add_option("--config", o.config_path, "scenario YAML")->required()->check(CLI::ExistingFile);
   app.add_option("--qos", o.qos_file, "Fast DDS XML QoS profiles")->required();
+  app.add_option("--participant-profile", o.participant_profile,
+                 "participant profile in the QoS file");
   app.add_option("--domain", o.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
   app.add_option("--run-id", o.run_id, "run id whose start/stop commands are obeyed");
   app.add_option("--heartbeat-period", o.heartbeat_period_s, "s")->check(CLI::PositiveNumber);
@@ -33,7 +35,8 @@ void AddNodeOptions(CLI::App& app, NodeOptions& o) {
 
 BenchNode::BenchNode(const std::string& name, const NodeOptions& options)
     : name_(name), options_(options) {
-  participant_ = std::make_unique<DdsParticipant>(options.qos_file, options.domain_id, name);
+  participant_ = std::make_unique<DdsParticipant>(options.qos_file, options.participant_profile,
+                                                  options.domain_id, name);
   heartbeat_ = std::make_unique<TopicWriter<msg::HeartbeatPubSubType>>(*participant_,
                                                                         kHeartbeatTopic, &wakeup_);
   control_ = std::make_unique<TopicReader<msg::BenchControlPubSubType>>(

@@ -27,15 +27,14 @@ void LoadQosProfiles(const std::string& qos_file) {
   loaded.insert(qos_file);
 }
 
-DdsParticipant::DdsParticipant(const std::string& qos_file, int domain_id, const std::string& name)
+DdsParticipant::DdsParticipant(const std::string& qos_file, const std::string& profile,
+                               int domain_id, const std::string& name)
     : name_(name), qos_file_(qos_file), domain_id_(domain_id) {
   LoadQosProfiles(qos_file);
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipantQos qos;
-  if (factory->get_participant_qos_from_profile(kParticipantProfile, qos) !=
-      ReturnCode_t::RETCODE_OK) {
-    throw DdsError(std::string("participant profile '") + kParticipantProfile + "' not found in " +
-                   qos_file);
+  if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("participant profile '" + profile + "' not found in " + qos_file);
   }
   qos.name(name);
   participant_ = factory->create_participant(domain_id, qos);
@@ -68,15 +67,14 @@ fdds::Topic* DdsParticipant::CreateTopic(const std::string& topic_name, fdds::Ty
   return topic;
 }
 
-void CheckQosProfiles(const std::string& qos_file) {
+void CheckQosProfiles(const std::string& qos_file, const std::string& participant_profile) {
   using eprosima::fastrtps::xmlparser::XMLP_ret;
   using eprosima::fastrtps::xmlparser::XMLProfileManager;
   LoadQosProfiles(qos_file);
   eprosima::fastrtps::ParticipantAttributes participant;
-  if (XMLProfileManager::fillParticipantAttributes(kParticipantProfile, participant, false) !=
+  if (XMLProfileManager::fillParticipantAttributes(participant_profile, participant, false) !=
       XMLP_ret::XML_OK) {
-    throw DdsError(std::string("participant profile '") + kParticipantProfile + "' not found in " +
-                   qos_file);
+    throw DdsError("participant profile '" + participant_profile + "' not found in " + qos_file);
   }
   for (const char* topic :
        {kMeasurementTopic, kTrueStateTopic, kSurfaceCommandTopic, kActuatorFeedbackTopic,

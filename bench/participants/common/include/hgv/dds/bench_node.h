@@ -22,6 +22,7 @@ namespace hgv::dds {
 struct NodeOptions {
   std::string config_path;  // the scenario YAML (with its bench: section)
   std::string qos_file;     // Fast DDS XML profiles
+  std::string participant_profile = kParticipantProfileShm;
   int domain_id = 0;
   std::uint32_t run_id = 1;  // only the launcher's start/stop of this run is obeyed
   double heartbeat_period_s = 0.1;
@@ -29,7 +30,7 @@ struct NodeOptions {
   double step_timeout_s = 10.0;    // a lockstep partner silent this long fails the run
 };
 
-// --config, --qos, --domain, --run-id, --heartbeat-period, --start-timeout, --step-timeout.
+// --config, --qos, --participant-profile, --domain, --run-id, --heartbeat-period, --start-timeout, --step-timeout.
 void AddNodeOptions(CLI::App& app, NodeOptions& options);
 
 // Installs SIGINT/SIGTERM handlers that set the process-wide stop flag.

@@ -22,15 +22,19 @@ class DdsError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Name of the participant profile every node uses.
-inline constexpr const char* kParticipantProfile = "hgv_participant";
+// The participant profiles of the QoS file: shared memory only (one machine: the default, and the
+// only sensible one inside user-mode Linux, where every UDP packet is expensive), or shared memory
+// and UDP (participants on several machines).
+inline constexpr const char* kParticipantProfileShm = "hgv_participant_shm";
+inline constexpr const char* kParticipantProfileNetwork = "hgv_participant";
 
 class DdsParticipant {
  public:
-  // Loads qos_file (once per process), then creates the participant from kParticipantProfile on
-  // domain_id. `name` is the participant's name in discovery and in error messages.
+  // Loads qos_file (once per process), then creates the participant from the participant
+  // profile `profile` on domain_id. `name` is the participant's name in discovery and in error messages.
   // Throws DdsError naming the file or the profile.
-  DdsParticipant(const std::string& qos_file, int domain_id, const std::string& name);
+  DdsParticipant(const std::string& qos_file, const std::string& profile, int domain_id,
+                 const std::string& name);
   ~DdsParticipant();
   DdsParticipant(const DdsParticipant&) = delete;
   DdsParticipant& operator=(const DdsParticipant&) = delete;
@@ -68,7 +72,7 @@ void LoadQosProfiles(const std::string& qos_file);
 
 // Loads qos_file and checks that it has the participant profile and a data_writer and a
 // data_reader profile for every topic of topics.h. Throws DdsError naming the first one missing.
-void CheckQosProfiles(const std::string& qos_file);
+void CheckQosProfiles(const std::string& qos_file, const std::string& participant_profile);
 
 // The name of a QoS policy, for error messages ("DEADLINE", "RELIABILITY", ...).
 std::string QosPolicyName(std::uint32_t policy_id);

@@ -1,0 +1,23 @@
+#pragma once
+// The CAN mapping a session uses: the configured mapping file (default config/can/
+// emulated_servos.yaml) with the scenario's own interface, step, servo parameters and faults
+// written into it, so that the emulated servos apply exactly what the model-in-the-loop runner
+// applies (faults as profile "scenario", lockstep clock, one servo substep per plant step), and
+// wall-clock timeouts that a slow lockstep step cannot trip.
+
+#include <string>
+
+#include "bench_config.h"
+#include "hgv/bench/scenario_config.h"
+
+namespace hgv::launcher {
+
+// Writes <out_dir>/can_mapping.yaml and checks it with the CAN side's own loaders (mapping and
+// emulator section). Returns its path. Throws ConfigError naming the file and key.
+std::string PrepareCanMapping(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
+                              const std::string& out_dir);
+
+// The emulator's fault profile that carries the scenario's faults.
+inline constexpr const char* kScenarioFaultProfile = "scenario";
+
+}  // namespace hgv::launcher
