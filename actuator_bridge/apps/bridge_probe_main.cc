@@ -109,15 +109,14 @@ nlohmann::json CountersJson(const hgv::can::BridgeCounters& c) {
     for (int r = 0; r < hgv::can::kRejectReasonCount; ++r) {
       sr[hgv::can::RejectReasonName(static_cast<RejectReason>(r))] = s.rejected[r];
     }
-    j["surfaces"][hgv::can::SurfaceName(i)] = {
-        {"rejected", sr},
-        {"feedback_accepted", s.feedback_accepted},
-        {"heartbeats_accepted", s.heartbeats_accepted},
-        {"lost_frames", s.lost_frames},
-        {"commands_sent", s.commands_sent},
-        {"command_saturations", s.command_saturations},
-        {"heartbeat_timeouts", s.heartbeat_timeouts},
-        {"feedback_timeouts", s.feedback_timeouts}};
+    j["surfaces"][hgv::can::SurfaceName(i)] = {{"rejected", sr},
+                                               {"feedback_accepted", s.feedback_accepted},
+                                               {"heartbeats_accepted", s.heartbeats_accepted},
+                                               {"lost_frames", s.lost_frames},
+                                               {"commands_sent", s.commands_sent},
+                                               {"command_saturations", s.command_saturations},
+                                               {"heartbeat_timeouts", s.heartbeat_timeouts},
+                                               {"feedback_timeouts", s.feedback_timeouts}};
   }
   return j;
 }
@@ -135,13 +134,15 @@ nlohmann::json Percentiles(std::vector<double> v) {
 int main(int argc, char** argv) {
   CLI::App app{"Drive the bridge's CAN half and report as JSON (see actuator_bridge/README.md)"};
   std::string config_file, interface, json_file, command_text = "0,0,0", ready_file, pause_file,
-      resume_file;
+                                                 resume_file;
   int64_t steps = 100, start_step = 0, stop_after = -1, pause_at = -1;
   double sine_amp_deg = 0.0, sine_freq_hz = 1.0, step_timeout_ms = 50.0, wait_servos_s = 2.0;
   double linger_s = 0.0, pause_s = 0.0, pace_s = 0.0;
   bool lockstep = false, trace = false, listen_only = false;
   std::vector<std::string> fault_specs;
-  app.add_option("-c,--config", config_file, "CAN mapping YAML")->required()->check(CLI::ExistingFile);
+  app.add_option("-c,--config", config_file, "CAN mapping YAML")
+      ->required()
+      ->check(CLI::ExistingFile);
   app.add_option("-i,--interface", interface, "CAN interface, overrides bus.interface");
   app.add_option("--steps", steps, "number of command steps");
   app.add_option("--start-step", start_step, "first step number");
@@ -274,9 +275,11 @@ int main(int argc, char** argv) {
       if (all_answered) ++answered;
       const auto& fb = bridge.Feedback();
       nlohmann::json row = {step, t};
-      for (int i = 0; i < kSurfaceCount; ++i) row.push_back(bridge.sent_deflections_rad()[i] * kDegPerRad);
+      for (int i = 0; i < kSurfaceCount; ++i)
+        row.push_back(bridge.sent_deflections_rad()[i] * kDegPerRad);
       for (int i = 0; i < kSurfaceCount; ++i) {
-        row.push_back(fb[i].valid ? nlohmann::json(fb[i].position_rad * kDegPerRad) : nlohmann::json());
+        row.push_back(fb[i].valid ? nlohmann::json(fb[i].position_rad * kDegPerRad)
+                                  : nlohmann::json());
       }
       for (int i = 0; i < kSurfaceCount; ++i) {
         row.push_back(fb[i].rx_time_ns > 0 ? nlohmann::json(fb[i].step) : nlohmann::json());
@@ -317,8 +320,9 @@ int main(int argc, char** argv) {
           {"gain", fb.heartbeat.gain},
           {"bias_deg", fb.heartbeat.bias_rad * kDegPerRad}};
     }
-    report["trace_columns"] = {"step", "t_s", "sent_a_deg", "sent_e_deg", "sent_r_deg", "pos_a_deg",
-                               "pos_e_deg", "pos_r_deg", "echo_a", "echo_e", "echo_r", "state"};
+    report["trace_columns"] = {"step",       "t_s",       "sent_a_deg", "sent_e_deg",
+                               "sent_r_deg", "pos_a_deg", "pos_e_deg",  "pos_r_deg",
+                               "echo_a",     "echo_e",    "echo_r",     "state"};
     if (trace) report["trace"] = trace_rows;
     const auto& bs = bus.stats();
     report["bus_stats"] = {{"frames_written", bs.frames_written},

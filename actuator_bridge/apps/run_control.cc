@@ -5,7 +5,9 @@
 namespace hgv::can {
 namespace {
 volatile std::sig_atomic_t g_stop = 0;
-void OnSignal(int) { g_stop = 1; }
+void OnSignal(int) {
+  g_stop = 1;
+}
 }  // namespace
 
 void InstallStopHandlers() {
@@ -16,6 +18,8 @@ void InstallStopHandlers() {
   sigaction(SIGTERM, &sa, nullptr);
 }
 
-bool StopRequested() { return g_stop != 0; }
+bool StopRequested() {
+  return g_stop != 0;
+}
 
 }  // namespace hgv::can

@@ -48,14 +48,20 @@ nlohmann::json Stats(const hgv::can::ServoEmulator& emu) {
     for (int r = 0; r < hgv::can::kRejectReasonCount; ++r) {
       rejected[hgv::can::RejectReasonName(static_cast<RejectReason>(r))] = c.commands_rejected[r];
     }
-    j[hgv::can::SurfaceName(i)] = {
-        {"commands_accepted", c.commands_accepted}, {"commands_rejected", rejected},
-        {"stale_commands", c.stale_commands},       {"fault_commands", c.fault_commands},
-        {"feedback_sent", c.feedback_sent},         {"heartbeats_sent", c.heartbeats_sent},
-        {"tx_would_block", c.tx_would_block},       {"command_timeouts", c.command_timeouts},
-        {"state", static_cast<int>(s.state)},       {"time_s", s.time_s},
-        {"last_step", s.last_step},                 {"position_deg", s.position_rad * kDegPerRad},
-        {"gain", s.applied.gain},                   {"bias_deg", s.applied.bias_rad * kDegPerRad}};
+    j[hgv::can::SurfaceName(i)] = {{"commands_accepted", c.commands_accepted},
+                                   {"commands_rejected", rejected},
+                                   {"stale_commands", c.stale_commands},
+                                   {"fault_commands", c.fault_commands},
+                                   {"feedback_sent", c.feedback_sent},
+                                   {"heartbeats_sent", c.heartbeats_sent},
+                                   {"tx_would_block", c.tx_would_block},
+                                   {"command_timeouts", c.command_timeouts},
+                                   {"state", static_cast<int>(s.state)},
+                                   {"time_s", s.time_s},
+                                   {"last_step", s.last_step},
+                                   {"position_deg", s.position_rad * kDegPerRad},
+                                   {"gain", s.applied.gain},
+                                   {"bias_deg", s.applied.bias_rad * kDegPerRad}};
   }
   return j;
 }
@@ -94,14 +100,14 @@ int main(int argc, char** argv) {
     if (!interface.empty()) mapping.bus.interface = interface;
     if (bitrate >= 0) mapping.bus.bitrate_emulation_bps = bitrate;
     if (!clock.empty()) {
-      emu_config.clock =
-          clock == "lockstep" ? hgv::can::EmulatorClock::kLockstep : hgv::can::EmulatorClock::kRealtime;
+      emu_config.clock = clock == "lockstep" ? hgv::can::EmulatorClock::kLockstep
+                                             : hgv::can::EmulatorClock::kRealtime;
     }
     if (!fault_profile.empty()) {
       emu_config.initial_profile = hgv::can::FindProfile(emu_config, fault_profile);
       if (emu_config.initial_profile < 0) {
-        std::cerr << "hgv_servo_emulator: --fault-profile: no profile '" << fault_profile
-                  << "' in " << config_file << "\n";
+        std::cerr << "hgv_servo_emulator: --fault-profile: no profile '" << fault_profile << "' in "
+                  << config_file << "\n";
         return 2;
       }
     }

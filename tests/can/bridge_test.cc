@@ -11,10 +11,10 @@
 namespace hgv::can {
 namespace {
 
-using test::kRad;
-using test::Rig;
 using std::chrono::milliseconds;
 using std::chrono::nanoseconds;
+using test::kRad;
+using test::Rig;
 
 int Rejected(const CanServoBridge& b, int surface, RejectReason r) {
   return static_cast<int>(b.Counters().surfaces[surface].rejected[static_cast<int>(r)]);
@@ -100,7 +100,8 @@ TEST(Bridge, NeutralFailSafeSendsTheConfiguredNeutral) {
   const test::Deg3 neutral = {0, 0, 1.5};
   for (int i = 0; i < 3; ++i) {
     CommandMessage m;
-    ServoCodec(rig.map.servos[i]).DecodeCommand(rig.last_seen.at(rig.map.servos[i].command.can_id).data.data(), &m);
+    ServoCodec(rig.map.servos[i])
+        .DecodeCommand(rig.last_seen.at(rig.map.servos[i].command.can_id).data.data(), &m);
     EXPECT_NEAR(m.deflection_rad / kRad, neutral[i], 1e-9);
     EXPECT_EQ(m.mode, CommandMode::kFailSafeNeutral);
   }
@@ -191,7 +192,7 @@ TEST(Bridge, WriteRefusedWithEnobufsIsRetriedWithConsecutiveCounters) {
   EXPECT_EQ(rig.bridge->Counters().tx_would_block, 3u);
   rig.ServiceEmulator();
   EXPECT_EQ(rig.emu->counters(0).commands_accepted, 1u);  // step 1 not out yet
-  rig.bridge->Poll(nanoseconds(0));  // retried
+  rig.bridge->Poll(nanoseconds(0));                       // retried
   rig.ServiceEmulator();
   rig.bridge->Poll(nanoseconds(0));
   EXPECT_EQ(rig.bridge->Feedback()[0].step, 1u);
@@ -278,15 +279,16 @@ TEST(Bridge, CountsEveryRejectedFrameByReason) {
   short_frame.dlc = 7;
   in.Send(short_frame);
   in.Send(in.Valid((c + 1) % 15, 1.0, 3, in.ch().heartbeat));  // another message's data ID
-  in.Send(in.Valid(15, 1.0, 3, fb));                            // P11 counter 15
-  in.Send(last);                                                // replayed: repeated counter
-  in.Send(in.Valid((c + 1) % 15, 40.0, 3, fb));                 // 40 deg: outside +-35
-  in.Send(in.Valid((c + 2) % 15, 1.0, 9, fb));                  // step 9 was never sent
-  in.Send(in.Valid((c + 2 + 5) % 15, 1.0, 3, fb));              // counter jumps by 5
+  in.Send(in.Valid(15, 1.0, 3, fb));                           // P11 counter 15
+  in.Send(last);                                               // replayed: repeated counter
+  in.Send(in.Valid((c + 1) % 15, 40.0, 3, fb));                // 40 deg: outside +-35
+  in.Send(in.Valid((c + 2) % 15, 1.0, 9, fb));                 // step 9 was never sent
+  in.Send(in.Valid((c + 2 + 5) % 15, 1.0, 3, fb));             // counter jumps by 5
 
-  for (RejectReason r : {RejectReason::kCrc, RejectReason::kDlc, RejectReason::kDataId,
-                         RejectReason::kCounterInvalid, RejectReason::kCounterRepeated,
-                         RejectReason::kRange, RejectReason::kStep, RejectReason::kCounterSkipped}) {
+  for (RejectReason r :
+       {RejectReason::kCrc, RejectReason::kDlc, RejectReason::kDataId,
+        RejectReason::kCounterInvalid, RejectReason::kCounterRepeated, RejectReason::kRange,
+        RejectReason::kStep, RejectReason::kCounterSkipped}) {
     EXPECT_EQ(Rejected(*rig.bridge, 2, r), 1) << RejectReasonName(r);
     EXPECT_EQ(Rejected(*rig.bridge, 0, r), 0) << RejectReasonName(r);
   }

@@ -4,8 +4,8 @@
 
 #include <array>
 #include <cmath>
-#include <memory>
 #include <map>
+#include <memory>
 #include <vector>
 
 #include "hgv/can/memory_bus.h"

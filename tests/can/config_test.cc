@@ -120,7 +120,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"clock: lockstep", "clock: sometimes", "emulator.clock"},
         BadCase{"gain: {before: 1, start: 0.5", "gain: {before: 1, start: 0",
                 "emulator.fault_profiles[1].surfaces.rudder.gain"},
-        BadCase{"mode: gain_bias", "mode: gain_bais", "emulator.fault_profiles[1].surfaces.rudder.mode"}));
+        BadCase{"mode: gain_bias", "mode: gain_bais",
+                "emulator.fault_profiles[1].surfaces.rudder.mode"}));
 
 TEST(CanConfig, MissingServoIsNamed) {
   const std::string path = ::testing::TempDir() + "/can_config_missing.yaml";

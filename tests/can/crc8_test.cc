@@ -11,7 +11,9 @@
 namespace hgv::can {
 namespace {
 
-uint8_t Crc(Crc8Kind kind, const std::vector<uint8_t>& d) { return ComputeCrc8(kind, d.data(), d.size()); }
+uint8_t Crc(Crc8Kind kind, const std::vector<uint8_t>& d) {
+  return ComputeCrc8(kind, d.data(), d.size());
+}
 
 // Bit by bit, MSB first, straight from the polynomial: no table.
 uint8_t BitwiseCrc(uint8_t poly, const std::vector<uint8_t>& data) {
@@ -76,9 +78,13 @@ TEST(Crc8, StreamingEqualsOnePass) {
 int UndetectedPatterns(Crc8Kind kind, int max_bits) {
   std::vector<uint8_t> frame = {0x5A, 0x13, 0xC4, 0x00, 0x7F, 0x81, 0x2E, 0};
   frame[7] = ComputeCrc8(kind, frame.data(), 7);
-  auto valid = [&](const std::vector<uint8_t>& f) { return ComputeCrc8(kind, f.data(), 7) == f[7]; };
+  auto valid = [&](const std::vector<uint8_t>& f) {
+    return ComputeCrc8(kind, f.data(), 7) == f[7];
+  };
   int undetected = 0;
-  auto flip = [](std::vector<uint8_t>& f, int bit) { f[bit / 8] ^= static_cast<uint8_t>(1 << (bit % 8)); };
+  auto flip = [](std::vector<uint8_t>& f, int bit) {
+    f[bit / 8] ^= static_cast<uint8_t>(1 << (bit % 8));
+  };
   for (int a = 0; a < 64; ++a) {
     std::vector<uint8_t> f = frame;
     flip(f, a);

@@ -45,7 +45,7 @@ std::map<uint32_t, Message> ReadDbc() {
       out[current] = Message{m[2], std::stoi(m[3]), {}};
     } else if (std::regex_search(line, m, sg)) {
       out[current].signals[m[1]] = Signal{std::stoi(m[2]), std::stoi(m[3]), m[4] == "1",
-                                          m[5] == "-", std::stod(m[6]), std::stod(m[7])};
+                                          m[5] == "-",     std::stod(m[6]), std::stod(m[7])};
     }
   }
   return out;
@@ -116,21 +116,24 @@ TEST_F(Dbc, SignalsDecodeWhatTheCodecEncoded) {
       EXPECT_NEAR(Sig(ch.feedback.can_id, "Rate", f), b.rate_radps / kRad, 0.05 + 1e-9);
 
       const HeartbeatMessage h{static_cast<ServoState>(rng() % 4),
-                               static_cast<ActiveFault>(rng() % 4), static_cast<uint8_t>(rng() % 16),
-                               gain(rng), deg(rng) * kRad};
+                               static_cast<ActiveFault>(rng() % 4),
+                               static_cast<uint8_t>(rng() % 16), gain(rng), deg(rng) * kRad};
       codec.EncodeHeartbeat(h, f.data());
       const uint32_t hb = ch.heartbeat.can_id;
       EXPECT_EQ(Sig(hb, "State", f), static_cast<int>(h.state));
       EXPECT_EQ(Sig(hb, "ActiveFault", f), static_cast<int>(h.fault));
-      EXPECT_EQ(Sig(hb, "PositionLimited", f), (h.error_flags & error_flags::kPositionLimited) ? 1 : 0);
+      EXPECT_EQ(Sig(hb, "PositionLimited", f),
+                (h.error_flags & error_flags::kPositionLimited) ? 1 : 0);
       EXPECT_EQ(Sig(hb, "RateLimited", f), (h.error_flags & error_flags::kRateLimited) ? 1 : 0);
-      EXPECT_EQ(Sig(hb, "CommandTimeout", f), (h.error_flags & error_flags::kCommandTimeout) ? 1 : 0);
-      EXPECT_EQ(Sig(hb, "CommandRejected", f), (h.error_flags & error_flags::kCommandRejected) ? 1 : 0);
+      EXPECT_EQ(Sig(hb, "CommandTimeout", f),
+                (h.error_flags & error_flags::kCommandTimeout) ? 1 : 0);
+      EXPECT_EQ(Sig(hb, "CommandRejected", f),
+                (h.error_flags & error_flags::kCommandRejected) ? 1 : 0);
       EXPECT_NEAR(Sig(hb, "Gain", f), h.gain, 0.0025 + 1e-9);
       EXPECT_NEAR(Sig(hb, "Bias", f), h.bias_rad / kRad, 0.005 + 1e-9);
 
-      const FaultCommandMessage fc{static_cast<FaultAction>(rng() % 5),
-                                   static_cast<uint8_t>(rng()), gain(rng), deg(rng) * kRad};
+      const FaultCommandMessage fc{static_cast<FaultAction>(rng() % 5), static_cast<uint8_t>(rng()),
+                                   gain(rng), deg(rng) * kRad};
       codec.EncodeFaultCommand(fc, f.data());
       const uint32_t fid = ch.fault.can_id;
       EXPECT_EQ(Sig(fid, "Action", f), static_cast<int>(fc.action));

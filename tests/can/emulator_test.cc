@@ -10,9 +10,9 @@
 namespace hgv::can {
 namespace {
 
+using std::chrono::nanoseconds;
 using test::kRad;
 using test::Rig;
-using std::chrono::nanoseconds;
 
 // Eqs. (41)-(43) as printed in the paper (rho in degrees).
 double Lambda(int i, double t) {

@@ -9,7 +9,9 @@ namespace {
 
 constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
 
-int64_t Ns(double seconds) { return static_cast<int64_t>(std::llround(seconds * 1e9)); }
+int64_t Ns(double seconds) {
+  return static_cast<int64_t>(std::llround(seconds * 1e9));
+}
 
 RejectReason ReasonOf(E2eStatus s) {
   switch (s) {
@@ -263,10 +265,9 @@ void CanServoBridge::HandleFeedback(int surface, const CanFrame& f) {
   fb.rate_radps = m.rate_radps;
   fb.step = step;
   fb.rx_time_ns = f.timestamp_ns > 0 ? f.timestamp_ns : bus_->NowNs();
-  fb.round_trip_ns =
-      ch.sent_step[step % Channel::kSentRing] == step
-          ? fb.rx_time_ns - ch.sent_ns[step % Channel::kSentRing]
-          : -1;
+  fb.round_trip_ns = ch.sent_step[step % Channel::kSentRing] == step
+                         ? fb.rx_time_ns - ch.sent_ns[step % Channel::kSentRing]
+                         : -1;
   ch.any_feedback = true;
   ch.unanswered_since_ns = -1;
   fb.feedback_stopped = false;

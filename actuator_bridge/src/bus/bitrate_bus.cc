@@ -39,12 +39,14 @@ void BitrateEmulatingBus::StartNextTransmission(int64_t now_ns) {
   const int64_t start = std::max(bus_free_ns_, now_ns);
   auto best = tx_queue_.end();
   for (auto it = tx_queue_.begin(); it != tx_queue_.end(); ++it) {
-    if (it->ready_ns <= start && (best == tx_queue_.end() || it->frame.id < best->frame.id)) best = it;
+    if (it->ready_ns <= start && (best == tx_queue_.end() || it->frame.id < best->frame.id))
+      best = it;
   }
   if (best == tx_queue_.end()) return;
   flight_ = *best;
   tx_queue_.erase(best);
-  flight_.ready_ns = start + FrameDurationNs(flight_.frame.dlc, flight_.frame.extended, bitrate_bps_);
+  flight_.ready_ns =
+      start + FrameDurationNs(flight_.frame.dlc, flight_.frame.extended, bitrate_bps_);
   bus_free_ns_ = flight_.ready_ns;
   in_flight_ = true;
 }
@@ -100,7 +102,8 @@ ReadResult BitrateEmulatingBus::Read(std::chrono::nanoseconds timeout) {
       return r;
     }
     if (r.status == ReadStatus::kIoError) return r;
-    if (NowNs() >= deadline && (rx_delayed_.empty() || rx_delayed_.front().frame.timestamp_ns > deadline)) {
+    if (NowNs() >= deadline &&
+        (rx_delayed_.empty() || rx_delayed_.front().frame.timestamp_ns > deadline)) {
       Pump();
       return ReadResult{};
     }

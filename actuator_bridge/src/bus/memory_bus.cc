@@ -45,7 +45,9 @@ void MemoryBusHub::Detach(MemoryBus* endpoint) {
   endpoints_.erase(std::remove(endpoints_.begin(), endpoints_.end(), endpoint), endpoints_.end());
 }
 
-MemoryBus::~MemoryBus() { hub_->Detach(this); }
+MemoryBus::~MemoryBus() {
+  hub_->Detach(this);
+}
 
 void MemoryBus::SetFilters(const std::vector<CanFilter>& filters) {
   std::lock_guard<std::mutex> lock(mutex_);

@@ -20,7 +20,9 @@ int64_t ClockNs(clockid_t id) {
   return static_cast<int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
 }
 
-std::string Errno(const char* what) { return std::string(what) + ": " + std::strerror(errno); }
+std::string Errno(const char* what) {
+  return std::string(what) + ": " + std::strerror(errno);
+}
 
 }  // namespace
 
@@ -34,7 +36,9 @@ bool KernelHasSocketCan() {
 SocketCanBus::SocketCanBus(std::string interface, SocketCanOptions options)
     : interface_(std::move(interface)), options_(options) {}
 
-SocketCanBus::~SocketCanBus() { Close(); }
+SocketCanBus::~SocketCanBus() {
+  Close();
+}
 
 void SocketCanBus::Open() {
   Close();
@@ -83,7 +87,8 @@ void SocketCanBus::Close() {
 }
 
 void SocketCanBus::SetFilters(const std::vector<CanFilter>& filters) {
-  if (fd_ < 0) throw CanBusError("SocketCAN interface '" + interface_ + "': SetFilters before Open");
+  if (fd_ < 0)
+    throw CanBusError("SocketCAN interface '" + interface_ + "': SetFilters before Open");
   std::vector<can_filter> raw;
   if (filters.empty()) raw.push_back({0, 0});  // zero filters would receive nothing
   for (const CanFilter& f : filters) {
@@ -188,6 +193,8 @@ ReadResult SocketCanBus::Read(std::chrono::nanoseconds timeout) {
   return Receive();
 }
 
-int64_t SocketCanBus::NowNs() const { return ClockNs(CLOCK_MONOTONIC); }
+int64_t SocketCanBus::NowNs() const {
+  return ClockNs(CLOCK_MONOTONIC);
+}
 
 }  // namespace hgv::can

@@ -18,8 +18,8 @@ actuator::PiecewiseRamp LoadRamp(const YamlReader& r, double scale, double healt
 }
 
 actuator::SurfaceFault LoadSurfaceFault(const YamlReader& r) {
-  r.CheckKeys({"mode", "gain", "bias_deg", "t_start_s", "stuck_position_deg",
-               "floating_time_constant_s"});
+  r.CheckKeys(
+      {"mode", "gain", "bias_deg", "t_start_s", "stuck_position_deg", "floating_time_constant_s"});
   actuator::SurfaceFault f;
   const std::string mode =
       r.Choice("mode", {"none", "gain_bias", "stuck", "floating"}, "gain_bias");
@@ -58,8 +58,8 @@ EmulatorConfig LoadEmulatorConfig(const YamlReader& root) {
   if (!root.Has("emulator")) return c;
   const YamlReader r = root.Child("emulator");
   r.CheckKeys({"clock", "servo_period_s", "feedback_period_s", "bandwidth_radps",
-               "position_limit_deg", "rate_limit_degps", "command_timeout_s", "command_timeout_failsafe",
-               "fault_profile", "fault_profiles"});
+               "position_limit_deg", "rate_limit_degps", "command_timeout_s",
+               "command_timeout_failsafe", "fault_profile", "fault_profiles"});
   c.clock = r.Choice("clock", {"lockstep", "realtime"}, "lockstep") == "lockstep"
                 ? EmulatorClock::kLockstep
                 : EmulatorClock::kRealtime;
@@ -81,7 +81,8 @@ EmulatorConfig LoadEmulatorConfig(const YamlReader& root) {
       NamedFaultProfile profile;
       profile.name = p.String("name");
       if (profile.name == "none") p.Fail("name", "'none' is built in (index 0)");
-      if (FindProfile(c, profile.name) >= 0) p.Fail("name", "duplicate profile '" + profile.name + "'");
+      if (FindProfile(c, profile.name) >= 0)
+        p.Fail("name", "duplicate profile '" + profile.name + "'");
       if (p.Bool("paper", false)) {
         if (p.Has("surfaces")) p.Fail("surfaces", "a paper profile takes no surfaces");
         profile.faults = actuator::PaperFaults();

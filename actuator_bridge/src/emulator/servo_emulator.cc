@@ -11,7 +11,9 @@ namespace {
 constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
 constexpr double kMaxCatchUpS = 10.0;  // a longer gap in servo time is jumped, not integrated
 
-int64_t Ns(double seconds) { return static_cast<int64_t>(std::llround(seconds * 1e9)); }
+int64_t Ns(double seconds) {
+  return static_cast<int64_t>(std::llround(seconds * 1e9));
+}
 
 RejectReason ReasonOf(E2eStatus s) {
   switch (s) {
@@ -154,10 +156,11 @@ void ServoEmulator::HandleCommand(int surface, const CanFrame& f, int64_t now) {
       n.next_feedback_ns = now;
     }
     n.status.command_rad = m.deflection_rad;
-    n.status.last_step = n.status.last_step < 0
-                             ? m.step
-                             : n.status.last_step +
-                                   static_cast<int16_t>(m.step - static_cast<uint16_t>(n.status.last_step));
+    n.status.last_step =
+        n.status.last_step < 0
+            ? m.step
+            : n.status.last_step +
+                  static_cast<int16_t>(m.step - static_cast<uint16_t>(n.status.last_step));
     return;
   }
   const double period = mapping_.timing.command_period_s;
@@ -170,8 +173,8 @@ void ServoEmulator::HandleCommand(int surface, const CanFrame& f, int64_t now) {
     SendFeedback(surface);
     return;
   }
-  const int64_t step = n.status.last_step +
-                       static_cast<int16_t>(m.step - static_cast<uint16_t>(n.status.last_step));
+  const int64_t step =
+      n.status.last_step + static_cast<int16_t>(m.step - static_cast<uint16_t>(n.status.last_step));
   if (step < n.status.last_step) {
     ++n.counters.stale_commands;
     return;
@@ -287,7 +290,8 @@ int64_t ServoEmulator::Service() {
     }
     if (config_.clock == EmulatorClock::kRealtime && n.started) {
       const int64_t period = Ns(config_.servo_period_s);
-      if (now - n.next_tick_ns > 100 * period) n.next_tick_ns = now;  // we were stopped: no catch-up
+      if (now - n.next_tick_ns > 100 * period)
+        n.next_tick_ns = now;  // we were stopped: no catch-up
       while (now >= n.next_tick_ns) {
         AdvanceTo(i, n.status.time_s + config_.servo_period_s);
         n.next_tick_ns += period;
@@ -303,7 +307,8 @@ int64_t ServoEmulator::Service() {
       n.next_heartbeat_ns = std::max(n.next_heartbeat_ns + Ns(t.heartbeat_period_s), now);
     }
     next = std::min(next, n.next_heartbeat_ns);
-    if (n.feedback_tx.pending() || n.heartbeat_tx.pending()) next = std::min(next, now + Ns(0.0005));
+    if (n.feedback_tx.pending() || n.heartbeat_tx.pending())
+      next = std::min(next, now + Ns(0.0005));
   }
   return next;
 }

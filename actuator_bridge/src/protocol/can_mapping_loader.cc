@@ -43,15 +43,15 @@ void LoadMessage(const YamlReader& r, MessageConfig* m) {
 
 // Keys a servo may set itself or inherit from `defaults`.
 const std::set<std::string> kChannelKeys = {
-    "byte_order",         "deflection_deg_per_bit", "rate_degps_per_bit",
-    "gain_per_bit",       "bias_deg_per_bit",       "command_range_deg",
+    "byte_order",         "deflection_deg_per_bit",    "rate_degps_per_bit",
+    "gain_per_bit",       "bias_deg_per_bit",          "command_range_deg",
     "feedback_range_deg", "feedback_rate_limit_degps", "neutral_deg"};
 
 void LoadChannelSettings(const YamlReader& r, ServoChannelConfig* s) {
   ScalingConfig& sc = s->scaling;
-  const std::string order = r.Choice(
-      "byte_order", {"little_endian", "big_endian"},
-      sc.byte_order == ByteOrder::kLittleEndian ? "little_endian" : "big_endian");
+  const std::string order =
+      r.Choice("byte_order", {"little_endian", "big_endian"},
+               sc.byte_order == ByteOrder::kLittleEndian ? "little_endian" : "big_endian");
   sc.byte_order = order == "little_endian" ? ByteOrder::kLittleEndian : ByteOrder::kBigEndian;
   sc.deflection_deg_per_bit = r.PositiveDouble("deflection_deg_per_bit", sc.deflection_deg_per_bit);
   sc.rate_degps_per_bit = r.PositiveDouble("rate_degps_per_bit", sc.rate_degps_per_bit);
@@ -97,8 +97,8 @@ CanMappingConfig LoadCanMapping(const YamlReader& root) {
   if (root.Has("e2e")) {
     const YamlReader r = root.Child("e2e");
     r.CheckKeys({"profile", "data_id_mode", "max_delta_counter"});
-    c.e2e.profile = r.Choice("profile", {"p11", "p22"}, "p11") == "p11" ? E2eProfile::kP11
-                                                                       : E2eProfile::kP22;
+    c.e2e.profile =
+        r.Choice("profile", {"p11", "p22"}, "p11") == "p11" ? E2eProfile::kP11 : E2eProfile::kP22;
     c.e2e.data_id_mode = r.Choice("data_id_mode", {"both", "nibble"}, "nibble") == "both"
                              ? DataIdMode::kBoth
                              : DataIdMode::kNibble;
@@ -164,8 +164,8 @@ void ValidateCanMapping(const CanMappingConfig& c, const std::string& source) {
       const std::string key = base + "." + kMessageNames[k];
       auto [it, inserted] = seen.emplace(m.can_id, key);
       if (!inserted) {
-        Fail(source, key + ".id", "identifier " + std::to_string(m.can_id) + " already used by " +
-                                      it->second);
+        Fail(source, key + ".id",
+             "identifier " + std::to_string(m.can_id) + " already used by " + it->second);
       }
       if (c.e2e.profile == E2eProfile::kP11 && c.e2e.data_id_mode == DataIdMode::kNibble &&
           m.data_id > 0x0FFF) {
@@ -179,8 +179,7 @@ void ValidateCanMapping(const CanMappingConfig& c, const std::string& source) {
       }
     };
     fits16(s.command_min_deg, s.command_max_deg, sc.deflection_deg_per_bit, "command_range_deg");
-    fits16(s.feedback_min_deg, s.feedback_max_deg, sc.deflection_deg_per_bit,
-           "feedback_range_deg");
+    fits16(s.feedback_min_deg, s.feedback_max_deg, sc.deflection_deg_per_bit, "feedback_range_deg");
     fits16(-s.feedback_rate_limit_degps, s.feedback_rate_limit_degps, sc.rate_degps_per_bit,
            "feedback_rate_limit_degps");
     if (s.neutral_deg < s.command_min_deg || s.neutral_deg > s.command_max_deg) {

@@ -46,9 +46,8 @@ uint8_t E2eCrc(const E2eConfig& config, const MessageConfig& message, const uint
   if (config.profile == E2eProfile::kP11) {
     Crc8 crc(Crc8Kind::kSaeJ1850);
     crc.Update(static_cast<uint8_t>(message.data_id & 0xFF));
-    crc.Update(config.data_id_mode == DataIdMode::kBoth
-                   ? static_cast<uint8_t>(message.data_id >> 8)
-                   : uint8_t{0});
+    crc.Update(config.data_id_mode == DataIdMode::kBoth ? static_cast<uint8_t>(message.data_id >> 8)
+                                                        : uint8_t{0});
     if (dlc > 1) crc.Update(data + 1, dlc - 1u);
     return crc.Finish();
   }

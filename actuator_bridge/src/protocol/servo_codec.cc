@@ -25,8 +25,12 @@ bool InRange(double value, double lo, double hi, double per_bit) {
   return value >= lo - 0.5 * per_bit && value <= hi + 0.5 * per_bit;
 }
 
-void PutS16(uint8_t* p, int16_t v, ByteOrder order) { PutU16(p, static_cast<uint16_t>(v), order); }
-int16_t GetS16(const uint8_t* p, ByteOrder order) { return static_cast<int16_t>(GetU16(p, order)); }
+void PutS16(uint8_t* p, int16_t v, ByteOrder order) {
+  PutU16(p, static_cast<uint16_t>(v), order);
+}
+int16_t GetS16(const uint8_t* p, ByteOrder order) {
+  return static_cast<int16_t>(GetU16(p, order));
+}
 
 EncodeStatus Status(bool saturated) {
   return saturated ? EncodeStatus::kSaturated : EncodeStatus::kOk;
@@ -120,7 +124,8 @@ DecodeStatus ServoCodec::DecodeCommand(const uint8_t* data, CommandMessage* m) c
   m->deflection_rad = deg / kDegPerRad;
   m->step = GetU16(data + 4, s.byte_order);
   m->mode = static_cast<CommandMode>(data[6]);
-  if (data[6] > static_cast<uint8_t>(CommandMode::kFailSafeNeutral)) return DecodeStatus::kOutOfRange;
+  if (data[6] > static_cast<uint8_t>(CommandMode::kFailSafeNeutral))
+    return DecodeStatus::kOutOfRange;
   if (!InRange(deg, c_.command_min_deg, c_.command_max_deg, s.deflection_deg_per_bit)) {
     return DecodeStatus::kOutOfRange;
   }

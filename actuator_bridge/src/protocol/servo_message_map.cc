@@ -16,8 +16,7 @@ const MessageConfig& MessageOf(const ServoChannelConfig& channel, ServoMessageKi
   }
 }
 
-std::optional<ServoMessageRef> LookupServoMessage(const CanMappingConfig& config,
-                                                  uint32_t can_id) {
+std::optional<ServoMessageRef> LookupServoMessage(const CanMappingConfig& config, uint32_t can_id) {
   for (int i = 0; i < kSurfaceCount; ++i) {
     for (ServoMessageKind k : {ServoMessageKind::kCommand, ServoMessageKind::kFeedback,
                                ServoMessageKind::kHeartbeat, ServoMessageKind::kFault}) {
@@ -28,8 +27,7 @@ std::optional<ServoMessageRef> LookupServoMessage(const CanMappingConfig& config
 }
 
 std::vector<CanFilter> ServoFilters(const CanMappingConfig& config,
-                                    const std::vector<ServoMessageKind>& kinds,
-                                    unsigned surfaces) {
+                                    const std::vector<ServoMessageKind>& kinds, unsigned surfaces) {
   std::vector<CanFilter> filters;
   for (int i = 0; i < kSurfaceCount; ++i) {
     if ((surfaces & (1u << i)) == 0) continue;

@@ -96,7 +96,9 @@ double YamlReader::ParseDouble(const YAML::Node& n, const std::string& key) cons
   return v;
 }
 
-double YamlReader::Double(const std::string& key) const { return ParseDouble(Get(key), key); }
+double YamlReader::Double(const std::string& key) const {
+  return ParseDouble(Get(key), key);
+}
 double YamlReader::Double(const std::string& key, double fallback) const {
   return Has(key) ? Double(key) : fallback;
 }
@@ -105,7 +107,9 @@ double YamlReader::PositiveDouble(const std::string& key, double fallback) const
   if (!(v > 0.0)) Fail(key, "must be > 0, got " + std::to_string(v));
   return v;
 }
-int64_t YamlReader::Integer(const std::string& key) const { return ParseInteger(Get(key), key); }
+int64_t YamlReader::Integer(const std::string& key) const {
+  return ParseInteger(Get(key), key);
+}
 int64_t YamlReader::Integer(const std::string& key, int64_t fallback) const {
   return Has(key) ? Integer(key) : fallback;
 }
@@ -144,7 +148,8 @@ std::vector<double> YamlReader::Doubles(const std::string& key, size_t count) co
     Fail(key, "expected a list of " + std::to_string(count) + " numbers");
   }
   std::vector<double> out;
-  for (size_t i = 0; i < count; ++i) out.push_back(ParseDouble(n[i], key + "[" + std::to_string(i) + "]"));
+  for (size_t i = 0; i < count; ++i)
+    out.push_back(ParseDouble(n[i], key + "[" + std::to_string(i) + "]"));
   return out;
 }
 
@@ -154,7 +159,8 @@ std::vector<int64_t> YamlReader::Integers(const std::string& key, size_t count) 
     Fail(key, "expected a list of " + std::to_string(count) + " integers");
   }
   std::vector<int64_t> out;
-  for (size_t i = 0; i < count; ++i) out.push_back(ParseInteger(n[i], key + "[" + std::to_string(i) + "]"));
+  for (size_t i = 0; i < count; ++i)
+    out.push_back(ParseInteger(n[i], key + "[" + std::to_string(i) + "]"));
   return out;
 }
 

@@ -22,8 +22,11 @@ PY
       ip link add dev "$dev" type vcan 2>/dev/null || return 1
     fi
     ip link set up "$dev" 2>/dev/null || return 1
+    # Without echo the CAN core loops frames back before the qdisc and tc netem has no effect.
+    ip link show "$dev" | grep -q ECHO || return 1
   done
   modprobe sch_netem 2>/dev/null || true
+  tc qdisc show dev vcan0 >/dev/null 2>&1 || return 1
   return 0
 }
 

@@ -49,7 +49,7 @@ class BitrateEmulatingBus final : public CanBus {
   int64_t bus_free_ns_ = 0;
   std::deque<Pending> tx_queue_;
   bool in_flight_ = false;
-  Pending flight_{};          // ready_ns = completion time
+  Pending flight_{};                   // ready_ns = completion time
   std::deque<ReadResult> rx_delayed_;  // frame.timestamp_ns = completion time
 };
 

@@ -31,9 +31,9 @@ enum class ReadStatus { kFrame, kBusError, kTimeout, kIoError };
 
 struct ReadResult {
   ReadStatus status = ReadStatus::kTimeout;
-  CanFrame frame;         // kFrame
-  BusErrorReport error;   // kBusError
-  int error_number = 0;   // kIoError: errno
+  CanFrame frame;        // kFrame
+  BusErrorReport error;  // kBusError
+  int error_number = 0;  // kIoError: errno
 };
 
 struct BusStats {

@@ -16,7 +16,8 @@ const char* SurfaceName(int surface);  // "aileron", "elevator", "rudder"
 enum class ByteOrder { kLittleEndian, kBigEndian };
 enum class E2eProfile { kP11, kP22 };
 // P11 only. kBoth: both data ID bytes enter the CRC. kNibble: the low byte enters the CRC and
-// bits 8..11 are sent in the high nibble of byte 1, so a wrong data ID is told apart from a bad CRC.
+// bits 8..11 are sent in the high nibble of byte 1, so a wrong data ID is told apart from a bad
+// CRC.
 enum class DataIdMode { kBoth, kNibble };
 enum class FailSafeMode { kHoldLast, kNeutral };
 
@@ -58,11 +59,11 @@ struct ServoChannelConfig {
 };
 
 struct TimingConfig {
-  double command_period_s = 0.001;     // one step; lockstep servos take step * period as time
-  double heartbeat_period_s = 0.05;    // servo heartbeat period
-  double heartbeat_timeout_s = 0.25;   // bridge: no heartbeat for this long -> servo silent
-  double feedback_timeout_s = 0.25;    // bridge: commands sent but no valid feedback this long
-  double command_timeout_s = 0.25;     // bridge: the caller stopped sending
+  double command_period_s = 0.001;    // one step; lockstep servos take step * period as time
+  double heartbeat_period_s = 0.05;   // servo heartbeat period
+  double heartbeat_timeout_s = 0.25;  // bridge: no heartbeat for this long -> servo silent
+  double feedback_timeout_s = 0.25;   // bridge: commands sent but no valid feedback this long
+  double command_timeout_s = 0.25;    // bridge: the caller stopped sending
 };
 
 struct FailSafeConfig {

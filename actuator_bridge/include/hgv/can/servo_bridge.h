@@ -43,16 +43,17 @@ constexpr uint32_t kBusOff = 0x8;           // controller reported bus-off
 }  // namespace failsafe_cause
 
 struct SurfaceFeedback {
-  bool valid = false;  // an accepted feedback exists and the servo is neither silent nor unanswering
+  bool valid =
+      false;  // an accepted feedback exists and the servo is neither silent nor unanswering
   double position_rad = 0.0;
   double rate_radps = 0.0;
-  uint32_t step = 0;            // the bridge step the servo echoed (16-bit echo, unwrapped)
-  int64_t rx_time_ns = 0;       // kernel receive time (bus clock, monotonic)
-  int64_t round_trip_ns = -1;   // rx_time_ns - when the command of `step` was handed to the bus
-  bool silent = false;          // heartbeat timed out
+  uint32_t step = 0;           // the bridge step the servo echoed (16-bit echo, unwrapped)
+  int64_t rx_time_ns = 0;      // kernel receive time (bus clock, monotonic)
+  int64_t round_trip_ns = -1;  // rx_time_ns - when the command of `step` was handed to the bus
+  bool silent = false;         // heartbeat timed out
   bool feedback_stopped = false;
   bool heartbeat_seen = false;
-  HeartbeatMessage heartbeat;   // last accepted heartbeat
+  HeartbeatMessage heartbeat;  // last accepted heartbeat
   int64_t heartbeat_rx_ns = 0;
 };
 
@@ -99,12 +100,12 @@ class CanServoBridge {
     static constexpr uint32_t kSentRing = 256;
     std::array<int64_t, kSentRing> sent_ns{};
     std::array<uint32_t, kSentRing> sent_step{};
-    uint32_t pending_step = 0;          // step of the command in command_tx
+    uint32_t pending_step = 0;  // step of the command in command_tx
     uint32_t last_written_step = 0;
     bool any_sent = false;
     bool any_feedback = false;
-    int64_t unanswered_since_ns = -1;   // first command written since the last feedback
-    int64_t last_heartbeat_ns = 0;      // or activation time
+    int64_t unanswered_since_ns = -1;  // first command written since the last feedback
+    int64_t last_heartbeat_ns = 0;     // or activation time
   };
 
   void HandleRead(const ReadResult& r);

@@ -49,7 +49,7 @@ struct HeartbeatMessage {
   ServoState state = ServoState::kInit;
   ActiveFault fault = ActiveFault::kNone;
   uint8_t error_flags = 0;
-  double gain = 1.0;  // lambda applied now
+  double gain = 1.0;      // lambda applied now
   double bias_rad = 0.0;  // rho applied now
 };
 struct FaultCommandMessage {

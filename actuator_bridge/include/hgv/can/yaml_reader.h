@@ -1,6 +1,7 @@
 #pragma once
-// Reading YAML config with errors that name the file and the key path ("servos.rudder.feedback.id").
-// Unknown keys are errors too, so that a misspelt key is not silently ignored.
+// Reading YAML config with errors that name the file and the key path
+// ("servos.rudder.feedback.id"). Unknown keys are errors too, so that a misspelt key is not
+// silently ignored.
 
 #include <yaml-cpp/yaml.h>
 
@@ -22,7 +23,7 @@ class YamlReader {
   static YamlReader LoadFile(const std::string& file);
 
   bool Has(const std::string& key) const;
-  YamlReader Child(const std::string& key) const;  // required map child
+  YamlReader Child(const std::string& key) const;                  // required map child
   std::vector<YamlReader> Sequence(const std::string& key) const;  // required sequence
   std::vector<std::string> Keys() const;
 
