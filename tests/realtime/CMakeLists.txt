@@ -30,3 +30,8 @@ target_compile_definitions(latency_tools_test PRIVATE
   HGV_LATENCY_SCRIPT="${PROJECT_SOURCE_DIR}/bench/realtime/scripts/latency_log.py"
   HGV_LATENCY_REPORT="$<TARGET_FILE:hgv_latency_report>")
 add_dependencies(latency_tools_test hgv_latency_report)
+
+# Real clock, ~0.2 s: a slowed cycle is always counted (no bound on the machine's speed).
+hgv_add_test(slowed_loop_test LABEL integration
+  SOURCES slowed_loop_test.cc
+  LIBS hgv_realtime)
