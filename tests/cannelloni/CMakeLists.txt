@@ -14,3 +14,7 @@ hgv_add_test(cannelloni_ping_test LABEL integration
 hgv_add_test(candump_log_test LABEL unit
   SOURCES candump_log_test.cc
   LIBS hgv_can_cannelloni)
+
+hgv_add_test(cannelloni_spec_test LABEL unit
+  SOURCES cannelloni_spec_test.cc
+  LIBS hgv_can_cannelloni)

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "hgv/can/cannelloni_bus.h"
+#include "hgv/can/cannelloni_spec.h"
 #include "hgv/can/socketcan_bus.h"
 #include "hgv/realtime/can_ping.h"
 #include "hgv/realtime/latency_report.h"
@@ -50,6 +51,8 @@ int main(int argc, char** argv) {
   app.add_option("--local-port", udp.local_port, "cannelloni: local UDP port (0: any)");
   app.add_option("--remote-address", udp.remote_address, "cannelloni: remote IPv4");
   app.add_option("--remote-port", udp.remote_port, "cannelloni: remote UDP port");
+  std::string spec;
+  app.add_option("--spec", spec, "cannelloni: local=IP:PORT,remote=IP:PORT[,batch=N] (overrides)");
   app.add_option("--count", ping.count, "timed pings");
   app.add_option("--warmup", ping.warmup, "untimed pings first");
   app.add_option("--rate", ping.rate_hz, "pings per second on absolute deadlines (0: flat out)");
@@ -65,6 +68,7 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, OnSignal);
 
   try {
+    if (!spec.empty()) udp = hgv::can::ParseCannelloniSpec(spec);
     std::cout << "real-time set-up: " << hgv::realtime::ApplyRealtimeOptions(rt).Summary() << "\n";
     auto make = [&](const hgv::can::CannelloniOptions& o) -> std::unique_ptr<hgv::can::CanBus> {
       if (backend == "socketcan") return std::make_unique<hgv::can::SocketCanBus>(interface);
