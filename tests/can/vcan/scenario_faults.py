@@ -57,18 +57,19 @@ rtt = r["round_trip_us"]
 S.check(rtt["count"] > 0 and rtt["min"] >= 800000,
         f"late answers still matched by step: round trip min {rtt.get('min', 0) / 1000:.0f} ms "
         f">= 2 x 400 ms")
-emu = S.emulator(name="emu_nodelay")
-r = S.probe("--lockstep", "--steps", "50", "--command-deg", "1,1,1", "--step-timeout-ms", "200")
+relaxed = S.relaxed_config("relaxed.yaml")
+emu = S.emulator(name="emu_nodelay", config=relaxed)
+r = S.probe("--lockstep", "--steps", "50", "--command-deg", "1,1,1", "--step-timeout-ms", "1000",
+            config=relaxed)
 S.stop(emu)
 S.check(r["steps_answered"] == 50 and r["counters"]["failsafe_entries"] == 0,
         "delay removed: every step answered, no fail-safe")
 
 # --- cansend: wrong CRC, counter, data ID, DLC, range; bus-off; a cangen flood ------------------
 S.section("frames injected with cansend and cangen while the bridge is paused")
-cfg = S.config_with("long_timeouts.yaml", [
-    # No keepalive (and so no servo answer) during the pause, however slow cansend is.
-    ("command_timeout_s: 0.25", "command_timeout_s: 40.0"),
-    ("command_timeout_s: 0.5 ", "command_timeout_s: 50.0 ")])
+# Long timeouts: no keepalive (so no servo answer) during the pause however slow cansend is, and
+# no silence from a stalled guest that would resync the counters.
+cfg = S.relaxed_config("long_timeouts.yaml")
 # A raw socket of our own keeps the last rudder feedback and aileron command for the copies.
 tap = socket.socket(socket.AF_CAN, socket.SOCK_RAW, socket.CAN_RAW)
 tap.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4 << 20)

@@ -7,6 +7,7 @@ import math
 from vcan_lib import Scenario
 
 S = Scenario("servo loop on vcan")
+RELAXED = S.relaxed_config("relaxed.yaml")
 SURF = ["aileron", "elevator", "rudder"]
 
 
@@ -25,9 +26,9 @@ def simulate(sent_deg, period_s, substep_s=0.001, bandwidth=40.0, rate_limit=200
 
 # --- step by step -------------------------------------------------------------------------
 S.section("lockstep: 400 steps, sine commands, every feedback matched by its step")
-emu = S.emulator()
+emu = S.emulator(config=RELAXED)
 r = S.probe("--lockstep", "--steps", "400", "--command-deg", "1,-1,2", "--sine-amp-deg", "4",
-            "--sine-freq-hz", "2", "--trace", "--step-timeout-ms", "200")
+            "--sine-freq-hz", "2", "--trace", "--step-timeout-ms", "1000", config=RELAXED)
 S.stop(emu)
 trace = r["trace"]
 S.check(r["servos_seen"], "every servo's heartbeat seen before step 0")
@@ -63,10 +64,10 @@ def rho(i, t):
     return 0.0 if t < 4 else (a + b if t >= 9 else a + (t - 4) / 5 * b)
 
 
-cfg = S.config_with("t10ms.yaml", [("command_period_s: 0.001", "command_period_s: 0.01")])
+cfg = S.relaxed_config("t10ms.yaml", [("command_period_s: 0.001", "command_period_s: 0.01")])
 emu = S.emulator("--fault-profile", "paper", config=cfg)
 r = S.probe("--lockstep", "--steps", "1200", "--command-deg", "5,5,5", "--trace",
-            "--step-timeout-ms", "200", "--fault", "1000:rudder:gain_bias:0.5:2", config=cfg)
+            "--step-timeout-ms", "1000", "--fault", "1000:rudder:gain_bias:0.5:2", config=cfg)
 stats = S.stop(emu)
 S.check(r["steps_answered"] == 1200, f"1200 steps answered ({r['steps_answered']})")
 rows = {round((row[0] + 1) * 0.01, 2): row for row in r["trace"]}
@@ -75,11 +76,11 @@ for t in (3.5, 6.5, 8.5):
     for i in range(2 if t > 10 else 3):
         want = lam(i, t - tau) * u + rho(i, t - tau)  # the lag trails the ramp by tau
         got = rows[t][5 + i]
-        S.check(abs(got - want) < 0.02, f"t={t} s {SURF[i]}: {got:.2f} deg, "
+        S.check(got is not None and abs(got - want) < 0.02, f"t={t} s {SURF[i]}: {got} deg, "
                                         f"lambda u + rho of eq. (4{1 + i}) says {want:.2f}")
 for i, want in ((0, 0.4 * 5 + 9), (1, 0.5 * 5 + 9), (2, 0.5 * 5 + 2)):
     got = rows[12.0][5 + i]
-    S.check(abs(got - want) < 0.011, f"t=12 s {SURF[i]}: {got:.2f} deg, expected {want:.2f}"
+    S.check(got is not None and abs(got - want) < 0.011, f"t=12 s {SURF[i]}: {got} deg, expected {want:.2f}"
             + (" (fault command at 10 s: lambda 0.5, rho 2 deg)" if i == 2 else ""))
 hb = r["heartbeat"]
 S.check(abs(hb["aileron"]["gain"] - 0.4) < 0.003 and abs(hb["aileron"]["bias_deg"] - 9) < 0.006,
@@ -92,8 +93,9 @@ S.check(stats["rudder"]["fault_commands"] == 1, "the emulator took one fault com
 S.section("bit-rate emulation: worst-case frame time bounds the round trip from below")
 medians = {}
 for bitrate, frame_us in ((0, 0), (1000000, 135), (500000, 270)):
-    emu = S.emulator("--bitrate", str(bitrate), name=f"emu{bitrate}")
-    r = S.probe("--lockstep", "--steps", "300", "--command-deg", "1,1,1", "--step-timeout-ms", "200")
+    emu = S.emulator("--bitrate", str(bitrate), name=f"emu{bitrate}", config=RELAXED)
+    r = S.probe("--lockstep", "--steps", "300", "--command-deg", "1,1,1", "--step-timeout-ms",
+                "1000", config=RELAXED)
     S.stop(emu)
     rtt = r["round_trip_us"]
     medians[bitrate] = rtt["median"]

@@ -11,6 +11,7 @@ import time
 from vcan_lib import Scenario, crc8_j1850, read_candump_log
 
 S = Scenario("CAN tools on vcan")
+RELAXED = S.relaxed_config("relaxed.yaml")
 SURF = ["aileron", "elevator", "rudder"]
 
 
@@ -43,9 +44,9 @@ log = S.path("run.log")
 dump = subprocess.Popen(["candump", "-L", "vcan0"], stdout=open(log, "w"))
 S.procs.append(dump)
 time.sleep(0.3)
-emu = S.emulator()
+emu = S.emulator(config=RELAXED)
 r = S.probe("--lockstep", "--steps", "200", "--command-deg", "2,-3,4", "--sine-amp-deg", "3",
-            "--trace", "--step-timeout-ms", "200")
+            "--trace", "--step-timeout-ms", "1000", config=RELAXED)
 S.stop(emu)
 time.sleep(0.2)
 dump.send_signal(signal.SIGINT)
@@ -106,7 +107,7 @@ ready = S.path("pyservo.ready")
 py = S.spawn(["/usr/bin/python3", os.path.join(os.path.dirname(__file__), "python_servo.py"),
               "--stats", stats, "--ready-file", ready], ready_file=ready)
 r = S.probe("--lockstep", "--steps", "300", "--command-deg", "1,2,-3", "--sine-amp-deg", "5",
-            "--trace", "--step-timeout-ms", "300", "--wait-servos-s", "5")
+            "--trace", "--step-timeout-ms", "1000", "--wait-servos-s", "5", config=RELAXED)
 py.terminate()
 py.wait(timeout=10)
 import json

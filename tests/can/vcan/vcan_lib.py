@@ -91,6 +91,15 @@ class Scenario:
         open(path, "w").write(text)
         return path
 
+    def relaxed_config(self, name, replacements=()):
+        """Long timeouts, for scenarios about something else: a loaded host can stall the guest
+        for longer than the real 0.25 s timeouts."""
+        return self.config_with(name, [
+            ("heartbeat_timeout_s: 0.25", "heartbeat_timeout_s: 5.0"),
+            ("feedback_timeout_s: 0.25", "feedback_timeout_s: 5.0"),
+            ("command_timeout_s: 0.25", "command_timeout_s: 40.0"),
+            ("command_timeout_s: 0.5 ", "command_timeout_s: 50.0 "), *replacements])
+
     def sh(self, cmd, check=True):
         r = subprocess.run(cmd, shell=True, capture_output=True, text=True, timeout=60)
         if check and r.returncode != 0:
