@@ -158,7 +158,7 @@ BenchConfig ParseBenchConfig(const ScenarioConfig& config) {
       "environment", CanEnvironment::kAuto,
       {{"auto", CanEnvironment::kAuto}, {"host", CanEnvironment::kHost}, {"uml", CanEnvironment::kUml}});
   b.can.mapping = Resolve(can.String("mapping", "can/emulated_servos.yaml"), file);
-  if (!std::filesystem::is_regular_file(b.can.mapping)) {
+  if (b.actuator_path == ActuatorPath::kCan && !std::filesystem::is_regular_file(b.can.mapping)) {
     can.Fail("mapping", "file not found: " + b.can.mapping);
   }
   b.can.candump = can.Bool("candump", true);
