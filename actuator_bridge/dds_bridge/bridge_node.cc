@@ -76,7 +76,11 @@ void BridgeNode::RunSteps(std::uint64_t steps) {
   for (std::uint64_t k = 0; k < steps; ++k) {
     bool have = false;
     const auto ready = [&] {
-      while (!have && command_.Take(u_msg_)) have = u_msg_.stamp().step() == k;
+      while (!have && command_.Take(u_msg_)) {
+        have = u_msg_.stamp().step() == k;
+        // The controller re-sent the command of the step we answered: our feedback was lost.
+        if (k > 0 && u_msg_.stamp().step() == k - 1) feedback_.Write(fb_msg_);
+      }
       if (!have) bridge_.Poll(std::chrono::nanoseconds(0));  // heartbeats, timeouts
       return have;
     };
@@ -115,8 +119,10 @@ void BridgeNode::RunSteps(std::uint64_t steps) {
     if (!feedback_.Write(fb_msg_)) {
       throw dds::NodeError("actuator_feedback write refused at step " + std::to_string(k));
     }
-    node_.Beat(dds::NodeState::kRunning, k + 1,
-               "rejected frames " + std::to_string(bridge_.Counters().RejectedTotal()));
+    if (node_.BeatDue(dds::NodeState::kRunning)) {
+      node_.Beat(dds::NodeState::kRunning, k + 1,
+                 "rejected CAN frames " + std::to_string(bridge_.Counters().RejectedTotal()));
+    }
   }
 }
 

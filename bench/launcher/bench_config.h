@@ -56,6 +56,7 @@ struct BenchConfig {
     double silence_timeout_s = 5.0;  // no heartbeat for this long: the participant is silent
     double start_timeout_s = 120.0;  // processes up, discovered, matched and ready
     double step_timeout_s = 20.0;    // lockstep made no progress for this long
+    double resend_period_s = 1.0;    // a lockstep sample unanswered this long is sent again
   } supervision;
 
   struct Record {

@@ -71,7 +71,8 @@ std::vector<std::string> Run::NodeArgs(const char* exe, std::uint32_t run_id) co
           "--run-id", std::to_string(run_id),
           "--heartbeat-period", std::to_string(s.heartbeat_period_s),
           "--start-timeout", std::to_string(s.start_timeout_s),
-          "--step-timeout", std::to_string(s.step_timeout_s)};
+          "--step-timeout", std::to_string(s.step_timeout_s),
+          "--resend-period", std::to_string(s.resend_period_s)};
 }
 
 void Run::Start(std::uint32_t run_id, const std::string& tag) {

@@ -32,7 +32,7 @@
         <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
           <discovery_config>
-            <leaseDuration><sec>10</sec></leaseDuration>
+            <leaseDuration><sec>60</sec></leaseDuration>
             <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
           </discovery_config>
         </builtin>
@@ -44,7 +44,7 @@
       <rtps>
         <builtin>
           <discovery_config>
-            <leaseDuration><sec>10</sec></leaseDuration>
+            <leaseDuration><sec>60</sec></leaseDuration>
             <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
           </discovery_config>
         </builtin>

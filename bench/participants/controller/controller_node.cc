@@ -73,7 +73,11 @@ void ControllerNode::RunSteps(std::uint64_t steps, bench::ControllerKind kind) {
   for (std::uint64_t k = 0; k < steps; ++k) {
     bool have = false;
     const auto ready = [&] {
-      while (!have && measurement_.Take(m_msg_)) have = m_msg_.stamp().step() == k;
+      while (!have && measurement_.Take(m_msg_)) {
+        have = m_msg_.stamp().step() == k;
+        // The plant re-sent the measurement it has no answer to: our command was lost.
+        if (k > 0 && m_msg_.stamp().step() == k - 1) command_.Write(u_msg_);
+      }
       return have;
     };
     // The plant may stop early (diverged): then no more measurements come and the launcher stops us.

@@ -87,7 +87,7 @@ Eigen::Vector3d PlantNode::AwaitPositions(std::uint64_t k, double t_s) {
       return have;
     };
     if (!node_.WaitUntil(ready, node_.options().step_timeout_s, dds::NodeState::kRunning, k,
-                         "actuator_feedback from the bridge")) {
+                         "actuator_feedback from the bridge", [this] { measurement_.Write(m_msg_); })) {
       throw dds::NodeError("stopped");
     }
     return dds::ToVector(fb_msg_.position_rad());
@@ -97,7 +97,8 @@ Eigen::Vector3d PlantNode::AwaitPositions(std::uint64_t k, double t_s) {
     return have;
   };
   if (!node_.WaitUntil(ready, node_.options().step_timeout_s, dds::NodeState::kRunning, k,
-                       "surface_command from the controller")) {
+                       "surface_command from the controller",
+                       [this] { measurement_.Write(m_msg_); })) {
     throw dds::NodeError("stopped");
   }
   return actuators_.Step(dds::ToVector(cmd_msg_.command_rad()), t_s, dt_s_);
@@ -169,7 +170,10 @@ void PlantNode::RunSteps(std::uint64_t steps) {
       return truth_.Derivatives(s, deflection_rad_);
     };
     x_ = plant::Rk4Step(f, t, x_, h);
-    node_.Beat(dds::NodeState::kRunning, k + 1);
+    if (node_.BeatDue(dds::NodeState::kRunning)) {
+      node_.Beat(dds::NodeState::kRunning, k + 1,
+                 node_.resends() ? "resent " + std::to_string(node_.resends()) : "");
+    }
     if (Diverged(x_)) {
       diverged = true;
       ++k;

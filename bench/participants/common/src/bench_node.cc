@@ -31,6 +31,7 @@ void AddNodeOptions(CLI::App& app, NodeOptions& o) {
   app.add_option("--heartbeat-period", o.heartbeat_period_s, "s")->check(CLI::PositiveNumber);
   app.add_option("--start-timeout", o.start_timeout_s, "s")->check(CLI::PositiveNumber);
   app.add_option("--step-timeout", o.step_timeout_s, "s")->check(CLI::PositiveNumber);
+  app.add_option("--resend-period", o.resend_period_s, "s")->check(CLI::PositiveNumber);
 }
 
 BenchNode::BenchNode(const std::string& name, const NodeOptions& options)
@@ -66,12 +67,15 @@ bool BenchNode::stop_requested() {
   return stop_commanded_ || StopSignalled();
 }
 
+bool BenchNode::BeatDue(NodeState state) const {
+  return state != last_state_ ||
+         std::chrono::steady_clock::now() - last_beat_ >=
+             std::chrono::duration<double>(options_.heartbeat_period_s);
+}
+
 void BenchNode::Beat(NodeState state, std::uint64_t step, const std::string& detail) {
+  if (!BeatDue(state)) return;
   const auto now = std::chrono::steady_clock::now();
-  if (state == last_state_ && now - last_beat_ < std::chrono::duration<double>(
-                                                     options_.heartbeat_period_s)) {
-    return;
-  }
   last_state_ = state;
   last_beat_ = now;
   msg::Heartbeat hb;
@@ -103,14 +107,23 @@ msg::BenchControl BenchNode::WaitForStart(const std::function<bool()>& matched,
 }
 
 bool BenchNode::WaitUntil(const std::function<bool()>& ready, double timeout_s, NodeState state,
-                          std::uint64_t step, const std::string& what) {
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+                          std::uint64_t step, const std::string& what,
+                          const std::function<void()>& on_idle) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto deadline = start + std::chrono::duration<double>(timeout_s);
+  const auto resend = std::chrono::duration<double>(options_.resend_period_s);
+  auto next_resend = start + resend;
   while (true) {
     if (wakeup_.WaitFor(kPollSlice, ready)) return true;
     if (stop_requested()) return false;
     Beat(state, step);
-    if (std::chrono::steady_clock::now() > deadline) {
+    const auto now = std::chrono::steady_clock::now();
+    if (on_idle && now > next_resend) {
+      on_idle();
+      ++resends_;
+      next_resend = now + resend;
+    }
+    if (now > deadline) {
       throw NodeError("no " + what + " within " + std::to_string(timeout_s) + " s (step " +
                       std::to_string(step) + ")");
     }

@@ -28,6 +28,7 @@ struct NodeOptions {
   double heartbeat_period_s = 0.1;
   double start_timeout_s = 120.0;  // discovery, matching and the start command together
   double step_timeout_s = 10.0;    // a lockstep partner silent this long fails the run
+  double resend_period_s = 1.0;    // waiting this long, the chain re-sends its last sample
 };
 
 // --config, --qos, --participant-profile, --domain, --run-id, --heartbeat-period, --start-timeout, --step-timeout.
@@ -58,6 +59,8 @@ class BenchNode {
 
   // Heartbeat: at once when the state changes, else at most once per heartbeat period.
   void Beat(NodeState state, std::uint64_t step, const std::string& detail = "");
+  // Whether Beat(state, ...) would publish now: lets the step loop build a detail text only then.
+  bool BeatDue(NodeState state) const;
 
   // Reports `starting` until matched() holds, then `ready` until the launcher's start command for
   // this run arrives; returns it. Throws NodeError on timeout (naming describe_missing()) or stop.
@@ -65,15 +68,22 @@ class BenchNode {
                                  const std::function<std::string()>& describe_missing);
 
   // Waits until ready() holds, beating with (state, step). Returns false on stop; throws NodeError
-  // after timeout_s naming `what`.
+  // after timeout_s naming `what`. on_idle runs after every resend period (--resend-period)
+  // without success: the lockstep chain re-sends its last sample, so that a sample lost while
+  // the machine was stalled (a participant lease expiring under load, a match lost and found)
+  // cannot stall the run. Duplicates are recognised by their step and ignored.
   bool WaitUntil(const std::function<bool()>& ready, double timeout_s, NodeState state,
-                 std::uint64_t step, const std::string& what);
+                 std::uint64_t step, const std::string& what,
+                 const std::function<void()>& on_idle = nullptr);
 
   // Waits for the launcher's stop (after `done`), beating `done`, at most timeout_s.
   void WaitForStop(std::uint64_t step, double timeout_s);
 
   // Reports the failure on the heartbeat (the launcher shows it) and on stderr.
   void Fail(const std::string& message, std::uint64_t step);
+
+  // How often the chain re-sent a sample (reported on the heartbeat).
+  std::uint64_t resends() const { return resends_; }
 
  private:
   void PollControl();
@@ -88,6 +98,7 @@ class BenchNode {
   NodeState last_state_ = NodeState::kStarting;
   std::chrono::steady_clock::time_point last_beat_{};
   bool stop_commanded_ = false;
+  std::uint64_t resends_ = 0;
   bool started_ = false;
   msg::BenchControl start_;
 };
