@@ -27,7 +27,9 @@ add_library(hgv_can_protocol
   src/protocol/servo_message_map.cc
   src/protocol/yaml_reader.cc)
 target_include_directories(hgv_can_protocol PUBLIC ${HGV_CAN_INCLUDE})
-target_link_libraries(hgv_can_protocol PUBLIC hgv_can_bus yaml-cpp PRIVATE hgv_warnings)
+# The loader checks a cannelloni endpoint spec; the factory makes the bus.
+target_link_libraries(hgv_can_protocol PUBLIC hgv_can_bus yaml-cpp
+                                       PRIVATE hgv_can_cannelloni hgv_warnings)
 
 # The bridge's CAN half (used by the DDS bridge process).
 add_library(hgv_can_bridge
@@ -35,7 +37,8 @@ add_library(hgv_can_bridge
   src/bridge/bridge_counters.cc
   src/bridge/bus_factory.cc)
 target_include_directories(hgv_can_bridge PUBLIC ${HGV_CAN_INCLUDE})
-target_link_libraries(hgv_can_bridge PUBLIC hgv_can_protocol hgv_can_bus PRIVATE hgv_warnings)
+target_link_libraries(hgv_can_bridge PUBLIC hgv_can_protocol hgv_can_bus hgv_can_cannelloni
+                                     PRIVATE hgv_warnings)
 
 # Emulated servos: protocol + the shared actuator model.
 add_library(hgv_servo_emulator_core
@@ -45,8 +48,10 @@ target_include_directories(hgv_servo_emulator_core PUBLIC ${HGV_CAN_INCLUDE})
 target_link_libraries(hgv_servo_emulator_core
   PUBLIC hgv_can_protocol hgv_can_bridge hgv_actuator_model PRIVATE hgv_warnings)
 
-add_executable(hgv_servo_emulator apps/servo_emulator_main.cc apps/run_control.cc)
-target_link_libraries(hgv_servo_emulator PRIVATE hgv_servo_emulator_core CLI11::CLI11
+# hgv_realtime (bench/realtime, std only): process set-up and the servo hops of the latency log.
+add_executable(hgv_servo_emulator apps/servo_emulator_main.cc apps/run_control.cc
+                                  apps/emulator_latency.cc)
+target_link_libraries(hgv_servo_emulator PRIVATE hgv_servo_emulator_core hgv_realtime CLI11::CLI11
   nlohmann_json::nlohmann_json hgv_warnings)
 
 add_executable(hgv_can_bridge_probe apps/bridge_probe_main.cc apps/run_control.cc)

@@ -14,6 +14,8 @@
 #include "hgv/can/can_mapping_loader.h"
 #include "hgv/can/emulator_config.h"
 #include "hgv/can/servo_emulator.h"
+#include "hgv/realtime/process_setup.h"
+#include "emulator_latency.h"
 #include "run_control.h"
 
 namespace {
@@ -79,6 +81,13 @@ int main(int argc, char** argv) {
   double duration_s = 0.0;
   std::string stats_file;
   std::string ready_file;
+  bool peer = false;
+  std::string candump_log;
+  std::string candump_name = "can0";
+  std::string latency_log;
+  hgv::realtime::RealtimeOptions rt;
+  rt.lock_memory = false;
+  bool realtime = false;
   app.add_option("-c,--config", config_file, "CAN mapping YAML (with an emulator: section)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -91,6 +100,16 @@ int main(int argc, char** argv) {
   app.add_option("--duration-s", duration_s, "stop after this long (0: until SIGINT/SIGTERM)");
   app.add_option("--stats-json", stats_file, "write counters here on exit");
   app.add_option("--ready-file", ready_file, "touch this file once listening");
+  app.add_flag("--peer", peer,
+               "be the other end of the mapping's link (cannelloni: local and remote swapped)");
+  app.add_option("--candump-log", candump_log,
+                 "record the bus as a candump -L log here (for backends candump cannot watch)");
+  app.add_option("--candump-name", candump_name, "interface name in the candump log lines");
+  app.add_option("--latency-log", latency_log,
+                 "write the servo hops of the latency log here (bench/realtime/latency_log.h)");
+  app.add_flag("--realtime", realtime, "real-time process set-up: lock memory (warn if refused)");
+  app.add_option("--rt-fifo", rt.fifo_priority, "SCHED_FIFO priority 1..99 (0: default scheduler)");
+  app.add_option("--rt-cpus", rt.cpu_affinity, "CPU affinity (list of CPUs)");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -111,10 +130,21 @@ int main(int argc, char** argv) {
         return 2;
       }
     }
-    auto bus = hgv::can::MakeCanBus(mapping.bus, /*with_bitrate_emulation=*/true);
+    if (peer) mapping.bus = hgv::can::PeerBusConfig(mapping.bus);
+    if (realtime || rt.fifo_priority > 0 || !rt.cpu_affinity.empty()) {
+      rt.lock_memory = realtime;
+      const hgv::realtime::RealtimeReport report = hgv::realtime::ApplyRealtimeOptions(rt);
+      std::cerr << "hgv_servo_emulator: real-time set-up: " << report.Summary() << "\n";
+    }
+    auto bus = hgv::can::MakeCanBus(mapping.bus, /*with_bitrate_emulation=*/true, candump_log,
+                                    candump_name);
     bus->Open();
     hgv::can::ServoEmulator emu(mapping, emu_config, *bus, ParseSurfaces(surfaces));
     emu.Start();
+    hgv::can::EmulatorLatencyMarks marks(
+        emu, *bus,
+        latency_log.empty() ? nullptr
+                            : std::make_unique<hgv::realtime::LatencyLogWriter>(latency_log, 3));
     hgv::can::InstallStopHandlers();
     std::cerr << "hgv_servo_emulator: " << surfaces << " on " << bus->name() << ", clock "
               << (emu_config.clock == hgv::can::EmulatorClock::kLockstep ? "lockstep" : "realtime")
@@ -131,6 +161,7 @@ int main(int argc, char** argv) {
       const int64_t now = bus->NowNs();
       if (now >= end) break;
       const int64_t next = std::min(emu.Service(), end);
+      marks.AfterService();
       const int64_t wait = std::clamp<int64_t>(next - bus->NowNs(), 0, 50'000'000);
       const hgv::can::ReadResult r = bus->Read(std::chrono::nanoseconds(wait));
       if (r.status == hgv::can::ReadStatus::kIoError) {
@@ -138,7 +169,10 @@ int main(int argc, char** argv) {
         break;
       }
       emu.OnRead(r);
+      marks.AfterRead(r);
     }
+    marks.Close();
+    bus->Close();
     const nlohmann::json stats = Stats(emu);
     if (!stats_file.empty()) std::ofstream(stats_file) << stats.dump(2) << "\n";
     std::cerr << "hgv_servo_emulator: stopped\n";

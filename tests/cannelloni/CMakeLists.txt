@@ -18,3 +18,9 @@ hgv_add_test(candump_log_test LABEL unit
 hgv_add_test(cannelloni_spec_test LABEL unit
   SOURCES cannelloni_spec_test.cc
   LIBS hgv_can_cannelloni)
+
+# The backend chosen by config: loader, factory, peer link, bridge <-> emulated servos over UDP.
+hgv_add_test(cannelloni_backend_test LABEL integration
+  SOURCES cannelloni_backend_test.cc
+  LIBS hgv_can_bridge hgv_servo_emulator_core hgv_can_cannelloni)
+target_compile_definitions(cannelloni_backend_test PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <map>
+#include <stdexcept>
+
+#include "hgv/can/cannelloni_spec.h"
 
 namespace hgv::can {
 namespace {
@@ -87,8 +90,15 @@ CanMappingConfig LoadCanMapping(const YamlReader& root) {
   if (root.Has("bus")) {
     const YamlReader r = root.Child("bus");
     r.CheckKeys({"backend", "interface", "bitrate_emulation_bps"});
-    c.bus.backend = r.Choice("backend", {"socketcan", "memory"}, c.bus.backend);
+    c.bus.backend = r.Choice("backend", {"socketcan", "cannelloni", "memory"}, c.bus.backend);
     c.bus.interface = r.String("interface", c.bus.interface);
+    if (c.bus.backend == "cannelloni") {
+      try {
+        ParseCannelloniSpec(c.bus.interface);
+      } catch (const std::invalid_argument& e) {
+        r.Fail("interface", e.what());
+      }
+    }
     c.bus.bitrate_emulation_bps = r.Integer("bitrate_emulation_bps", 0);
     if (c.bus.bitrate_emulation_bps < 0 || c.bus.bitrate_emulation_bps > 1'000'000) {
       r.Fail("bitrate_emulation_bps", "must be 0 (off) or a classical CAN bit rate <= 1000000");

@@ -72,7 +72,10 @@ struct FailSafeConfig {
 };
 
 struct BusConfig {
-  std::string backend = "socketcan";  // "socketcan" (any interface name) or "memory"
+  // "socketcan" (interface: any interface name), "cannelloni" (CAN frames over UDP for hosts
+  // without SocketCAN or a remote gateway; interface: "local=IP:PORT,remote=IP:PORT[,batch=N]",
+  // see cannelloni_spec.h) or "memory" (tests).
+  std::string backend = "socketcan";
   std::string interface = "vcan0";
   // 0: off. 500000 or 1000000: the servo emulator delays and serializes frames as a real bus of
   // that bit rate would (worst-case bit stuffing), because vcan itself has no timing.
