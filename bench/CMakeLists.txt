@@ -47,3 +47,8 @@ foreach(part participants launcher)
     add_subdirectory(${part})
   endif()
 endforeach()
+
+# The latency benchmark (after the launcher: it runs the bench's loop through it).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/latency/CMakeLists.txt)
+  add_subdirectory(latency)
+endif()

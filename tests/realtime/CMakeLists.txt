@@ -35,3 +35,18 @@ add_dependencies(latency_tools_test hgv_latency_report)
 hgv_add_test(slowed_loop_test LABEL integration
   SOURCES slowed_loop_test.cc
   LIBS hgv_realtime)
+
+# The latency benchmark's arithmetic (bench/latency).
+if(TARGET hgv_latency_figures)
+  hgv_add_test(latency_figures_test LABEL unit
+    SOURCES latency_figures_test.cc
+    LIBS hgv_latency_figures)
+endif()
+
+# The bare DDS ping-pong with the bench's QoS file (two participants, one process).
+if(TARGET hgv_dds_ping)
+  hgv_add_test(dds_ping_test LABEL integration
+    SOURCES dds_ping_test.cc
+    LIBS hgv_dds_ping)
+  target_compile_definitions(dds_ping_test PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

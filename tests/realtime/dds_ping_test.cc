@@ -1,0 +1,65 @@
+// The bare DDS ping-pong of the latency benchmark with the bench's own QoS file: every ping is
+// accounted for (answered or lost), each answer is timed both ways, and the two one-way times
+// make up the round trip (one clock on one host). No timing thresholds.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <thread>
+
+#include "dds_ping.h"
+
+namespace hgv::latency {
+namespace {
+
+const std::string kQos = std::string(HGV_SOURCE_DIR) + "/config/qos/hgv_qos.xml";
+
+TEST(DdsPing, EveryPingIsAnsweredOrCountedLostAndBothDirectionsAreTimed) {
+  DdsPingOptions o;
+  o.qos_file = kQos;
+  o.domain_id = 150 + static_cast<int>(getpid() % 50);
+  o.count = 300;
+  o.warmup = 20;
+  o.rate_hz = 1000.0;
+  o.timeout_s = 1.0;
+  std::atomic<bool> stop{false};
+  uint64_t answers = 0;
+  std::thread pong([&] { answers = RunDdsPong(o, stop); });
+  const DdsPingResult r = RunDdsPing(o);
+  stop = true;
+  pong.join();
+  EXPECT_EQ(r.sent, o.count);
+  EXPECT_EQ(r.rtt.count() + r.lost, r.sent);
+  EXPECT_GT(r.rtt.count(), 0u);
+  EXPECT_GE(answers, r.rtt.count());
+  EXPECT_EQ(r.forward.count(), r.rtt.count());
+  EXPECT_EQ(r.backward.count(), r.rtt.count());
+  EXPECT_EQ(r.forward.negative_count(), 0u);  // the pong's stamp is on the ping's clock
+  EXPECT_EQ(r.backward.negative_count(), 0u);
+  // forward + backward == rtt sample by sample, hence in the means (up to the histogram's
+  // exact sums: count, sum, min, max are exact).
+  EXPECT_NEAR(r.forward.mean_ns() + r.backward.mean_ns(), r.rtt.mean_ns(), 1.0);
+  EXPECT_LE(r.forward.max_ns(), r.rtt.max_ns());
+}
+
+TEST(DdsPing, MissingProfileFileAndNonsenseOptionsAreNamed) {
+  DdsPingOptions o;
+  o.qos_file = kQos;
+  o.count = 0;
+  EXPECT_THROW(RunDdsPing(o), std::invalid_argument);
+  o.count = 10;
+  o.timeout_s = 0.0;
+  EXPECT_THROW(RunDdsPing(o), std::invalid_argument);
+  o.timeout_s = 0.1;
+  o.qos_file = "/nonexistent/qos.xml";
+  try {
+    RunDdsPing(o);
+    FAIL();
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/qos.xml"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace hgv::latency
