@@ -172,10 +172,10 @@ BenchConfig ParseBenchConfig(const ScenarioConfig& config) {
   parts.Finish();
 
   Section sup = root.Sub("supervision");
-  b.supervision.heartbeat_period_s = sup.Number("heartbeat_period_s", 0.1, 0.01, 10.0);
-  b.supervision.silence_timeout_s = sup.Number("silence_timeout_s", 5.0, 0.1, 600.0);
+  b.supervision.heartbeat_period_s = sup.Number("heartbeat_period_s", 0.5, 0.01, 10.0);
+  b.supervision.silence_timeout_s = sup.Number("silence_timeout_s", 30.0, 0.1, 600.0);
   b.supervision.start_timeout_s = sup.Number("start_timeout_s", 120.0, 1.0, 3600.0);
-  b.supervision.step_timeout_s = sup.Number("step_timeout_s", 20.0, 0.1, 3600.0);
+  b.supervision.step_timeout_s = sup.Number("step_timeout_s", 60.0, 0.1, 3600.0);
   b.supervision.resend_period_s = sup.Number("resend_period_s", 1.0, 0.01, 600.0);
   if (b.supervision.silence_timeout_s <= 2.0 * b.supervision.heartbeat_period_s) {
     sup.Fail("silence_timeout_s", "must exceed two heartbeat periods");

@@ -52,10 +52,13 @@ struct BenchConfig {
   } participants;
 
   struct Supervision {
-    double heartbeat_period_s = 0.1;
-    double silence_timeout_s = 5.0;  // no heartbeat for this long: the participant is silent
+    // Heartbeats are as many DDS messages as lockstep steps inside a slow guest: keep them rare.
+    double heartbeat_period_s = 0.5;
+    // No heartbeat for this long: the participant is silent. Generous, because a user-mode-Linux
+    // guest on a loaded host can starve a process for seconds.
+    double silence_timeout_s = 30.0;
     double start_timeout_s = 120.0;  // processes up, discovered, matched and ready
-    double step_timeout_s = 20.0;    // lockstep made no progress for this long
+    double step_timeout_s = 60.0;    // lockstep made no progress for this long
     double resend_period_s = 1.0;    // a lockstep sample unanswered this long is sent again
   } supervision;
 

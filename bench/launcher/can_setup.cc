@@ -68,6 +68,8 @@ std::string PrepareCanMapping(const bench::ScenarioConfig& config, const bench::
   root["timing"]["heartbeat_timeout_s"] = wall_timeout_s;
   root["timing"]["feedback_timeout_s"] = wall_timeout_s;
   root["timing"]["command_timeout_s"] = wall_timeout_s;
+  // The servos' own command timeout must exceed the bridge's by its keepalive (emulator_config.h).
+  root["emulator"]["command_timeout_s"] = 1.25 * wall_timeout_s + 1.0;
   YAML::Node emu = root["emulator"];
   emu["clock"] = "lockstep";
   emu["servo_period_s"] = config.steps.plant_step_s;

@@ -4,8 +4,9 @@
   after the topic, loaded by name (no QoS value in the code). Why each topic has what it has:
   - measurement, surface_command, actuator_feedback: the lockstep chain. Only the newest sample
     matters (keep-last 1), but none may be lost (reliable: a lost sample would stall lockstep).
-    Deadline 100 ms: a few steps of the slowest lockstep cadence (about 6 ms per step inside
-    user-mode Linux); misses are counted and reported, not fatal.
+    Deadline 1 s: a few steps of the slowest lockstep cadence (50 to 200 ms per step inside
+    user-mode Linux on a loaded host); misses are counted and reported, not fatal. A shorter
+    deadline there only adds timer wake-ups to every step.
   - surface_command also carries the controller's liveliness (automatic, lease 2 s): the plant
     and the bridge watch it.
   - true_state, observer_estimate: the record. Every sample must reach the recorder (reliable,
@@ -57,7 +58,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec></max_blocking_time></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>100000000</nanosec></period></deadline>
+        <deadline><period><sec>1</sec></period></deadline>
       </qos>
     </data_writer>
     <data_reader profile_name="measurement">
@@ -65,7 +66,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>100000000</nanosec></period></deadline>
+        <deadline><period><sec>1</sec></period></deadline>
       </qos>
     </data_reader>
 
@@ -75,7 +76,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec></max_blocking_time></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>100000000</nanosec></period></deadline>
+        <deadline><period><sec>1</sec></period></deadline>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>2</sec></lease_duration>
           <announcement_period><sec>0</sec><nanosec>500000000</nanosec></announcement_period></liveliness>
       </qos>
@@ -85,7 +86,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>100000000</nanosec></period></deadline>
+        <deadline><period><sec>1</sec></period></deadline>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>2</sec></lease_duration></liveliness>
       </qos>
     </data_reader>
@@ -96,7 +97,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec></max_blocking_time></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>100000000</nanosec></period></deadline>
+        <deadline><period><sec>1</sec></period></deadline>
       </qos>
     </data_writer>
     <data_reader profile_name="actuator_feedback">
@@ -104,7 +105,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>100000000</nanosec></period></deadline>
+        <deadline><period><sec>1</sec></period></deadline>
       </qos>
     </data_reader>
 

@@ -153,7 +153,7 @@ TEST(LauncherHost, SilentParticipantEndsTheRunNamingIt) {
   const std::string config = dir + "/scenario.yaml";
   WriteText(config, PaperVariant(20.0, "[proposed]",
                                  BenchSection(kPlantPath +
-                                              "  supervision:\n    silence_timeout_s: 1.0\n")));
+                                              "  supervision:\n    heartbeat_period_s: 0.1\n    silence_timeout_s: 1.0\n")));
   pid_t victim = -1;
   const LauncherRun r = RunLauncher(
       config, dir + "/out",
