@@ -5,6 +5,13 @@ add_library(hgv_latency_figures bench_figures.cc)
 target_include_directories(hgv_latency_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hgv_latency_figures PUBLIC nlohmann_json::nlohmann_json PRIVATE hgv_warnings)
 
+# Real-time figures of a participant, the slow knob, and the launcher's merge of a run's latency
+# logs into latency.json, the histogram dump and PNG (no DDS).
+add_library(hgv_latency_run rt_stats.cc run_latency.cc)
+target_include_directories(hgv_latency_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hgv_latency_run PUBLIC hgv_realtime nlohmann_json::nlohmann_json
+                                      PRIVATE hgv_warnings)
+
 if(HGV_BUILD_DDS AND TARGET hgv_dds_node AND TARGET hil_launcher)
   add_library(hgv_dds_ping dds_ping.cc)
   target_include_directories(hgv_dds_ping PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

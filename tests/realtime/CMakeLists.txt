@@ -50,3 +50,10 @@ if(TARGET hgv_dds_ping)
     LIBS hgv_dds_ping)
   target_compile_definitions(dds_ping_test PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# The launcher's merge of a run's latency logs, on hand-made logs.
+if(TARGET hgv_latency_run)
+  hgv_add_test(run_latency_test LABEL unit
+    SOURCES run_latency_test.cc
+    LIBS hgv_latency_run)
+endif()
