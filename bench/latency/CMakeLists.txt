@@ -7,7 +7,7 @@ target_link_libraries(hgv_latency_figures PUBLIC nlohmann_json::nlohmann_json PR
 
 # Real-time figures of a participant, the slow knob, and the launcher's merge of a run's latency
 # logs into latency.json, the histogram dump and PNG (no DDS).
-add_library(hgv_latency_run rt_stats.cc run_latency.cc)
+add_library(hgv_latency_run rt_stats.cc run_latency.cc participant_rt.cc)
 target_include_directories(hgv_latency_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hgv_latency_run PUBLIC hgv_realtime nlohmann_json::nlohmann_json
                                       PRIVATE hgv_warnings)
