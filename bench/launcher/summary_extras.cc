@@ -39,11 +39,16 @@ nlohmann::json WriteSummary(const bench::ScenarioConfig& config, const bench::Be
   // The same scenario, same seed, by the model-in-the-loop runner: what lockstep must reproduce.
   nlohmann::json mil;
   for (const auto& r : results) {
-    bench::RunOptions o = bench::DefaultRunOptions(config, r.controller);
+    if (r.control_steps == 0) continue;
+    // A run that ended early is compared over the steps it ran.
+    bench::ScenarioConfig same_steps = config;
+    same_steps.duration_s = r.control_steps * config.steps.control_period_s;
+    bench::RunOptions o = bench::DefaultRunOptions(same_steps, r.controller);
     o.record_history = false;
-    const bench::RunResult m = bench::RunClosedLoop(config, o);
+    const bench::RunResult m = bench::RunClosedLoop(same_steps, o);
     nlohmann::json c;
     c["sigma_deg"] = m.sigma_deg;
+    c["compared_steps"] = r.control_steps;
     std::array<double, 3> diff{};
     for (int i = 0; i < 3; ++i) diff[i] = 100.0 * (r.sigma_deg[i] - m.sigma_deg[i]) / m.sigma_deg[i];
     c["lockstep_minus_mil_pct"] = diff;
