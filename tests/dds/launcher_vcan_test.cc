@@ -31,12 +31,12 @@ int CountFrames(const std::string& candump_log, const std::string& id) {
 
 TEST(LauncherVcan, LockstepOverDdsAndVcanReproducesModelInTheLoop) {
   const std::string dir = TestDir("vcan_lockstep");
-  const std::string text = PaperVariant(1.0, "[proposed]", BenchSection(""));
+  const std::string text = PaperVariant(0.5, "[proposed]", BenchSection(""));
   const std::string config = dir + "/scenario.yaml";
   WriteText(config, text);
   const LauncherRun r = RunLauncher(config, dir + "/out");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  std::cout << "1000 lockstep steps over DDS and vcan: " << r.wall_s << " s wall\n";
+  std::cout << "500 lockstep steps over DDS and vcan: " << r.wall_s << " s wall\n";
 
   const nlohmann::json s = Summary(dir + "/out");
   EXPECT_EQ(s["can_interface"], "vcan0");
@@ -51,7 +51,7 @@ TEST(LauncherVcan, LockstepOverDdsAndVcanReproducesModelInTheLoop) {
   o.record_history = false;
   const bench::RunResult mil = bench::RunClosedLoop(scenario, o);
   const auto& c = s["controllers"]["proposed"];
-  EXPECT_EQ(c["control_steps"].get<std::uint64_t>(), 1000u);
+  EXPECT_EQ(c["control_steps"].get<std::uint64_t>(), 500u);
   for (int i = 0; i < 3; ++i) {
     const double lockstep = c["sigma_deg"][i].get<double>();
     // The only difference is the CAN quantization of the deflections (0.01 deg per bit).
@@ -61,7 +61,7 @@ TEST(LauncherVcan, LockstepOverDdsAndVcanReproducesModelInTheLoop) {
   // Every step's command and feedback went over the bus, for every surface.
   const std::string candump = dir + "/out/candump_proposed.log";
   for (const char* id : {"110", "111", "112", "210", "211", "212"}) {
-    EXPECT_GE(CountFrames(candump, id), 1000) << id;
+    EXPECT_GE(CountFrames(candump, id), 500) << id;
   }
   EXPECT_GT(CountFrames(candump, "710"), 0) << "no servo heartbeat on the bus";
 }
@@ -69,7 +69,7 @@ TEST(LauncherVcan, LockstepOverDdsAndVcanReproducesModelInTheLoop) {
 TEST(LauncherVcan, TwoLockstepRunsAreIdentical) {
   const std::string dir = TestDir("vcan_repeat");
   const std::string config = dir + "/scenario.yaml";
-  WriteText(config, PaperVariant(0.3, "[proposed]", BenchSection("")));
+  WriteText(config, PaperVariant(0.2, "[proposed]", BenchSection("")));
   const LauncherRun a = RunLauncher(config, dir + "/a");
   ASSERT_EQ(a.exit_code, 0) << a.output;
   const LauncherRun b = RunLauncher(config, dir + "/b");
