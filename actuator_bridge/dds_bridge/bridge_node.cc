@@ -21,7 +21,9 @@ BridgeNode::BridgeNode(can::CanMappingConfig mapping, const dds::NodeOptions& op
   bridge_.Activate();
 }
 
-BridgeNode::~BridgeNode() { bridge_.Deactivate(); }
+BridgeNode::~BridgeNode() {
+  bridge_.Deactivate();
+}
 
 // DDS matched and every servo heard (heartbeats) on the bus.
 bool BridgeNode::Ready() {
@@ -87,8 +89,7 @@ void BridgeNode::RunSteps(std::uint64_t steps) {
     // The plant may end early (diverged): the launcher then stops us while we wait.
     if (!node_.WaitUntil(ready, 1e9, dds::NodeState::kRunning, k, "surface_command")) return;
 
-    const std::array<double, can::kSurfaceCount> u{u_msg_.command_rad()[0],
-                                                   u_msg_.command_rad()[1],
+    const std::array<double, can::kSurfaceCount> u{u_msg_.command_rad()[0], u_msg_.command_rad()[1],
                                                    u_msg_.command_rad()[2]};
     if (!bridge_.SendCommand(static_cast<std::uint32_t>(k), u)) {
       throw dds::NodeError(std::string("CAN bridge not active (") +

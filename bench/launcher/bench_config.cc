@@ -131,8 +131,9 @@ BenchConfig ParseBenchConfig(const ScenarioConfig& config) {
   Section root(config.bench, "bench", file);
 
   b.mode = root.Enum<std::string>("mode", "lockstep", {{"lockstep", "lockstep"}});
-  b.actuator_path = root.Enum<ActuatorPath>(
-      "actuator_path", ActuatorPath::kCan, {{"can", ActuatorPath::kCan}, {"plant", ActuatorPath::kPlant}});
+  b.actuator_path =
+      root.Enum<ActuatorPath>("actuator_path", ActuatorPath::kCan,
+                              {{"can", ActuatorPath::kCan}, {"plant", ActuatorPath::kPlant}});
 
   Section dds = root.Sub("dds");
   const YAML::Node domain = dds.Get("domain_id");
@@ -154,9 +155,10 @@ BenchConfig ParseBenchConfig(const ScenarioConfig& config) {
   if (b.can.interface.empty() || b.can.interface.size() > 15) {
     can.Fail("interface", "must be a network interface name (1 to 15 characters)");
   }
-  b.can.environment = can.Enum<CanEnvironment>(
-      "environment", CanEnvironment::kAuto,
-      {{"auto", CanEnvironment::kAuto}, {"host", CanEnvironment::kHost}, {"uml", CanEnvironment::kUml}});
+  b.can.environment = can.Enum<CanEnvironment>("environment", CanEnvironment::kAuto,
+                                               {{"auto", CanEnvironment::kAuto},
+                                                {"host", CanEnvironment::kHost},
+                                                {"uml", CanEnvironment::kUml}});
   b.can.mapping = Resolve(can.String("mapping", "can/emulated_servos.yaml"), file);
   if (b.actuator_path == ActuatorPath::kCan && !std::filesystem::is_regular_file(b.can.mapping)) {
     can.Fail("mapping", "file not found: " + b.can.mapping);
@@ -198,19 +200,27 @@ BenchConfig ParseBenchConfig(const ScenarioConfig& config) {
 
   const double ratio = config.steps.control_period_s / config.steps.plant_step_s;
   if (std::abs(ratio - 1.0) > 1e-9) {
-    root.Fail("mode", "lockstep runs one servo step per control step: steps.control_period_s must "
-                      "equal steps.plant_step_s");
+    root.Fail("mode",
+              "lockstep runs one servo step per control step: steps.control_period_s must "
+              "equal steps.plant_step_s");
   }
   return b;
 }
 
-const char* ToString(ActuatorPath path) { return path == ActuatorPath::kCan ? "can" : "plant"; }
-const char* ToString(Launch launch) { return launch == Launch::kLaunch ? "launch" : "external"; }
+const char* ToString(ActuatorPath path) {
+  return path == ActuatorPath::kCan ? "can" : "plant";
+}
+const char* ToString(Launch launch) {
+  return launch == Launch::kLaunch ? "launch" : "external";
+}
 const char* ToString(CanEnvironment e) {
   switch (e) {
-    case CanEnvironment::kAuto: return "auto";
-    case CanEnvironment::kHost: return "host";
-    case CanEnvironment::kUml: return "uml";
+    case CanEnvironment::kAuto:
+      return "auto";
+    case CanEnvironment::kHost:
+      return "host";
+    case CanEnvironment::kUml:
+      return "uml";
   }
   return "?";
 }

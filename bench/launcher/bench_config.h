@@ -64,7 +64,7 @@ struct BenchConfig {
 
   struct Record {
     double history_period_s = 0.01;  // decimation of the time histories (as the MIL runner)
-    int batch_steps = 50;  // steps per record sample (1..100, the IDL's bound)
+    int batch_steps = 50;            // steps per record sample (1..100, the IDL's bound)
   } record;
 
   struct Uml {

@@ -1,5 +1,6 @@
 #include "can_setup.h"
 
+#include <cmath>
 #include <fstream>
 
 #include <yaml-cpp/yaml.h>
@@ -70,6 +71,25 @@ std::string PrepareCanMapping(const bench::ScenarioConfig& config, const bench::
   root["timing"]["command_timeout_s"] = wall_timeout_s;
   // The servos' own command timeout must exceed the bridge's by its keepalive (emulator_config.h).
   root["emulator"]["command_timeout_s"] = 1.25 * wall_timeout_s + 1.0;
+  if (bench.participants.servo_emulator == bench::Launch::kLaunch) {
+    // The model-in-the-loop runner feeds the controller's u, before any limit, to the fault of
+    // eq. (14) and limits only the servo's position. Emulated servos must see the same u, so the
+    // command range becomes what the int16 field can carry (real servos keep their own range).
+    const double deg_per_bit =
+        root["defaults"]["deflection_deg_per_bit"]
+            ? root["defaults"]["deflection_deg_per_bit"].as<double>()
+            : 0.01;
+    const double range = std::floor(32767.0 * deg_per_bit * 0.98);
+    YAML::Node r(YAML::NodeType::Sequence);
+    r.push_back(-range);
+    r.push_back(range);
+    root["defaults"]["command_range_deg"] = r;
+    if (root["servos"] && root["servos"].IsMap()) {
+      for (auto s : root["servos"]) {
+        if (s.second["command_range_deg"]) s.second["command_range_deg"] = r;
+      }
+    }
+  }
   YAML::Node emu = root["emulator"];
   emu["clock"] = "lockstep";
   emu["servo_period_s"] = config.steps.plant_step_s;
@@ -110,8 +130,8 @@ std::string PrepareCanMapping(const bench::ScenarioConfig& config, const bench::
     (void)mapping;
     (void)emulator;
   } catch (const std::exception& e) {
-    throw bench::ConfigError(std::string("CAN mapping (from ") + bench.can.mapping + "): " +
-                             e.what());
+    throw bench::ConfigError(std::string("CAN mapping (from ") + bench.can.mapping +
+                             "): " + e.what());
   }
   return path;
 }

@@ -3,7 +3,8 @@
 // emulated_servos.yaml) with the scenario's own interface, step, servo parameters and faults
 // written into it, so that the emulated servos apply exactly what the model-in-the-loop runner
 // applies (faults as profile "scenario", lockstep clock, one servo substep per plant step), and
-// wall-clock timeouts that a slow lockstep step cannot trip.
+// wall-clock timeouts that a slow lockstep step cannot trip. With emulated servos the command
+// range is widened to the int16 field, because the model-in-the-loop runner limits positions only.
 
 #include <string>
 

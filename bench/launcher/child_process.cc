@@ -78,7 +78,8 @@ bool ChildProcess::Terminate(std::chrono::milliseconds grace) {
 std::string ChildProcess::ExitDescription() const {
   if (!exited_) return "running";
   if (term_signal_ != 0) {
-    return "killed by signal " + std::to_string(term_signal_) + " (" + strsignal(term_signal_) + ")";
+    return "killed by signal " + std::to_string(term_signal_) + " (" + strsignal(term_signal_) +
+           ")";
   }
   return "exited with code " + std::to_string(exit_code_);
 }

@@ -9,10 +9,10 @@
 #include <CLI/CLI.hpp>
 
 #include "bench_config.h"
+#include "can_setup.h"
 #include "hgv/bench/scenario_config.h"
 #include "hgv/dds/bench_node.h"
 #include "hgv/dds/participant.h"
-#include "can_setup.h"
 #include "session.h"
 #include "uml_guest.h"
 
@@ -61,8 +61,8 @@ int main(int argc, char** argv) {
     if (out.empty()) out = DefaultRunFolder(config.name);
     fs::create_directories(out);
     fs::create_directories(out + "/logs");
-    if (!inside_uml) fs::copy_file(config_path, out + "/config.yaml",
-                                   fs::copy_options::overwrite_existing);
+    if (!inside_uml)
+      fs::copy_file(config_path, out + "/config.yaml", fs::copy_options::overwrite_existing);
 
     const bool can = bench.actuator_path == hgv::bench::ActuatorPath::kCan;
     if (can) {

@@ -56,8 +56,8 @@ void Recorder::SendStop() {
 
 std::string Recorder::DdsErrors() const {
   std::string s;
-  for (const std::string& e : {control_.error(), heartbeat_.error(), true_state_.error(),
-                               estimate_.error()}) {
+  for (const std::string& e :
+       {control_.error(), heartbeat_.error(), true_state_.error(), estimate_.error()}) {
     if (!e.empty()) s += (s.empty() ? "" : "; ") + e;
   }
   return s;

@@ -9,12 +9,12 @@
 #include <memory>
 #include <vector>
 
+#include "can_setup.h"
 #include "child_process.h"
 #include "executables.h"
 #include "hgv/bench/report.h"
 #include "hgv/dds/bench_node.h"
 #include "recorder.h"
-#include "can_setup.h"
 #include "summary_extras.h"
 
 namespace hgv::launcher {
@@ -24,21 +24,26 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+double Seconds(Clock::duration d) {
+  return std::chrono::duration<double>(d).count();
+}
 
 struct Participant {
   std::string name;
-  bool dds = false;  // publishes a heartbeat
+  bool dds = false;                       // publishes a heartbeat
   std::unique_ptr<ChildProcess> process;  // null when external
 };
 
 class Run {
  public:
   Run(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
-      const SessionOptions& options, Recorder& recorder, int domain_id,
-      std::string mapping_path)
-      : config_(config), bench_(bench), options_(options), recorder_(recorder),
-        domain_id_(domain_id), mapping_path_(std::move(mapping_path)) {}
+      const SessionOptions& options, Recorder& recorder, int domain_id, std::string mapping_path)
+      : config_(config),
+        bench_(bench),
+        options_(options),
+        recorder_(recorder),
+        domain_id_(domain_id),
+        mapping_path_(std::move(mapping_path)) {}
 
   // Returns "" on success, else what went wrong (naming the participant).
   std::string Execute(std::uint32_t run_id, bench::ControllerKind kind, RunStats& stats);
@@ -63,6 +68,7 @@ class Run {
 
 std::vector<std::string> Run::NodeArgs(const char* exe, std::uint32_t run_id) const {
   const auto& s = bench_.supervision;
+  // clang-format off
   return {exe,
           "--config", config_.source_path,
           "--qos", bench_.dds.qos_profiles,
@@ -73,6 +79,7 @@ std::vector<std::string> Run::NodeArgs(const char* exe, std::uint32_t run_id) co
           "--start-timeout", std::to_string(s.start_timeout_s),
           "--step-timeout", std::to_string(s.step_timeout_s),
           "--resend-period", std::to_string(s.resend_period_s)};
+  // clang-format on
 }
 
 void Run::Start(std::uint32_t run_id, const std::string& tag) {
@@ -84,8 +91,8 @@ void Run::Start(std::uint32_t run_id, const std::string& tag) {
     Participant p{name, dds, nullptr};
     if (launch == bench::Launch::kLaunch) {
       const std::string log = logs + name + "_" + tag + ".log";
-      p.process = std::make_unique<ChildProcess>(name, std::move(argv), out.empty() ? log : out,
-                                                 log);
+      p.process =
+          std::make_unique<ChildProcess>(name, std::move(argv), out.empty() ? log : out, log);
     }
     parts_.push_back(std::move(p));
   };
@@ -264,7 +271,9 @@ std::string Run::Execute(std::uint32_t run_id, bench::ControllerKind kind, RunSt
   return error;
 }
 
-int AutoDomain() { return 1 + static_cast<int>(getpid() % 200); }
+int AutoDomain() {
+  return 1 + static_cast<int>(getpid() % 200);
+}
 
 }  // namespace
 
@@ -302,8 +311,8 @@ int RunSession(const bench::ScenarioConfig& config, const bench::BenchConfig& be
                            options.out_dir + "/history_" + bench::ToString(kind) + ".csv");
     if (!error.empty()) {
       std::cerr << "error: " << bench::ToString(kind) << " run: " << error << "\n"
-                << "the record so far (" << results.back().control_steps
-                << " steps) is kept in " << options.out_dir << "\n";
+                << "the record so far (" << results.back().control_steps << " steps) is kept in "
+                << options.out_dir << "\n";
     }
   }
   const double wall_s = Seconds(Clock::now() - t0);

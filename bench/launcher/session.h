@@ -13,9 +13,9 @@ namespace hgv::launcher {
 
 struct SessionOptions {
   std::string config_path;
-  std::string out_dir;          // exists
-  std::string environment;      // "host" or "user-mode-linux", for the summary
-  std::string stop_file;        // if it appears, stop as on Ctrl-C (the UML guest's Ctrl-C)
+  std::string out_dir;      // exists
+  std::string environment;  // "host" or "user-mode-linux", for the summary
+  std::string stop_file;    // if it appears, stop as on Ctrl-C (the UML guest's Ctrl-C)
 };
 
 // Returns the exit code: 0 complete, 1 a run failed (the record is kept), 130 interrupted.

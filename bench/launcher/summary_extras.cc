@@ -50,7 +50,8 @@ nlohmann::json WriteSummary(const bench::ScenarioConfig& config, const bench::Be
     c["sigma_deg"] = m.sigma_deg;
     c["compared_steps"] = r.control_steps;
     std::array<double, 3> diff{};
-    for (int i = 0; i < 3; ++i) diff[i] = 100.0 * (r.sigma_deg[i] - m.sigma_deg[i]) / m.sigma_deg[i];
+    for (int i = 0; i < 3; ++i)
+      diff[i] = 100.0 * (r.sigma_deg[i] - m.sigma_deg[i]) / m.sigma_deg[i];
     c["lockstep_minus_mil_pct"] = diff;
     mil[bench::ToString(r.controller)] = c;
   }

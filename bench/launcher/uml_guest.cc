@@ -67,12 +67,17 @@ int RunInsideUml(const bench::BenchConfig& bench, const std::string& config_path
          "M=/usr/lib/uml/modules/$(uname -r)/kernel\n"
          "insmod $M/net/can/can.ko; insmod $M/net/can/can-raw.ko\n"
          "insmod $M/drivers/net/can/dev/can-dev.ko; insmod $M/drivers/net/can/vcan.ko\n"
-         "ip link add dev " << iface << " type vcan && ip link set up " << iface << "\n"
-         "cd " << Quote(fs::current_path().string()) << "\n"
-         << Quote(kSelfExe) << " " << Quote(fs::absolute(config_path).string()) << " --out "
+         "ip link add dev "
+      << iface << " type vcan && ip link set up " << iface
+      << "\n"
+         "cd "
+      << Quote(fs::current_path().string()) << "\n"
+      << Quote(kSelfExe) << " " << Quote(fs::absolute(config_path).string()) << " --out "
       << Quote(fs::absolute(out_dir).string()) << " --inside-uml --stop-file " << Quote(stop)
       << "\n"
-         "echo $? > " << Quote(status) << "\n"
+         "echo $? > "
+      << Quote(status)
+      << "\n"
          "sync\n"
          "poweroff -f\n";
   }
@@ -81,11 +86,12 @@ int RunInsideUml(const bench::BenchConfig& bench, const std::string& config_path
   std::cout << "no " << iface << " on this host (kernel without SocketCAN): running the bench "
             << "inside user-mode Linux\n"
             << std::flush;
-  ChildProcess uml("user-mode-linux",
-                   {"/usr/bin/" + bench.uml.kernel, "mem=" + std::to_string(bench.uml.memory_mb) + "M",
-                    "root=/dev/root", "rootfstype=hostfs", "rootflags=/", "rw", "quiet",
-                    "init=" + init, "con=null", "con0=fd:0,fd:1"},
-                   "", uml_dir + "/console_err.log");
+  ChildProcess uml(
+      "user-mode-linux",
+      {"/usr/bin/" + bench.uml.kernel, "mem=" + std::to_string(bench.uml.memory_mb) + "M",
+       "root=/dev/root", "rootfstype=hostfs", "rootflags=/", "rw", "quiet", "init=" + init,
+       "con=null", "con0=fd:0,fd:1"},
+      "", uml_dir + "/console_err.log");
   bool asked_to_stop = false;
   while (uml.Running()) {
     if (dds::StopSignalled() && !asked_to_stop) {

@@ -93,12 +93,10 @@ TEST(BenchConfig, ErrorsNameTheKeyPathAndLine) {
 }
 
 TEST(BenchConfig, LockstepNeedsControlPeriodEqualToPlantStep) {
-  const std::string scenario =
-      std::regex_replace(Paper(), std::regex("control_period_s: [0-9.e-]+"),
-                         "control_period_s: 0.002");
+  const std::string scenario = std::regex_replace(
+      Paper(), std::regex("control_period_s: [0-9.e-]+"), "control_period_s: 0.002");
   const std::string e = ErrorOf("", scenario);
-  EXPECT_NE(e.find("steps.control_period_s must equal steps.plant_step_s"), std::string::npos)
-      << e;
+  EXPECT_NE(e.find("steps.control_period_s must equal steps.plant_step_s"), std::string::npos) << e;
 }
 
 }  // namespace

@@ -19,7 +19,9 @@ namespace {
 const std::string kQos = std::string(HGV_SOURCE_DIR) + "/config/qos/hgv_qos.xml";
 
 // A domain of its own, so that tests running in parallel never meet.
-int TestDomain(int offset) { return 1 + (getpid() * 7 + offset) % 200; }
+int TestDomain(int offset) {
+  return 1 + (getpid() * 7 + offset) % 200;
+}
 
 TEST(DdsPubSub, MeasurementCrossesBetweenParticipantsIntact) {
   Wakeup wakeup;
@@ -27,9 +29,9 @@ TEST(DdsPubSub, MeasurementCrossesBetweenParticipantsIntact) {
   DdsParticipant b(kQos, kParticipantProfileShm, TestDomain(0), "test_reader");
   TopicWriter<msg::MeasurementPubSubType> writer(a, kMeasurementTopic, &wakeup);
   TopicReader<msg::MeasurementPubSubType> reader(b, kMeasurementTopic, &wakeup);
-  ASSERT_TRUE(wakeup.WaitFor(std::chrono::seconds(10),
-                             [&] { return writer.matched() == 1 && reader.matched() == 1; }))
-      << "no discovery within 10 s";
+  ASSERT_TRUE(wakeup.WaitFor(std::chrono::seconds(10), [&] {
+    return writer.matched() == 1 && reader.matched() == 1;
+  })) << "no discovery within 10 s";
 
   msg::Measurement m;
   std::uint64_t seq = 0;

@@ -151,9 +151,12 @@ TEST(LauncherHost, KilledParticipantEndsTheRunNamingItAndKeepsTheRecord) {
 TEST(LauncherHost, SilentParticipantEndsTheRunNamingIt) {
   const std::string dir = TestDir("silent");
   const std::string config = dir + "/scenario.yaml";
-  WriteText(config, PaperVariant(20.0, "[proposed]",
-                                 BenchSection(kPlantPath +
-                                              "  supervision:\n    heartbeat_period_s: 0.1\n    silence_timeout_s: 1.0\n")));
+  WriteText(config,
+            PaperVariant(
+                20.0, "[proposed]",
+                BenchSection(
+                    kPlantPath +
+                    "  supervision:\n    heartbeat_period_s: 0.1\n    silence_timeout_s: 1.0\n")));
   pid_t victim = -1;
   const LauncherRun r = RunLauncher(
       config, dir + "/out",

@@ -80,7 +80,8 @@ void ControllerNode::RunSteps(std::uint64_t steps, bench::ControllerKind kind) {
       }
       return have;
     };
-    // The plant may stop early (diverged): then no more measurements come and the launcher stops us.
+    // The plant may stop early (diverged): then no more measurements come and the launcher stops
+    // us.
     bool got = false;
     try {
       got = node_.WaitUntil(ready, 1e9, dds::NodeState::kRunning, k, "measurement");
@@ -94,11 +95,11 @@ void ControllerNode::RunSteps(std::uint64_t steps, bench::ControllerKind kind) {
     }
     const double t = k * dt;
     const control::Reference& r = reference.current();
-    const control::ControllerInput input{
-        dds::ToVector(m_msg_.attitude_rad()), dds::ToVector(m_msg_.body_rates_radps()),
-        plant::AirData{m_msg_.dynamic_pressure_Pa(), m_msg_.mach(), m_msg_.V_mps(),
-                       m_msg_.gamma_rad()},
-        r};
+    const control::ControllerInput input{dds::ToVector(m_msg_.attitude_rad()),
+                                         dds::ToVector(m_msg_.body_rates_radps()),
+                                         plant::AirData{m_msg_.dynamic_pressure_Pa(), m_msg_.mach(),
+                                                        m_msg_.V_mps(), m_msg_.gamma_rad()},
+                                         r};
     const control::ControllerOutput& out = controller.Step(input, dt);
 
     dds::FillStamp(u_msg_.stamp(), k, t, run, command_seq_);

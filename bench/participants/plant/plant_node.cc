@@ -87,7 +87,8 @@ Eigen::Vector3d PlantNode::AwaitPositions(std::uint64_t k, double t_s) {
       return have;
     };
     if (!node_.WaitUntil(ready, node_.options().step_timeout_s, dds::NodeState::kRunning, k,
-                         "actuator_feedback from the bridge", [this] { measurement_.Write(m_msg_); })) {
+                         "actuator_feedback from the bridge",
+                         [this] { measurement_.Write(m_msg_); })) {
       throw dds::NodeError("stopped");
     }
     return dds::ToVector(fb_msg_.position_rad());
@@ -112,10 +113,10 @@ void PlantNode::RecordTrueState(std::uint64_t k, double t_s, const plant::Measur
   dds::ToArray(truth_.TrueDelta1(x_, deflection_rad_), x_msg_.delta1_true());
   // As the model-in-the-loop runner counts it: the nominal geometry, the positions acting now.
   const plant::AirData air = truth_.ComputeAirData(x_);
-  x_msg_.aero_clamped(plant::WingedConeCoefficients(
-                          air.mach, x_[plant::kAlpha], x_[plant::kBeta], x_.segment<3>(plant::kP),
-                          x_[plant::kV], config_.vehicle.span_m, config_.vehicle.chord_m,
-                          deflection_rad_, config_.aero_validity)
+  x_msg_.aero_clamped(plant::WingedConeCoefficients(air.mach, x_[plant::kAlpha], x_[plant::kBeta],
+                                                    x_.segment<3>(plant::kP), x_[plant::kV],
+                                                    config_.vehicle.span_m, config_.vehicle.chord_m,
+                                                    deflection_rad_, config_.aero_validity)
                           .clamped);
   batch_.samples().push_back(x_msg_);  // within the reserved capacity: no allocation
   if (batch_.samples().size() >= batch_steps_) FlushRecord(false, false, 0);

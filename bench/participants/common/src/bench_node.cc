@@ -8,7 +8,9 @@ namespace hgv::dds {
 
 namespace {
 std::atomic<bool> g_stop{false};
-void OnStopSignal(int) { g_stop = true; }
+void OnStopSignal(int) {
+  g_stop = true;
+}
 constexpr auto kPollSlice = std::chrono::milliseconds(50);
 }  // namespace
 
@@ -19,7 +21,9 @@ void InstallStopSignals() {
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
 }
-bool StopSignalled() { return g_stop.load(); }
+bool StopSignalled() {
+  return g_stop.load();
+}
 
 void AddNodeOptions(CLI::App& app, NodeOptions& o) {
   app.add_option("--config", o.config_path, "scenario YAML")->required()->check(CLI::ExistingFile);
@@ -39,7 +43,7 @@ BenchNode::BenchNode(const std::string& name, const NodeOptions& options)
   participant_ = std::make_unique<DdsParticipant>(options.qos_file, options.participant_profile,
                                                   options.domain_id, name);
   heartbeat_ = std::make_unique<TopicWriter<msg::HeartbeatPubSubType>>(*participant_,
-                                                                        kHeartbeatTopic, &wakeup_);
+                                                                       kHeartbeatTopic, &wakeup_);
   control_ = std::make_unique<TopicReader<msg::BenchControlPubSubType>>(
       *participant_, kBenchControlTopic, &wakeup_);
 }
@@ -68,9 +72,8 @@ bool BenchNode::stop_requested() {
 }
 
 bool BenchNode::BeatDue(NodeState state) const {
-  return state != last_state_ ||
-         std::chrono::steady_clock::now() - last_beat_ >=
-             std::chrono::duration<double>(options_.heartbeat_period_s);
+  return state != last_state_ || std::chrono::steady_clock::now() - last_beat_ >=
+                                     std::chrono::duration<double>(options_.heartbeat_period_s);
 }
 
 void BenchNode::Beat(NodeState state, std::uint64_t step, const std::string& detail) {
@@ -88,8 +91,8 @@ void BenchNode::Beat(NodeState state, std::uint64_t step, const std::string& det
 
 msg::BenchControl BenchNode::WaitForStart(const std::function<bool()>& matched,
                                           const std::function<std::string()>& describe_missing) {
-  const auto deadline = std::chrono::steady_clock::now() +
-                        std::chrono::duration<double>(options_.start_timeout_s);
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(options_.start_timeout_s);
   while (true) {
     if (stop_requested()) throw NodeError("stopped before the start");
     const bool ok = matched();
@@ -131,8 +134,7 @@ bool BenchNode::WaitUntil(const std::function<bool()>& ready, double timeout_s, 
 }
 
 void BenchNode::WaitForStop(std::uint64_t step, double timeout_s) {
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (!stop_requested() && std::chrono::steady_clock::now() < deadline) {
     Beat(NodeState::kDone, step);
     wakeup_.WaitFor(kPollSlice, [&] { return false; });

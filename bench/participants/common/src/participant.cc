@@ -3,10 +3,10 @@
 #include <mutex>
 #include <set>
 
+#include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <fastdds/dds/core/policy/QosPolicies.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
-#include <fastrtps/xmlparser/XMLProfileManager.h>
 
 #include "hgv/dds/topics.h"
 
@@ -76,10 +76,9 @@ void CheckQosProfiles(const std::string& qos_file, const std::string& participan
       XMLP_ret::XML_OK) {
     throw DdsError("participant profile '" + participant_profile + "' not found in " + qos_file);
   }
-  for (const char* topic :
-       {kMeasurementTopic, kTrueStateTopic, kSurfaceCommandTopic, kActuatorFeedbackTopic,
-        kObserverEstimateTopic, kFaultCommandTopic, kFaultAckTopic, kBenchControlTopic,
-        kHeartbeatTopic}) {
+  for (const char* topic : {kMeasurementTopic, kTrueStateTopic, kSurfaceCommandTopic,
+                            kActuatorFeedbackTopic, kObserverEstimateTopic, kFaultCommandTopic,
+                            kFaultAckTopic, kBenchControlTopic, kHeartbeatTopic}) {
     eprosima::fastrtps::PublisherAttributes pub;
     if (XMLProfileManager::fillPublisherAttributes(topic, pub, false) != XMLP_ret::XML_OK) {
       throw DdsError(std::string("data_writer QoS profile '") + topic + "' not found in " +
@@ -95,19 +94,32 @@ void CheckQosProfiles(const std::string& qos_file, const std::string& participan
 
 std::string QosPolicyName(std::uint32_t policy_id) {
   switch (policy_id) {
-    case fdds::DURABILITY_QOS_POLICY_ID: return "DURABILITY";
-    case fdds::DEADLINE_QOS_POLICY_ID: return "DEADLINE";
-    case fdds::LATENCYBUDGET_QOS_POLICY_ID: return "LATENCY_BUDGET";
-    case fdds::OWNERSHIP_QOS_POLICY_ID: return "OWNERSHIP";
-    case fdds::LIVELINESS_QOS_POLICY_ID: return "LIVELINESS";
-    case fdds::RELIABILITY_QOS_POLICY_ID: return "RELIABILITY";
-    case fdds::DESTINATIONORDER_QOS_POLICY_ID: return "DESTINATION_ORDER";
-    case fdds::HISTORY_QOS_POLICY_ID: return "HISTORY";
-    case fdds::RESOURCELIMITS_QOS_POLICY_ID: return "RESOURCE_LIMITS";
-    case fdds::PRESENTATION_QOS_POLICY_ID: return "PRESENTATION";
-    case fdds::DATAREPRESENTATION_QOS_POLICY_ID: return "DATA_REPRESENTATION";
-    case fdds::DISABLEPOSITIVEACKS_QOS_POLICY_ID: return "DISABLE_POSITIVE_ACKS";
-    default: return "policy #" + std::to_string(policy_id);
+    case fdds::DURABILITY_QOS_POLICY_ID:
+      return "DURABILITY";
+    case fdds::DEADLINE_QOS_POLICY_ID:
+      return "DEADLINE";
+    case fdds::LATENCYBUDGET_QOS_POLICY_ID:
+      return "LATENCY_BUDGET";
+    case fdds::OWNERSHIP_QOS_POLICY_ID:
+      return "OWNERSHIP";
+    case fdds::LIVELINESS_QOS_POLICY_ID:
+      return "LIVELINESS";
+    case fdds::RELIABILITY_QOS_POLICY_ID:
+      return "RELIABILITY";
+    case fdds::DESTINATIONORDER_QOS_POLICY_ID:
+      return "DESTINATION_ORDER";
+    case fdds::HISTORY_QOS_POLICY_ID:
+      return "HISTORY";
+    case fdds::RESOURCELIMITS_QOS_POLICY_ID:
+      return "RESOURCE_LIMITS";
+    case fdds::PRESENTATION_QOS_POLICY_ID:
+      return "PRESENTATION";
+    case fdds::DATAREPRESENTATION_QOS_POLICY_ID:
+      return "DATA_REPRESENTATION";
+    case fdds::DISABLEPOSITIVEACKS_QOS_POLICY_ID:
+      return "DISABLE_POSITIVE_ACKS";
+    default:
+      return "policy #" + std::to_string(policy_id);
   }
 }
 

@@ -6,11 +6,16 @@ namespace hgv::dds {
 
 const char* ToString(NodeState state) {
   switch (state) {
-    case NodeState::kStarting: return "starting";
-    case NodeState::kReady: return "ready";
-    case NodeState::kRunning: return "running";
-    case NodeState::kDone: return "done";
-    case NodeState::kFailed: return "failed";
+    case NodeState::kStarting:
+      return "starting";
+    case NodeState::kReady:
+      return "ready";
+    case NodeState::kRunning:
+      return "running";
+    case NodeState::kDone:
+      return "done";
+    case NodeState::kFailed:
+      return "failed";
   }
   return "unknown";
 }

@@ -31,7 +31,8 @@ struct NodeOptions {
   double resend_period_s = 1.0;    // waiting this long, the chain re-sends its last sample
 };
 
-// --config, --qos, --participant-profile, --domain, --run-id, --heartbeat-period, --start-timeout, --step-timeout.
+// --config, --qos, --participant-profile, --domain, --run-id, --heartbeat-period, --start-timeout,
+// --step-timeout.
 void AddNodeOptions(CLI::App& app, NodeOptions& options);
 
 // Installs SIGINT/SIGTERM handlers that set the process-wide stop flag.

@@ -31,8 +31,8 @@ inline constexpr const char* kParticipantProfileNetwork = "hgv_participant";
 class DdsParticipant {
  public:
   // Loads qos_file (once per process), then creates the participant from the participant
-  // profile `profile` on domain_id. `name` is the participant's name in discovery and in error messages.
-  // Throws DdsError naming the file or the profile.
+  // profile `profile` on domain_id. `name` is the participant's name in discovery and in error
+  // messages. Throws DdsError naming the file or the profile.
   DdsParticipant(const std::string& qos_file, const std::string& profile, int domain_id,
                  const std::string& name);
   ~DdsParticipant();

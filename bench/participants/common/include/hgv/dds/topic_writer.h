@@ -31,9 +31,9 @@ class TopicWriter {
       throw DdsError("data_writer QoS profile '" + name + "' (topic " + topic + ") not found in " +
                      participant.qos_file());
     }
-    writer_ = participant.publisher()->create_datawriter(
-        participant.GetTopic<PubSubType>(topic), qos, &listener_,
-        eprosima::fastdds::dds::StatusMask::all());
+    writer_ = participant.publisher()->create_datawriter(participant.GetTopic<PubSubType>(topic),
+                                                         qos, &listener_,
+                                                         eprosima::fastdds::dds::StatusMask::all());
     if (writer_ == nullptr) {
       throw DdsError("cannot create the writer of topic " + topic + " with profile '" + name +
                      "' (inconsistent QoS?)");
@@ -62,8 +62,9 @@ class TopicWriter {
   class Listener : public eprosima::fastdds::dds::DataWriterListener {
    public:
     Listener(TopicWriter* owner, Wakeup* wakeup) : owner_(owner), wakeup_(wakeup) {}
-    void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
-                                const eprosima::fastdds::dds::PublicationMatchedStatus& s) override {
+    void on_publication_matched(
+        eprosima::fastdds::dds::DataWriter*,
+        const eprosima::fastdds::dds::PublicationMatchedStatus& s) override {
       owner_->matched_ = s.current_count;
       if (wakeup_) wakeup_->Notify();
     }

@@ -27,7 +27,13 @@ inline constexpr std::uint8_t kCommandStart = 1;
 inline constexpr std::uint8_t kCommandStop = 2;
 
 // Heartbeat::state
-enum class NodeState : std::uint8_t { kStarting = 0, kReady = 1, kRunning = 2, kDone = 3, kFailed = 4 };
+enum class NodeState : std::uint8_t {
+  kStarting = 0,
+  kReady = 1,
+  kRunning = 2,
+  kDone = 3,
+  kFailed = 4
+};
 const char* ToString(NodeState state);
 
 // CLOCK_REALTIME in ns: the source timestamp of every sample.
@@ -46,6 +52,8 @@ inline void FillStamp(msg::Stamp& stamp, std::uint64_t step, double sim_time_s,
 inline void ToArray(const Eigen::Vector3d& v, std::array<double, 3>& out) {
   out = {v[0], v[1], v[2]};
 }
-inline Eigen::Vector3d ToVector(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+inline Eigen::Vector3d ToVector(const std::array<double, 3>& a) {
+  return {a[0], a[1], a[2]};
+}
 
 }  // namespace hgv::dds
