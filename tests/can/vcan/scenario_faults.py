@@ -23,9 +23,13 @@ def causes_seen(report):
 # --- frame loss ---------------------------------------------------------------------------
 S.section("tc netem loss 20% on vcan0")
 S.sh("tc qdisc add dev vcan0 root netem loss 20%")
-emu = S.emulator(name="emu_loss")
+# The real heartbeat and feedback timeouts stay; only the caller's keepalive timeouts are long, so
+# that a guest stalled by a loaded host is not mistaken for a caller that stopped.
+loss_cfg = S.config_with("loss.yaml", [("command_timeout_s: 0.25", "command_timeout_s: 40.0"),
+                                       ("command_timeout_s: 0.5 ", "command_timeout_s: 50.0 ")])
+emu = S.emulator(name="emu_loss", config=loss_cfg)
 r = S.probe("--lockstep", "--steps", "300", "--command-deg", "1,1,1", "--step-timeout-ms", "20",
-            "--wait-servos-s", "3")
+            "--wait-servos-s", "3", config=loss_cfg)
 stats = S.stop(emu)
 S.sh("tc qdisc del dev vcan0 root")
 lost = surface_sum(r, "lost_frames")

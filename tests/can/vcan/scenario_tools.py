@@ -15,6 +15,40 @@ RELAXED = S.relaxed_config("relaxed.yaml")
 SURF = ["aileron", "elevator", "rudder"]
 
 
+# A protocol-free ID. The sentinels replace fixed sleeps: the first proves candump is listening
+# before the traffic starts, the second that it has taken everything before we stop it. candump is
+# line-buffered (to see them arrive) with a large receive buffer (a guest stalled by a loaded host
+# must not drop frames).
+SENTINEL = 0x7F0
+
+
+class CandumpCapture:
+    def __init__(self, iface, path):
+        self.iface, self.path = iface, path
+        self.proc = subprocess.Popen(["stdbuf", "-oL", "candump", "-L", "-r", "4194304", iface],
+                                     stdout=open(path, "w"))
+        S.procs.append(self.proc)
+        self._sentinel(b"\x01")
+
+    def _sentinel(self, payload, timeout_s=20.0):
+        deadline = time.monotonic() + timeout_s
+        while payload not in [d for _, c, d in read_candump_log(self.path) if c == SENTINEL]:
+            if time.monotonic() > deadline:
+                raise RuntimeError(f"candump on {self.iface} never saw sentinel {payload.hex()}")
+            S.sh(f"cansend {self.iface} {SENTINEL:03X}#{payload.hex()}")
+            time.sleep(0.05)
+
+    def stop(self):
+        """The frames between the sentinels."""
+        self._sentinel(b"\x02")
+        self.proc.send_signal(signal.SIGINT)
+        self.proc.wait(timeout=10)
+        got = read_candump_log(self.path)
+        start = max(i for i, (_, c, d) in enumerate(got) if c == SENTINEL and d == b"\x01")
+        end = min(i for i, (_, c, d) in enumerate(got) if c == SENTINEL and d == b"\x02")
+        return [f for f in got[start + 1:end] if f[1] != SENTINEL]
+
+
 def read_dbc(path):
     """BO_/SG_ of the DBC -> {id: {signal: (start, length, signed, factor)}}, Intel only."""
     msgs, cur = {}, None
@@ -41,17 +75,16 @@ def signal_value(sig, data):
 # --- candump and the DBC ------------------------------------------------------------------
 S.section("candump logs a probe run; the DBC decodes the log; every frame's E2E checks")
 log = S.path("run.log")
-dump = subprocess.Popen(["candump", "-L", "vcan0"], stdout=open(log, "w"))
-S.procs.append(dump)
-time.sleep(0.3)
+capture = CandumpCapture("vcan0", log)
 emu = S.emulator(config=RELAXED)
 r = S.probe("--lockstep", "--steps", "200", "--command-deg", "2,-3,4", "--sine-amp-deg", "3",
             "--trace", "--step-timeout-ms", "1000", config=RELAXED)
 S.stop(emu)
-time.sleep(0.2)
-dump.send_signal(signal.SIGINT)
-dump.wait(timeout=10)
-frames = read_candump_log(log)
+frames = capture.stop()
+# canplayer below replays the log file: keep only the frames between the sentinels in it.
+with open(log, "w") as f:
+    for ts, cid, data in frames:
+        f.write(f"({ts:.6f}) vcan0 {cid:03X}#{data.hex().upper()}\n")
 count = {}
 for _, cid, _ in frames:
     count[cid] = count.get(cid, 0) + 1
@@ -84,16 +117,11 @@ for i in range(3):
 # --- canplayer ----------------------------------------------------------------------------
 S.section("canplayer replays the log onto vcan1; candump there sees the same frames")
 replay_log = S.path("replay.log")
-dump = subprocess.Popen(["candump", "-L", "vcan1"], stdout=open(replay_log, "w"))
-S.procs.append(dump)
-time.sleep(0.3)
+capture = CandumpCapture("vcan1", replay_log)
 t = time.monotonic()
 played = subprocess.run(["canplayer", "-I", log, "vcan1=vcan0"], capture_output=True, timeout=60)
 took = time.monotonic() - t
-time.sleep(0.3)
-dump.send_signal(signal.SIGINT)
-dump.wait(timeout=10)
-replayed = read_candump_log(replay_log)
+replayed = capture.stop()
 S.check(played.returncode == 0, "canplayer ran")
 S.check([(c, d) for _, c, d in replayed] == [(c, d) for _, c, d in frames],
         f"replay: {len(replayed)} frames, identical to the {len(frames)} logged, in order")
