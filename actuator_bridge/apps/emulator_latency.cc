@@ -1,5 +1,8 @@
 #include "emulator_latency.h"
 
+#include "hgv/can/servo_message_map.h"
+#include "hgv/realtime/clock.h"
+
 namespace hgv::can {
 
 using realtime::LatencyEvent;
@@ -9,17 +12,18 @@ EmulatorLatencyMarks::EmulatorLatencyMarks(const ServoEmulator& emulator, CanBus
     : emu_(emulator), bus_(bus), log_(std::move(log)) {
   for (int i = 0; i < kSurfaceCount; ++i) {
     accepted_[i] = emu_.counters(i).commands_accepted;
-    feedback_[i] = emu_.counters(i).feedback_sent;
   }
 }
 
-void EmulatorLatencyMarks::MarkFeedback(int surface) {
-  const uint64_t sent = emu_.counters(surface).feedback_sent;
-  if (sent == feedback_[surface]) return;
-  feedback_[surface] = sent;
-  const int64_t step = emu_.status(surface).last_step;
+void EmulatorLatencyMarks::BeforeWrite(const CanFrame& frame, const CanMappingConfig& mapping) {
+  if (!log_ || frame.extended) return;
+  const auto ref = LookupServoMessage(mapping, frame.id);
+  if (!ref || ref->kind != ServoMessageKind::kFeedback) return;
+  // The emulator has applied the command (its step) before it sends the feedback.
+  const int64_t step = emu_.status(ref->surface).last_step;
   if (step >= 0) {
-    log_->Mark(static_cast<uint32_t>(step), LatencyEvent::kServoSendsFeedback, bus_.NowNs());
+    log_->Mark(static_cast<uint32_t>(step), LatencyEvent::kServoSendsFeedback,
+               realtime::MonotonicNowNs());
   }
 }
 
@@ -36,14 +40,6 @@ void EmulatorLatencyMarks::AfterRead(const ReadResult& r) {
         log_->Mark(static_cast<uint32_t>(step), LatencyEvent::kServoReceivesCommand, t);
       }
     }
-    MarkFeedback(i);
-  }
-}
-
-void EmulatorLatencyMarks::AfterService() {
-  if (!log_) return;
-  for (int i = 0; i < kSurfaceCount; ++i) {
-    if (emu_.emulates(i)) MarkFeedback(i);
   }
 }
 

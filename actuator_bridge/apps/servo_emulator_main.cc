@@ -14,6 +14,7 @@
 #include "hgv/can/can_mapping_loader.h"
 #include "hgv/can/emulator_config.h"
 #include "hgv/can/servo_emulator.h"
+#include "hgv/can/write_hook_bus.h"
 #include "hgv/realtime/process_setup.h"
 #include "emulator_latency.h"
 #include "run_control.h"
@@ -136,15 +137,22 @@ int main(int argc, char** argv) {
       const hgv::realtime::RealtimeReport report = hgv::realtime::ApplyRealtimeOptions(rt);
       std::cerr << "hgv_servo_emulator: real-time set-up: " << report.Summary() << "\n";
     }
-    auto bus = hgv::can::MakeCanBus(mapping.bus, /*with_bitrate_emulation=*/true, candump_log,
-                                    candump_name);
+    // Outermost: the feedback mark just before the frame goes to the (bit-rate emulated) bus.
+    hgv::can::EmulatorLatencyMarks* marks_ptr = nullptr;
+    std::unique_ptr<hgv::can::CanBus> bus = std::make_unique<hgv::can::WriteHookBus>(
+        hgv::can::MakeCanBus(mapping.bus, /*with_bitrate_emulation=*/true, candump_log,
+                             candump_name),
+        [&](const hgv::can::CanFrame& f) {
+          if (marks_ptr) marks_ptr->BeforeWrite(f, mapping);
+        });
     bus->Open();
     hgv::can::ServoEmulator emu(mapping, emu_config, *bus, ParseSurfaces(surfaces));
-    emu.Start();
     hgv::can::EmulatorLatencyMarks marks(
         emu, *bus,
         latency_log.empty() ? nullptr
                             : std::make_unique<hgv::realtime::LatencyLogWriter>(latency_log, 3));
+    marks_ptr = &marks;
+    emu.Start();
     hgv::can::InstallStopHandlers();
     std::cerr << "hgv_servo_emulator: " << surfaces << " on " << bus->name() << ", clock "
               << (emu_config.clock == hgv::can::EmulatorClock::kLockstep ? "lockstep" : "realtime")
@@ -161,7 +169,6 @@ int main(int argc, char** argv) {
       const int64_t now = bus->NowNs();
       if (now >= end) break;
       const int64_t next = std::min(emu.Service(), end);
-      marks.AfterService();
       const int64_t wait = std::clamp<int64_t>(next - bus->NowNs(), 0, 50'000'000);
       const hgv::can::ReadResult r = bus->Read(std::chrono::nanoseconds(wait));
       if (r.status == hgv::can::ReadStatus::kIoError) {
