@@ -22,10 +22,10 @@ int main(int argc, char** argv) {
   hgv::dds::InstallStopSignals();
   try {
     const hgv::bench::ScenarioConfig config = hgv::bench::LoadScenarioConfig(options.config_path);
-    hgv::bench::ParseBenchConfig(config);
+    const hgv::bench::BenchConfig bench = hgv::bench::ParseBenchConfig(config);
     hgv::can::CanMappingConfig mapping = hgv::can::LoadCanMappingFile(mapping_file);
     if (!interface.empty()) mapping.bus.interface = interface;
-    hgv::participants::BridgeNode node(mapping, options);
+    hgv::participants::BridgeNode node(mapping, bench, options);
     return node.Run();
   } catch (const std::exception& e) {
     std::cerr << "bridge: " << e.what() << "\n";

@@ -1,8 +1,11 @@
 #include "bridge_node.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "hgv/can/bus_factory.h"
+#include "hgv/can/servo_message_map.h"
+#include "hgv/can/write_hook_bus.h"
 
 namespace hgv::participants {
 
@@ -12,11 +15,24 @@ std::chrono::nanoseconds ToNs(double s) {
 }
 }  // namespace
 
-BridgeNode::BridgeNode(can::CanMappingConfig mapping, const dds::NodeOptions& options)
-    : node_("bridge", options),
+BridgeNode::BridgeNode(can::CanMappingConfig mapping, const bench::BenchConfig& bench,
+                       const dds::NodeOptions& options)
+    : rt_(bench.realtime_mode(), bench.realtime, bench.realtime.bridge, "bridge",
+          latency::kSourceBridge, options.latency_log, options.rt_stats),
+      node_((rt_.SetUp(), "bridge"), options),
       command_(node_.participant(), dds::kSurfaceCommandTopic, &node_.wakeup()),
       feedback_(node_.participant(), dds::kActuatorFeedbackTopic, &node_.wakeup()),
-      bridge_(mapping, can::MakeCanBus(mapping.bus, /*with_bitrate_emulation=*/false)) {
+      // "CAN command sent" is marked just before each command frame's write (the last of the
+      // three is what the log keeps): after it, the receiver may already have stamped it.
+      bridge_(mapping, std::make_unique<can::WriteHookBus>(
+                           can::MakeCanBus(mapping.bus, /*with_bitrate_emulation=*/false),
+                           [this, mapping](const can::CanFrame& f) {
+                             if (!rt_.enabled() || f.extended) return;
+                             const auto ref = can::LookupServoMessage(mapping, f.id);
+                             if (ref && ref->kind == can::ServoMessageKind::kCommand) {
+                               rt_.MarkNow(can_step_, realtime::LatencyEvent::kCanCommandSent);
+                             }
+                           })) {
   bridge_.Configure();
   bridge_.Activate();
 }
@@ -79,7 +95,8 @@ void BridgeNode::RunSteps(std::uint64_t steps) {
     bool have = false;
     const auto ready = [&] {
       while (!have && command_.Take(u_msg_)) {
-        have = u_msg_.stamp().step() == k;
+        // Real time: a newer command replaces one we missed (keep-last-1); go on from it.
+        have = u_msg_.stamp().step() == k || (rt_.enabled() && u_msg_.stamp().step() > k);
         // The controller re-sent the command of the step we answered: our feedback was lost.
         if (k > 0 && u_msg_.stamp().step() == k - 1) feedback_.Write(fb_msg_);
       }
@@ -87,7 +104,14 @@ void BridgeNode::RunSteps(std::uint64_t steps) {
       return have;
     };
     // The plant may end early (diverged): the launcher then stops us while we wait.
-    if (!node_.WaitUntil(ready, 1e9, dds::NodeState::kRunning, k, "surface_command")) return;
+    if (!node_.WaitUntil(ready, 1e9, dds::NodeState::kRunning, k, "surface_command")) {
+      rt_.WriteStats();
+      return;
+    }
+    if (rt_.enabled()) k = u_msg_.stamp().step();
+    const int64_t t_in = rt_.MarkNow(k, realtime::LatencyEvent::kBridgeReceivesCommand);
+    rt_.MaybeSlow(k);
+    can_step_ = k;
 
     const std::array<double, can::kSurfaceCount> u{u_msg_.command_rad()[0], u_msg_.command_rad()[1],
                                                    u_msg_.command_rad()[2]};
@@ -105,6 +129,12 @@ void BridgeNode::RunSteps(std::uint64_t steps) {
                            std::to_string(timeout_s) + " s from servo(s):" + who);
     }
     const auto& fb = bridge_.Feedback();
+    if (rt_.enabled()) {
+      // The last of the three feedback frames, on the bus's clock (kernel receive timestamp).
+      std::int64_t rx = 0;
+      for (int i = 0; i < can::kSurfaceCount; ++i) rx = std::max(rx, fb[i].rx_time_ns);
+      if (rx > 0) rt_.Mark(k, realtime::LatencyEvent::kBridgeReceivesFeedback, rx);
+    }
     bool fail_safe = bridge_.state() == can::BridgeState::kFailSafe;
     for (int i = 0; i < can::kSurfaceCount; ++i) {
       fb_msg_.position_rad()[i] = fb[i].position_rad;
@@ -120,11 +150,14 @@ void BridgeNode::RunSteps(std::uint64_t steps) {
     if (!feedback_.Write(fb_msg_)) {
       throw dds::NodeError("actuator_feedback write refused at step " + std::to_string(k));
     }
+    rt_.StepDone(k, t_in, rt_.MarkNow(k, realtime::LatencyEvent::kBridgePublishesFeedback));
     if (node_.BeatDue(dds::NodeState::kRunning)) {
       node_.Beat(dds::NodeState::kRunning, k + 1,
                  "rejected CAN frames " + std::to_string(bridge_.Counters().RejectedTotal()));
     }
   }
+  rt_.WriteStats({{"can_bus", bridge_.bus().name()},
+                  {"frames_rejected", bridge_.Counters().RejectedTotal()}});
 }
 
 }  // namespace hgv::participants

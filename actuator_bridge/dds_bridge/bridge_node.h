@@ -6,13 +6,16 @@
 #include <memory>
 
 #include "hgv/can/servo_bridge.h"
+#include "bench_config.h"
 #include "hgv/dds/bench_node.h"
+#include "participant_rt.h"
 
 namespace hgv::participants {
 
 class BridgeNode {
  public:
-  BridgeNode(can::CanMappingConfig mapping, const dds::NodeOptions& options);
+  BridgeNode(can::CanMappingConfig mapping, const bench::BenchConfig& bench,
+             const dds::NodeOptions& options);
   ~BridgeNode();
   int Run();
 
@@ -21,11 +24,14 @@ class BridgeNode {
   bool Ready();
   std::string Missing() const;
 
+  // Real-time mode: set-up before node_ (its threads inherit it), hops, slow knob, figures.
+  latency::ParticipantRealtime rt_;
   dds::BenchNode node_;
   dds::TopicReader<msg::SurfaceCommandPubSubType> command_;
   dds::TopicWriter<msg::ActuatorFeedbackPubSubType> feedback_;
   can::CanServoBridge bridge_;
   std::uint64_t feedback_seq_ = 0;
+  std::uint64_t can_step_ = 0;  // the step whose command frames are being written
   msg::SurfaceCommand u_msg_;
   msg::ActuatorFeedback fb_msg_;
 };

@@ -21,7 +21,6 @@
 #include "dds_ping.h"
 #include "hgv/bench/scenario_config.h"
 #include "hgv/can/bus_factory.h"
-#include "hgv/can/can_mapping_loader.h"
 #include "hgv/realtime/can_ping.h"
 #include "hgv/realtime/latency_report.h"
 #include "hgv/realtime/process_setup.h"
@@ -118,9 +117,16 @@ int main(int argc, char** argv) {
 
     const hgv::bench::ScenarioConfig config = hgv::bench::LoadScenarioConfig(config_path);
     const hgv::bench::BenchConfig bench = hgv::bench::ParseBenchConfig(config);
-    const hgv::can::CanMappingConfig mapping = hgv::can::LoadCanMappingFile(bench.can.mapping);
-    hgv::can::BusConfig bus = mapping.bus;
-    if (bus.backend == "socketcan") bus.interface = bench.can.interface;
+    // The bench's CAN backend as the scenario names it; cannelloni "auto": a link on 127.0.0.1
+    // with ports from this process's pid (the launcher picks its own for the loop part).
+    hgv::can::BusConfig bus;
+    bus.backend = bench.can.backend;
+    bus.interface = bench.can.interface;
+    if (bus.backend == "cannelloni" && bus.interface == "auto") {
+      const int base = 30000 + static_cast<int>(getpid() % 5000) * 2;
+      bus.interface = "local=127.0.0.1:" + std::to_string(base) +
+                      ",remote=127.0.0.1:" + std::to_string(base + 1);
+    }
     const double rate_hz = 1.0 / config.steps.plant_step_s;
     if (out.empty()) out = "runs/latency-bench-" + Stamp();
     fs::create_directories(out + "/logs");

@@ -1,7 +1,9 @@
 # The launcher of the distributed bench and the loader of the scenario's bench: section.
 add_library(hgv_bench_dds_config bench_config.cc)
 target_include_directories(hgv_bench_dds_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hgv_bench_dds_config PUBLIC hgv_bench_config PRIVATE hgv_warnings)
+# realtime_config.h and the latency run merge live in bench/latency.
+target_link_libraries(hgv_bench_dds_config PUBLIC hgv_bench_config hgv_latency_run
+                                           PRIVATE hgv_can_cannelloni hgv_warnings)
 
 add_executable(hil_launcher
   launcher_main.cc
@@ -12,7 +14,7 @@ add_executable(hil_launcher
   can_setup.cc
   uml_guest.cc)
 target_link_libraries(hil_launcher PRIVATE hgv_bench_dds_config hgv_mil hgv_dds_node
-                                           hgv_servo_emulator_core hgv_warnings)
+                                           hgv_servo_emulator_core hgv_latency_run hgv_warnings)
 set(HGV_BRIDGE_EXE "")
 if(TARGET hil_dds_bridge)
   set(HGV_BRIDGE_EXE $<TARGET_FILE:hil_dds_bridge>)

@@ -7,6 +7,8 @@
 #include <optional>
 #include <set>
 
+#include "hgv/can/cannelloni_spec.h"
+
 namespace hgv::bench {
 
 namespace {
@@ -130,7 +132,8 @@ BenchConfig ParseBenchConfig(const ScenarioConfig& config) {
   const std::string& file = config.source_path;
   Section root(config.bench, "bench", file);
 
-  b.mode = root.Enum<std::string>("mode", "lockstep", {{"lockstep", "lockstep"}});
+  b.mode = root.Enum<std::string>("mode", "lockstep",
+                                  {{"lockstep", "lockstep"}, {"realtime", "realtime"}});
   b.actuator_path =
       root.Enum<ActuatorPath>("actuator_path", ActuatorPath::kCan,
                               {{"can", ActuatorPath::kCan}, {"plant", ActuatorPath::kPlant}});
@@ -151,9 +154,22 @@ BenchConfig ParseBenchConfig(const ScenarioConfig& config) {
   dds.Finish();
 
   Section can = root.Sub("can");
-  b.can.interface = can.String("interface", "vcan0");
-  if (b.can.interface.empty() || b.can.interface.size() > 15) {
-    can.Fail("interface", "must be a network interface name (1 to 15 characters)");
+  b.can.backend = can.Enum<std::string>("backend", "socketcan",
+                                        {{"socketcan", "socketcan"}, {"cannelloni", "cannelloni"}});
+  if (b.can.backend == "socketcan") {
+    b.can.interface = can.String("interface", "vcan0");
+    if (b.can.interface.empty() || b.can.interface.size() > 15) {
+      can.Fail("interface", "must be a network interface name (1 to 15 characters)");
+    }
+  } else {
+    b.can.interface = can.String("interface", "auto");
+    if (b.can.interface != "auto") {
+      try {
+        can::ParseCannelloniSpec(b.can.interface);
+      } catch (const std::invalid_argument& e) {
+        can.Fail("interface", std::string("backend cannelloni: auto or ") + e.what());
+      }
+    }
   }
   b.can.environment = can.Enum<CanEnvironment>("environment", CanEnvironment::kAuto,
                                                {{"auto", CanEnvironment::kAuto},
@@ -191,6 +207,53 @@ BenchConfig ParseBenchConfig(const ScenarioConfig& config) {
     rec.Fail("batch_steps", "must be an integer");
   }
   rec.Finish();
+
+  Section rt = root.Sub("realtime");
+  b.realtime.grace_s = rt.Number("grace_s", 0.5, 0.0, 60.0);
+  b.realtime.lock_memory = rt.Bool("lock_memory", true);
+  b.realtime.timer_slack_ns = static_cast<long>(rt.Number("timer_slack_ns", 1, -1, 1e9));
+  b.realtime.feedback_timeout_s = rt.Number("feedback_timeout_s", 0.1, 1e-4, 60.0);
+  const auto participant = [&](const std::string& key, RealtimeParticipantConfig& p, bool rate,
+                               bool slow) {
+    Section s = rt.Sub(key);
+    if (rate) p.rate_hz = s.Number("rate_hz", 1000.0, 1.0, 100000.0);
+    p.fifo_priority = static_cast<int>(s.Number("fifo_priority", 0, 0, 99));
+    if (p.fifo_priority != s.Number("fifo_priority", 0, 0, 99)) {
+      s.Fail("fifo_priority", "must be an integer (0: default scheduler, 1..99: SCHED_FIFO)");
+    }
+    const YAML::Node cpus = s.Get("cpus");
+    if (cpus) {
+      if (!cpus.IsSequence()) s.Fail("cpus", "must be a list of CPU numbers", cpus);
+      for (const auto& c : cpus) {
+        int cpu = -1;
+        try {
+          cpu = c.as<int>();
+        } catch (const YAML::Exception&) {
+        }
+        if (cpu < 0 || cpu > 1023) s.Fail("cpus", "CPU numbers must be integers in 0..1023", c);
+        p.cpus.push_back(cpu);
+      }
+    }
+    if (slow) {
+      p.slow_every = static_cast<uint64_t>(s.Number("slow_every", 0, 0, 1e9));
+      if (static_cast<double>(p.slow_every) != s.Number("slow_every", 0, 0, 1e9)) {
+        s.Fail("slow_every", "must be an integer (0: off)");
+      }
+      p.slow_us = s.Number("slow_us", 0.0, 0.0, 1e7);
+    }
+    s.Finish();
+  };
+  participant("plant", b.realtime.plant, true, false);
+  participant("controller", b.realtime.controller, false, true);
+  participant("bridge", b.realtime.bridge, false, true);
+  participant("servo_emulator", b.realtime.servo_emulator, false, false);
+  rt.Finish();
+  if (b.realtime_mode() &&
+      std::abs(b.realtime.plant.rate_hz * config.steps.plant_step_s - 1.0) > 1e-9) {
+    rt.Fail("plant", "rate_hz must be 1 / steps.plant_step_s (" +
+                         std::to_string(1.0 / config.steps.plant_step_s) + "): the plant "
+                         "integrates one step per cycle");
+  }
 
   Section uml = root.Sub("uml");
   b.uml.kernel = uml.String("kernel", "linux.uml");

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "hgv/bench/scenario_config.h"
+#include "realtime_config.h"
 
 namespace hgv::bench {
 
@@ -26,7 +27,10 @@ enum class Launch {
 enum class CanEnvironment { kAuto, kHost, kUml };
 
 struct BenchConfig {
-  std::string mode = "lockstep";  // the only mode: deterministic, step by step
+  // lockstep: deterministic, step by step; realtime: the plant on absolute deadlines at
+  // realtime.plant.rate_hz, every hop timed (bench/latency/realtime_config.h).
+  std::string mode = "lockstep";
+  bool realtime_mode() const { return mode == "realtime"; }
   ActuatorPath actuator_path = ActuatorPath::kCan;
 
   struct Dds {
@@ -38,6 +42,10 @@ struct BenchConfig {
   } dds;
 
   struct Can {
+    // socketcan: interface is a network interface (vcan0, can0); cannelloni: CAN frames over UDP,
+    // interface "auto" (127.0.0.1, ports picked by the launcher) or the bridge's end
+    // "local=IP:PORT,remote=IP:PORT" (the servo emulator takes the mirrored end).
+    std::string backend = "socketcan";
     std::string interface = "vcan0";
     CanEnvironment environment = CanEnvironment::kAuto;
     std::string mapping;  // CAN mapping YAML; default <config dir>/can/emulated_servos.yaml
@@ -66,6 +74,8 @@ struct BenchConfig {
     double history_period_s = 0.01;  // decimation of the time histories (as the MIL runner)
     int batch_steps = 50;            // steps per record sample (1..100, the IDL's bound)
   } record;
+
+  RealtimeConfig realtime;
 
   struct Uml {
     std::string kernel = "linux.uml";

@@ -1,6 +1,8 @@
 #include "can_setup.h"
 
 #include <cmath>
+#include <unistd.h>
+
 #include <fstream>
 
 #include <yaml-cpp/yaml.h>
@@ -51,6 +53,18 @@ YAML::Node Surface(const actuator::SurfaceFault& f) {
 
 }  // namespace
 
+can::BusConfig BridgeBus(const bench::BenchConfig& bench) {
+  can::BusConfig bus;
+  bus.backend = bench.can.backend;
+  bus.interface = bench.can.interface;
+  if (bus.backend == "cannelloni" && bus.interface == "auto") {
+    const int base = 40000 + static_cast<int>(getpid() % 10000) * 2;
+    bus.interface = "local=127.0.0.1:" + std::to_string(base) +
+                    ",remote=127.0.0.1:" + std::to_string(base + 1);
+  }
+  return bus;
+}
+
 std::string PrepareCanMapping(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
                               const std::string& out_dir) {
   YAML::Node root;
@@ -59,7 +73,9 @@ std::string PrepareCanMapping(const bench::ScenarioConfig& config, const bench::
   } catch (const YAML::Exception& e) {
     throw bench::ConfigError(bench.can.mapping + ": " + e.what());
   }
-  root["bus"]["interface"] = bench.can.interface;
+  const can::BusConfig bus = BridgeBus(bench);
+  root["bus"]["backend"] = bus.backend;
+  root["bus"]["interface"] = bus.interface;
   root["timing"]["command_period_s"] = config.steps.control_period_s;
   // Lockstep: a step may take far longer than its period in wall time (user-mode Linux, a loaded
   // machine). The wall-clock timeouts of bridge and servos must not fire then, or the fail-safe

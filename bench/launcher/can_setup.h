@@ -10,6 +10,7 @@
 
 #include "bench_config.h"
 #include "hgv/bench/scenario_config.h"
+#include "hgv/can/can_mapping.h"
 
 namespace hgv::launcher {
 
@@ -17,6 +18,10 @@ namespace hgv::launcher {
 // emulator section). Returns its path. Throws ConfigError naming the file and key.
 std::string PrepareCanMapping(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
                               const std::string& out_dir);
+
+// The bus the bridge uses: bench.can.interface, or for cannelloni "auto" a link on 127.0.0.1 with
+// ports from this process's pid (so that parallel sessions do not meet; the same in every call).
+can::BusConfig BridgeBus(const bench::BenchConfig& bench);
 
 // The emulator's fault profile that carries the scenario's faults.
 inline constexpr const char* kScenarioFaultProfile = "scenario";

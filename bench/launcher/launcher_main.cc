@@ -79,8 +79,10 @@ int main(int argc, char** argv) {
     } else {
       // The guest when asked for, or when the CAN path needs an interface this host cannot have.
       const auto env = bench.can.environment;
+      // cannelloni needs no CAN interface: it runs on any host.
+      const bool socketcan = bench.can.backend == "socketcan";
       const bool uml = env == hgv::bench::CanEnvironment::kUml ||
-                       (can && env == hgv::bench::CanEnvironment::kAuto &&
+                       (can && socketcan && env == hgv::bench::CanEnvironment::kAuto &&
                         !hgv::launcher::HostHasCanInterface(bench.can.interface));
       if (uml) return hgv::launcher::RunInsideUml(bench, config_path, out);
     }

@@ -16,6 +16,8 @@
 #include "hgv/dds/bench_node.h"
 #include "recorder.h"
 #include "summary_extras.h"
+#include "hgv/can/bus_factory.h"
+#include "run_latency.h"
 
 namespace hgv::launcher {
 
@@ -82,10 +84,28 @@ std::vector<std::string> Run::NodeArgs(const char* exe, std::uint32_t run_id) co
   // clang-format on
 }
 
+// Real-time mode: where participant `name` of run `tag` leaves its latency hops and figures.
+std::string LatencyLogPath(const std::string& out_dir, const std::string& name,
+                           const std::string& tag) {
+  return out_dir + "/latency/latency_" + name + "_" + tag + ".lat";
+}
+std::string RtStatsPath(const std::string& out_dir, const std::string& name,
+                        const std::string& tag) {
+  return out_dir + "/latency/rt_" + name + "_" + tag + ".json";
+}
+
 void Run::Start(std::uint32_t run_id, const std::string& tag) {
   const std::string logs = options_.out_dir + "/logs/";
   fs::create_directories(logs);
   const bool can = bench_.actuator_path == bench::ActuatorPath::kCan;
+  const bool rt = bench_.realtime_mode();
+  if (rt) fs::create_directories(options_.out_dir + "/latency");
+  const auto rt_args = [&](const std::string& name, std::vector<std::string> argv) {
+    if (!rt) return argv;
+    argv.insert(argv.end(), {"--latency-log", LatencyLogPath(options_.out_dir, name, tag),
+                             "--rt-stats", RtStatsPath(options_.out_dir, name, tag)});
+    return argv;
+  };
   const auto add = [&](const std::string& name, bool dds, bench::Launch launch,
                        std::vector<std::string> argv, std::string out = "") {
     Participant p{name, dds, nullptr};
@@ -97,20 +117,41 @@ void Run::Start(std::uint32_t run_id, const std::string& tag) {
     parts_.push_back(std::move(p));
   };
   if (can) {
-    if (bench_.can.candump) {
-      add("candump", false, bench::Launch::kLaunch,
-          {"/usr/bin/candump", "-L", bench_.can.interface},
-          options_.out_dir + "/candump_" + tag + ".log");
+    const can::BusConfig bus = BridgeBus(bench_);
+    const bool watchable = can::CandumpCanWatch(bus);
+    const std::string candump_log = options_.out_dir + "/candump_" + tag + ".log";
+    if (bench_.can.candump && watchable) {
+      add("candump", false, bench::Launch::kLaunch, {"/usr/bin/candump", "-L", bus.interface},
+          candump_log);
     }
-    add("servo_emulator", false, bench_.participants.servo_emulator,
-        {kServoEmulatorExe, "--config", mapping_path_, "--interface", bench_.can.interface,
-         "--clock", "lockstep", "--fault-profile", kScenarioFaultProfile});
-    std::vector<std::string> bridge = NodeArgs(kDdsBridgeExe, run_id);
-    bridge.insert(bridge.end(), {"--interface", bench_.can.interface, "--mapping", mapping_path_});
+    // The servo emulator takes the other end of the link (cannelloni: local and remote swapped,
+    // from the mapping) and, where candump cannot watch the bus, records it itself.
+    std::vector<std::string> emu{kServoEmulatorExe, "--config", mapping_path_, "--clock",
+                                 "lockstep", "--fault-profile", kScenarioFaultProfile};
+    if (watchable) {
+      emu.insert(emu.end(), {"--interface", bus.interface});
+    } else {
+      emu.push_back("--peer");
+      if (bench_.can.candump) emu.insert(emu.end(), {"--candump-log", candump_log});
+    }
+    if (rt) {
+      const auto& s = bench_.realtime.servo_emulator;
+      emu.insert(emu.end(), {"--latency-log", LatencyLogPath(options_.out_dir, "servo", tag)});
+      if (bench_.realtime.lock_memory) emu.push_back("--realtime");
+      if (s.fifo_priority > 0) emu.insert(emu.end(), {"--rt-fifo", std::to_string(s.fifo_priority)});
+      if (!s.cpus.empty()) {
+        emu.push_back("--rt-cpus");
+        for (int c : s.cpus) emu.push_back(std::to_string(c));
+      }
+    }
+    add("servo_emulator", false, bench_.participants.servo_emulator, emu);
+    std::vector<std::string> bridge = rt_args("bridge", NodeArgs(kDdsBridgeExe, run_id));
+    bridge.insert(bridge.end(), {"--interface", bus.interface, "--mapping", mapping_path_});
     add("bridge", true, bench_.participants.bridge, bridge);
   }
-  add("controller", true, bench_.participants.controller, NodeArgs(kControllerNodeExe, run_id));
-  add("plant", true, bench_.participants.plant, NodeArgs(kPlantNodeExe, run_id));
+  add("controller", true, bench_.participants.controller,
+      rt_args("controller", NodeArgs(kControllerNodeExe, run_id)));
+  add("plant", true, bench_.participants.plant, rt_args("plant", NodeArgs(kPlantNodeExe, run_id)));
 }
 
 bool Run::StopRequested() {
@@ -224,7 +265,10 @@ std::string Run::Execute(std::uint32_t run_id, bench::ControllerKind kind, RunSt
   if (error.empty()) {
     recorder_.SendStart(steps);
     std::cout << tag << ": all participants ready after " << stats.ready_s << " s; running "
-              << steps << " lockstep steps\n"
+              << steps << (bench_.realtime_mode() ? " real-time steps at " : " lockstep steps")
+              << (bench_.realtime_mode() ? std::to_string(bench_.realtime.plant.rate_hz) + " Hz"
+                                         : std::string())
+              << "\n"
               << std::flush;
     std::uint64_t last_progress = 0;
     auto last_progress_time = Clock::now();
@@ -280,7 +324,8 @@ int AutoDomain() {
 int RunSession(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
                const SessionOptions& options) {
   const bool can = bench.actuator_path == bench::ActuatorPath::kCan;
-  if (can && !fs::exists("/sys/class/net/" + bench.can.interface)) {
+  if (can && bench.can.backend == "socketcan" &&
+      !fs::exists("/sys/class/net/" + bench.can.interface)) {
     std::cerr << "error: CAN interface " << bench.can.interface << " does not exist here\n";
     return 1;
   }
@@ -318,11 +363,42 @@ int RunSession(const bench::ScenarioConfig& config, const bench::BenchConfig& be
   const double wall_s = Seconds(Clock::now() - t0);
   const nlohmann::json summary =
       WriteSummary(config, bench, options, results, stats, domain, wall_s);
+  const can::BusConfig bus = BridgeBus(bench);
   std::cout << "scenario " << config.name << " (" << config.source_path << "), "
-            << config.duration_s << " s, noise seed " << config.seed << ", lockstep over DDS"
-            << (can ? " and " + bench.can.interface : std::string(" (actuators in the plant)"))
+            << config.duration_s << " s, noise seed " << config.seed << ", " << bench.mode
+            << " over DDS"
+            << (can ? " and CAN (" + can::DescribeBus(bus) + ")"
+                    : std::string(" (actuators in the plant)"))
             << ", " << options.environment << ", " << wall_s << " s wall\n";
   bench::PrintSigmaTable(std::cout, results);
+  if (bench.realtime_mode()) {
+    // Every hop of every run, merged: latency.json, the histogram dump and PNG, the table.
+    std::vector<latency::RunLatencyFiles> files;
+    for (const RunStats& s : stats) {
+      const std::string tag = bench::ToString(s.controller);
+      latency::RunLatencyFiles f{tag, {}, RtStatsPath(options.out_dir, "plant", tag), {}};
+      for (const char* name : {"plant", "controller", "bridge", "servo"}) {
+        f.logs.push_back(LatencyLogPath(options.out_dir, name, tag));
+      }
+      for (const char* name : {"controller", "bridge"}) {
+        f.other_stats.push_back(RtStatsPath(options.out_dir, name, tag));
+      }
+      files.push_back(f);
+    }
+    latency::RunLatencyOptions lo;
+    lo.out_dir = options.out_dir;
+    lo.plot_script = std::string(kSourceDir) + "/bench/realtime/scripts/latency_log.py";
+    lo.extra = {{"can_backend", can ? can::DescribeBus(bus) : std::string("none")},
+                {"environment", options.environment},
+                {"mode", bench.mode},
+                {"rate_hz", bench.realtime.plant.rate_hz}};
+    try {
+      latency::WriteRunLatency(files, lo, std::cout);
+    } catch (const std::exception& e) {
+      std::cerr << "error: latency report: " << e.what() << "\n";
+      if (error.empty()) error = e.what();
+    }
+  }
   PrintMilComparison(std::cout, summary);
   if (error.empty()) RunPlots(options.out_dir);
   std::cout << "results in " << options.out_dir << "/\n";

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "can_setup.h"
 #include "executables.h"
 #include "hgv/bench/report.h"
 
@@ -13,11 +14,13 @@ nlohmann::json WriteSummary(const bench::ScenarioConfig& config, const bench::Be
                             const SessionOptions& options,
                             const std::vector<bench::RunResult>& results,
                             const std::vector<RunStats>& stats, int domain_id, double wall_s) {
-  nlohmann::json j = bench::SummaryJson(config, results, "lockstep");
+  nlohmann::json j = bench::SummaryJson(config, results, bench.mode);
   const bool can = bench.actuator_path == bench::ActuatorPath::kCan;
   j["transport"] = "dds";
   j["actuator_path"] = bench::ToString(bench.actuator_path);
-  j["can_interface"] = can ? nlohmann::json(bench.can.interface) : nlohmann::json();
+  const can::BusConfig bus = BridgeBus(bench);
+  j["can_interface"] = can ? nlohmann::json(bus.interface) : nlohmann::json();
+  j["can_backend"] = can ? nlohmann::json(bus.backend) : nlohmann::json();
   j["environment"] = options.environment;
   j["dds_domain_id"] = domain_id;
   j["wall_time_s"] = wall_s;

@@ -12,10 +12,10 @@ target_include_directories(hgv_dds_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/commo
 target_link_libraries(hgv_dds_node PUBLIC hgv_dds_types Eigen3::Eigen CLI11::CLI11
                                    PRIVATE hgv_warnings)
 
-add_executable(hil_plant_node plant/plant_main.cc plant/plant_node.cc)
+add_executable(hil_plant_node plant/plant_main.cc plant/plant_node.cc plant/plant_realtime.cc)
 target_link_libraries(hil_plant_node PRIVATE hgv_dds_node hgv_bench_dds_config hgv_plant
-                                             hgv_actuator_model hgv_warnings)
+                                             hgv_actuator_model hgv_latency_run hgv_warnings)
 
 add_executable(hil_controller_node controller/controller_main.cc controller/controller_node.cc)
 target_link_libraries(hil_controller_node PRIVATE hgv_dds_node hgv_bench_dds_config hgv_controller
-                                                  hgv_warnings)
+                                                  hgv_latency_run hgv_warnings)

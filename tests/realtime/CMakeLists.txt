@@ -57,3 +57,19 @@ if(TARGET hgv_latency_run)
     SOURCES run_latency_test.cc
     LIBS hgv_latency_run)
 endif()
+
+# Short real-time runs of the whole bench through the launcher (cannelloni on 127.0.0.1, a few
+# seconds of real time each): deadline counts consistent with cycles, a slowed controller in its
+# hop. Label integration; no timing thresholds.
+if(TARGET hil_launcher)
+  hgv_add_test(realtime_run_test LABEL integration TIMEOUT 600
+    SOURCES realtime_run_test.cc
+    LIBS hgv_latency_run hgv_bench_config)
+  target_compile_definitions(realtime_run_test PRIVATE
+    HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    HGV_LAUNCHER_EXE="$<TARGET_FILE:hil_launcher>")
+  add_dependencies(realtime_run_test hil_launcher hil_plant_node hil_controller_node)
+  if(TARGET hil_dds_bridge)
+    add_dependencies(realtime_run_test hil_dds_bridge hgv_servo_emulator)
+  endif()
+endif()

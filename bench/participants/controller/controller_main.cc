@@ -16,8 +16,7 @@ int main(int argc, char** argv) {
   try {
     const hgv::bench::ScenarioConfig config = hgv::bench::LoadScenarioConfig(options.config_path);
     const hgv::bench::BenchConfig bench = hgv::bench::ParseBenchConfig(config);
-    hgv::participants::ControllerNode node(
-        config, static_cast<std::size_t>(bench.record.batch_steps), options);
+    hgv::participants::ControllerNode node(config, bench, options);
     return node.Run();
   } catch (const std::exception& e) {
     std::cerr << "controller: " << e.what() << "\n";

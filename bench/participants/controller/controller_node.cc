@@ -2,14 +2,16 @@
 
 namespace hgv::participants {
 
-ControllerNode::ControllerNode(const bench::ScenarioConfig& config, std::size_t batch_steps,
-                               const dds::NodeOptions& options)
+ControllerNode::ControllerNode(const bench::ScenarioConfig& config,
+                               const bench::BenchConfig& bench, const dds::NodeOptions& options)
     : config_(config),
-      node_("controller", options),
+      rt_(bench.realtime_mode(), bench.realtime, bench.realtime.controller, "controller",
+          latency::kSourceController, options.latency_log, options.rt_stats),
+      node_((rt_.SetUp(), "controller"), options),
       measurement_(node_.participant(), dds::kMeasurementTopic, &node_.wakeup()),
       command_(node_.participant(), dds::kSurfaceCommandTopic, &node_.wakeup()),
       estimate_(node_.participant(), dds::kObserverEstimateTopic, &node_.wakeup()),
-      batch_steps_(batch_steps) {
+      batch_steps_(static_cast<std::size_t>(bench.record.batch_steps)) {
   batch_.samples().reserve(batch_steps_);
 }
 
@@ -74,7 +76,8 @@ void ControllerNode::RunSteps(std::uint64_t steps, bench::ControllerKind kind) {
     bool have = false;
     const auto ready = [&] {
       while (!have && measurement_.Take(m_msg_)) {
-        have = m_msg_.stamp().step() == k;
+        // Real time: a newer measurement replaces one we missed (keep-last-1); go on from it.
+        have = m_msg_.stamp().step() == k || (rt_.enabled() && m_msg_.stamp().step() > k);
         // The plant re-sent the measurement it has no answer to: our command was lost.
         if (k > 0 && m_msg_.stamp().step() == k - 1) command_.Write(u_msg_);
       }
@@ -91,8 +94,11 @@ void ControllerNode::RunSteps(std::uint64_t steps, bench::ControllerKind kind) {
     }
     if (!got) {
       FlushRecord();
+      rt_.WriteStats();
       return;
     }
+    if (rt_.enabled()) k = m_msg_.stamp().step();
+    const int64_t t_in = rt_.MarkNow(k, realtime::LatencyEvent::kControllerReceivesMeasurements);
     const double t = k * dt;
     const control::Reference& r = reference.current();
     const control::ControllerInput input{dds::ToVector(m_msg_.attitude_rad()),
@@ -104,9 +110,11 @@ void ControllerNode::RunSteps(std::uint64_t steps, bench::ControllerKind kind) {
 
     dds::FillStamp(u_msg_.stamp(), k, t, run, command_seq_);
     dds::ToArray(out.command_rad, u_msg_.command_rad());
+    rt_.MaybeSlow(k);
     if (!command_.Write(u_msg_)) {
       throw dds::NodeError("surface_command write refused at step " + std::to_string(k));
     }
+    rt_.StepDone(k, t_in, rt_.MarkNow(k, realtime::LatencyEvent::kControllerPublishesCommand));
     dds::FillStamp(e_msg_.stamp(), k, t, run, estimate_seq_);
     dds::ToArray(out.command_rad, e_msg_.command_rad());
     dds::ToArray(out.delta1_hat, e_msg_.delta1_hat());
@@ -121,6 +129,7 @@ void ControllerNode::RunSteps(std::uint64_t steps, bench::ControllerKind kind) {
     node_.Beat(dds::NodeState::kRunning, k + 1);
   }
   FlushRecord();
+  rt_.WriteStats();
 }
 
 }  // namespace hgv::participants

@@ -8,11 +8,14 @@
 #include "hgv/controller/reference_generator.h"
 #include "hgv/dds/bench_node.h"
 
+#include "bench_config.h"
+#include "participant_rt.h"
+
 namespace hgv::participants {
 
 class ControllerNode {
  public:
-  ControllerNode(const bench::ScenarioConfig& config, std::size_t batch_steps,
+  ControllerNode(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
                  const dds::NodeOptions& options);
   int Run();
 
@@ -23,6 +26,8 @@ class ControllerNode {
   std::string Missing() const;
 
   const bench::ScenarioConfig& config_;
+  // Real-time mode: set-up before node_ (its threads inherit it), hops, slow knob, figures.
+  latency::ParticipantRealtime rt_;
   dds::BenchNode node_;
   dds::TopicReader<msg::MeasurementPubSubType> measurement_;
   dds::TopicWriter<msg::SurfaceCommandPubSubType> command_;

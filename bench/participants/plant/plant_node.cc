@@ -31,7 +31,9 @@ PlantNode::PlantNode(const bench::ScenarioConfig& config, const bench::BenchConf
       actuators_(config.servo, config.faults),
       x_(config.initial_state.x),
       dt_s_(config.steps.control_period_s),
-      node_("plant", options),
+      rt_(bench.realtime_mode(), bench.realtime, bench.realtime.plant, "plant",
+          latency::kSourcePlant, options.latency_log, options.rt_stats),
+      node_((rt_.SetUp(), "plant"), options),
       measurement_(node_.participant(), dds::kMeasurementTopic, &node_.wakeup()),
       true_state_(node_.participant(), dds::kTrueStateTopic, &node_.wakeup()),
       batch_steps_(static_cast<std::size_t>(bench.record.batch_steps)) {
@@ -69,7 +71,11 @@ int PlantNode::Run() {
   try {
     const msg::BenchControl start =
         node_.WaitForStart([this] { return Matched(); }, [this] { return Missing(); });
-    RunSteps(start.steps());
+    if (rt_.enabled()) {
+      RunStepsRealtime(start.steps());
+    } else {
+      RunSteps(start.steps());
+    }
     step = start.steps();
     node_.WaitForStop(step, 3600.0);
     return 0;
@@ -135,6 +141,21 @@ void PlantNode::FlushRecord(bool end_of_run, bool diverged, std::uint64_t end_st
   if (!ok) throw dds::NodeError("true_state write refused at step " + std::to_string(first));
 }
 
+void PlantNode::PublishMeasurement(std::uint64_t k, double t, plant::Measurement& m) {
+  const plant::AirData air = truth_.ComputeAirData(x_);
+  m = noise_.Measure(x_, air);
+  dds::FillStamp(m_msg_.stamp(), k, t, node_.options().run_id, measurement_seq_);
+  dds::ToArray(m.attitude_rad, m_msg_.attitude_rad());
+  dds::ToArray(m.body_rates_radps, m_msg_.body_rates_radps());
+  m_msg_.dynamic_pressure_Pa(m.air_data.dynamic_pressure_Pa);
+  m_msg_.mach(m.air_data.mach);
+  m_msg_.V_mps(m.air_data.V_mps);
+  m_msg_.gamma_rad(m.air_data.gamma_rad);
+  if (!measurement_.Write(m_msg_)) {
+    throw dds::NodeError("measurement write refused at step " + std::to_string(k));
+  }
+}
+
 void PlantNode::RunSteps(std::uint64_t steps) {
   const double h = config_.steps.plant_step_s;
   bool diverged = false;
@@ -146,19 +167,7 @@ void PlantNode::RunSteps(std::uint64_t steps) {
       throw dds::NodeError("stopped at step " + std::to_string(k));
     }
     const double t = k * dt_s_;
-    const plant::AirData air = truth_.ComputeAirData(x_);
-    m = noise_.Measure(x_, air);
-
-    dds::FillStamp(m_msg_.stamp(), k, t, node_.options().run_id, measurement_seq_);
-    dds::ToArray(m.attitude_rad, m_msg_.attitude_rad());
-    dds::ToArray(m.body_rates_radps, m_msg_.body_rates_radps());
-    m_msg_.dynamic_pressure_Pa(m.air_data.dynamic_pressure_Pa);
-    m_msg_.mach(m.air_data.mach);
-    m_msg_.V_mps(m.air_data.V_mps);
-    m_msg_.gamma_rad(m.air_data.gamma_rad);
-    if (!measurement_.Write(m_msg_)) {
-      throw dds::NodeError("measurement write refused at step " + std::to_string(k));
-    }
+    PublishMeasurement(k, t, m);
     RecordTrueState(k, t, m);
 
     try {

@@ -11,6 +11,7 @@
 #include "hgv/dds/bench_node.h"
 #include "hgv/plant/hgv_model.h"
 #include "hgv/plant/measurement.h"
+#include "participant_rt.h"
 
 namespace hgv::participants {
 
@@ -24,6 +25,12 @@ class PlantNode {
 
  private:
   void RunSteps(std::uint64_t steps);
+  // Real-time mode (plant_realtime.cc): step k at release k of a PeriodicScheduler at
+  // bench.realtime.plant.rate_hz; the cycle waits for step k's feedback at most
+  // realtime.feedback_timeout_s, so a loop slower than a period overruns the cycle and is counted.
+  void RunStepsRealtime(std::uint64_t steps);
+  // m_k: measured from x_ and published.
+  void PublishMeasurement(std::uint64_t k, double t_s, plant::Measurement& m);
   // The positions that act over step k: from the bridge's feedback (CAN path) or from the
   // actuator model run here on the controller's command (plant path).
   Eigen::Vector3d AwaitPositions(std::uint64_t k, double t_s);
@@ -43,6 +50,8 @@ class PlantNode {
   Eigen::Vector3d deflection_rad_ = Eigen::Vector3d::Zero();
   double dt_s_;
 
+  // Before node_: its set-up (priority, affinity) must precede the DDS participant's threads.
+  latency::ParticipantRealtime rt_;
   dds::BenchNode node_;
   dds::TopicWriter<msg::MeasurementPubSubType> measurement_;
   dds::TopicWriter<msg::TrueStateBatchPubSubType> true_state_;

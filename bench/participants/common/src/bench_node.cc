@@ -36,6 +36,8 @@ void AddNodeOptions(CLI::App& app, NodeOptions& o) {
   app.add_option("--start-timeout", o.start_timeout_s, "s")->check(CLI::PositiveNumber);
   app.add_option("--step-timeout", o.step_timeout_s, "s")->check(CLI::PositiveNumber);
   app.add_option("--resend-period", o.resend_period_s, "s")->check(CLI::PositiveNumber);
+  app.add_option("--latency-log", o.latency_log, "real-time mode: write this node's latency hops");
+  app.add_option("--rt-stats", o.rt_stats, "real-time mode: write its real-time figures (JSON)");
 }
 
 BenchNode::BenchNode(const std::string& name, const NodeOptions& options)

@@ -29,6 +29,8 @@ struct NodeOptions {
   double start_timeout_s = 120.0;  // discovery, matching and the start command together
   double step_timeout_s = 10.0;    // a lockstep partner silent this long fails the run
   double resend_period_s = 1.0;    // waiting this long, the chain re-sends its last sample
+  std::string latency_log;  // real-time mode: this node's hops (bench/realtime/latency_log.h)
+  std::string rt_stats;     // real-time mode: its figures file (bench/latency/rt_stats.h)
 };
 
 // --config, --qos, --participant-profile, --domain, --run-id, --heartbeat-period, --start-timeout,
