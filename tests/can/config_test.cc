@@ -2,6 +2,7 @@
 // bad input fails with a message that names the key.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
@@ -28,7 +29,9 @@ std::string ErrorWith(const std::string& from, const std::string& to) {
   EXPECT_NE(at, std::string::npos) << from;
   if (at == std::string::npos) return "";
   text.replace(at, from.size(), to);
-  const std::string path = ::testing::TempDir() + "/can_config_test.yaml";
+  // One file per process: CTest runs the cases of this suite in parallel.
+  const std::string path =
+      ::testing::TempDir() + "/" + std::to_string(::getpid()) + "_can_config_test.yaml";
   std::ofstream(path) << text;
   try {
     LoadCanMappingFile(path);

@@ -18,7 +18,8 @@ TEST(SlowedLoop, EverySlowedCycleShowsAsOverrunAndMissedReleases) {
   uint64_t slowed = 0;
   while (s.stats().releases < 200) {
     const Cycle c = s.WaitNextCycle();
-    if (c.release_index % 20 == 19) {
+    // Mid-block, so that the releases a slowed cycle skips all fall before the 200th.
+    if (c.release_index % 20 == 9) {
       ++slowed;
       const int64_t until = c.release_ns + 3 * kPeriod;
       while (clock.NowNs() < until) {
