@@ -67,7 +67,7 @@ TEST(LauncherHost, BadConfigNamesTheKeyAndStartsNothing) {
       {"  uml:\n    bitrate: 500000\n", "bench.uml.bitrate: unknown key"},
       {"  supervision:\n    silence_timeout_s: -1\n", "bench.supervision.silence_timeout_s"},
       {"  participants:\n    plant: maybe\n", "bench.participants.plant: must be one of"},
-      {"  mode: realtime\n", "bench.mode"},
+      {"  mode: turbo\n", "bench.mode"},
   };
   int n = 0;
   for (const Case& c : cases) {
