@@ -44,4 +44,21 @@ uint64_t BridgeCounters::RejectedTotal() const {
   return n;
 }
 
+RejectReason RejectReasonOf(E2eStatus status) {
+  switch (status) {
+    case E2eStatus::kWrongDlc:
+      return RejectReason::kDlc;
+    case E2eStatus::kWrongDataId:
+      return RejectReason::kDataId;
+    case E2eStatus::kInvalidCounter:
+      return RejectReason::kCounterInvalid;
+    case E2eStatus::kRepeatedCounter:
+      return RejectReason::kCounterRepeated;
+    case E2eStatus::kSkippedCounter:
+      return RejectReason::kCounterSkipped;
+    default:
+      return RejectReason::kCrc;
+  }
+}
+
 }  // namespace hgv::can

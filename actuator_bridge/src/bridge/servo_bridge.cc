@@ -13,23 +13,6 @@ int64_t Ns(double seconds) {
   return static_cast<int64_t>(std::llround(seconds * 1e9));
 }
 
-RejectReason ReasonOf(E2eStatus s) {
-  switch (s) {
-    case E2eStatus::kWrongDlc:
-      return RejectReason::kDlc;
-    case E2eStatus::kWrongDataId:
-      return RejectReason::kDataId;
-    case E2eStatus::kInvalidCounter:
-      return RejectReason::kCounterInvalid;
-    case E2eStatus::kRepeatedCounter:
-      return RejectReason::kCounterRepeated;
-    case E2eStatus::kSkippedCounter:
-      return RejectReason::kCounterSkipped;
-    default:
-      return RejectReason::kCrc;
-  }
-}
-
 }  // namespace
 
 const char* BridgeStateName(BridgeState state) {
@@ -230,7 +213,7 @@ void CanServoBridge::HandleRead(const ReadResult& r) {
 
 bool CanServoBridge::Reject(int surface, E2eStatus status) {
   SurfaceCounters& c = counters_.surfaces[surface];
-  ++c.rejected[static_cast<int>(ReasonOf(status))];
+  ++c.rejected[static_cast<int>(RejectReasonOf(status))];
   return false;
 }
 

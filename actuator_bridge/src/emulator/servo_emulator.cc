@@ -15,23 +15,6 @@ int64_t Ns(double seconds) {
   return static_cast<int64_t>(std::llround(seconds * 1e9));
 }
 
-RejectReason ReasonOf(E2eStatus s) {
-  switch (s) {
-    case E2eStatus::kWrongDlc:
-      return RejectReason::kDlc;
-    case E2eStatus::kWrongDataId:
-      return RejectReason::kDataId;
-    case E2eStatus::kInvalidCounter:
-      return RejectReason::kCounterInvalid;
-    case E2eStatus::kRepeatedCounter:
-      return RejectReason::kCounterRepeated;
-    case E2eStatus::kSkippedCounter:
-      return RejectReason::kCounterSkipped;
-    default:
-      return RejectReason::kCrc;
-  }
-}
-
 ActiveFault ActiveFaultOf(const actuator::AppliedFault& a) {
   if (!a.active) return ActiveFault::kNone;
   switch (a.mode) {
@@ -100,7 +83,7 @@ void ServoEmulator::OnRead(const ReadResult& r) {
 }
 
 void ServoEmulator::Reject(Node& node, E2eStatus status) {
-  ++node.counters.commands_rejected[static_cast<int>(ReasonOf(status))];
+  ++node.counters.commands_rejected[static_cast<int>(RejectReasonOf(status))];
   node.flags |= error_flags::kCommandRejected;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "hgv/can/can_mapping.h"
+#include "hgv/can/e2e.h"
 
 namespace hgv::can {
 
@@ -23,6 +24,8 @@ enum class RejectReason : int {
 };
 constexpr int kRejectReasonCount = static_cast<int>(RejectReason::kCount);
 const char* RejectReasonName(RejectReason reason);  // "crc", "counter_repeated", ...
+// The reject reason of a failed E2E check (bridge and servo emulator count the same way).
+RejectReason RejectReasonOf(E2eStatus status);
 
 struct SurfaceCounters {
   std::array<uint64_t, kRejectReasonCount> rejected{};
