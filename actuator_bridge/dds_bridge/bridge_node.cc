@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "hgv/can/bus_factory.h"
+#include "hgv/dds/fault_messages.h"
 #include "hgv/can/servo_message_map.h"
 #include "hgv/can/write_hook_bus.h"
 
@@ -22,6 +23,8 @@ BridgeNode::BridgeNode(can::CanMappingConfig mapping, const bench::BenchConfig& 
       node_((rt_.SetUp(), "bridge"), options),
       command_(node_.participant(), dds::kSurfaceCommandTopic, &node_.wakeup()),
       feedback_(node_.participant(), dds::kActuatorFeedbackTopic, &node_.wakeup()),
+      fault_command_(node_.participant(), dds::kFaultCommandTopic, &node_.wakeup()),
+      fault_ack_(node_.participant(), dds::kFaultAckTopic, &node_.wakeup()),
       // "CAN command sent" is marked just before each command frame's write (the last of the
       // three is what the log keeps): after it, the receiver may already have stamped it.
       bridge_(mapping, std::make_unique<can::WriteHookBus>(
@@ -44,6 +47,7 @@ BridgeNode::~BridgeNode() {
 // DDS matched and every servo heard (heartbeats) on the bus.
 bool BridgeNode::Ready() {
   bridge_.Poll(std::chrono::nanoseconds(0));
+  ServeFaultCommands(0);
   return command_.matched() > 0 && feedback_.matched() > 0 &&
          bridge_.state() == can::BridgeState::kOperational;
 }
@@ -61,7 +65,8 @@ std::string BridgeNode::Missing() const {
     }
     s += "); ";
   }
-  for (const std::string& e : {command_.error(), feedback_.error()}) {
+  for (const std::string& e :
+       {command_.error(), feedback_.error(), fault_command_.error(), fault_ack_.error()}) {
     if (!e.empty()) s += e + "; ";
   }
   return s;
@@ -76,8 +81,9 @@ int BridgeNode::Run() {
     step = start.steps();
     // Keep serving the bus (heartbeats) until the launcher stops the run.
     node_.WaitUntil(
-        [this] {
+        [this, &step] {
           bridge_.Poll(std::chrono::nanoseconds(0));
+          ServeFaultCommands(step);
           return false;
         },
         3600.0, dds::NodeState::kDone, step, "stop");
@@ -85,6 +91,22 @@ int BridgeNode::Run() {
   } catch (const std::exception& e) {
     node_.Fail(e.what(), step);
     return 1;
+  }
+}
+
+void BridgeNode::ServeFaultCommands(std::uint64_t step) {
+  while (fault_command_.Take(fault_msg_)) {
+    if (fault_msg_.stamp().run_id() != node_.options().run_id) {
+      ++fault_commands_ignored_;
+      continue;
+    }
+    msg::FaultAck ack = dds::ApplyFaultCommand(fault_msg_, injector_, "bridge (command path)");
+    dds::FillStamp(ack.stamp(), step, step * bridge_.config().timing.command_period_s,
+                   node_.options().run_id, fault_ack_seq_);
+    if (!fault_ack_.Write(ack)) {
+      throw dds::NodeError("fault_ack write refused for command " +
+                           std::to_string(fault_msg_.command_id()));
+    }
   }
 }
 
@@ -100,7 +122,10 @@ void BridgeNode::RunSteps(std::uint64_t steps) {
         // The controller re-sent the command of the step we answered: our feedback was lost.
         if (k > 0 && u_msg_.stamp().step() == k - 1) feedback_.Write(fb_msg_);
       }
-      if (!have) bridge_.Poll(std::chrono::nanoseconds(0));  // heartbeats, timeouts
+      if (!have) {
+        bridge_.Poll(std::chrono::nanoseconds(0));  // heartbeats, timeouts
+        ServeFaultCommands(k);
+      }
       return have;
     };
     // The plant may end early (diverged): the launcher then stops us while we wait.
@@ -113,8 +138,10 @@ void BridgeNode::RunSteps(std::uint64_t steps) {
     rt_.MaybeSlow(k);
     can_step_ = k;
 
-    const std::array<double, can::kSurfaceCount> u{u_msg_.command_rad()[0], u_msg_.command_rad()[1],
-                                                   u_msg_.command_rad()[2]};
+    // t_k, the time the servo step starts from: where the servo-side fault is evaluated too.
+    const std::array<double, can::kSurfaceCount> u = injector_.Apply(
+        {u_msg_.command_rad()[0], u_msg_.command_rad()[1], u_msg_.command_rad()[2]},
+        static_cast<double>(k) * bridge_.config().timing.command_period_s);
     if (!bridge_.SendCommand(static_cast<std::uint32_t>(k), u)) {
       throw dds::NodeError(std::string("CAN bridge not active (") +
                            can::BridgeStateName(bridge_.state()) + ") at step " +
@@ -157,7 +184,8 @@ void BridgeNode::RunSteps(std::uint64_t steps) {
     }
   }
   rt_.WriteStats({{"can_bus", bridge_.bus().name()},
-                  {"frames_rejected", bridge_.Counters().RejectedTotal()}});
+                  {"frames_rejected", bridge_.Counters().RejectedTotal()},
+                  {"fault_commands_ignored", fault_commands_ignored_}});
 }
 
 }  // namespace hgv::participants

@@ -2,9 +2,12 @@
 // The actuator bridge participant: DDS surface commands in, CAN commands out (through the CAN
 // engineer's CanServoBridge), CAN feedback in, DDS actuator feedback out. In lockstep one command
 // of step k gives exactly one servo step and one feedback of step k.
+// It is also the command-path fault injector: fault commands of its run (bench.faults.injection:
+// bridge) turn u into u_F = lambda u + rho (eq. (14)) before CAN, each answered by a fault ack.
 
 #include <memory>
 
+#include "hgv/actuator/command_fault_injector.h"
 #include "hgv/can/servo_bridge.h"
 #include "bench_config.h"
 #include "hgv/dds/bench_node.h"
@@ -23,13 +26,21 @@ class BridgeNode {
   void RunSteps(std::uint64_t steps);
   bool Ready();
   std::string Missing() const;
+  // Applies and acknowledges every fault command that arrived (rare: not per step).
+  void ServeFaultCommands(std::uint64_t step);
 
   // Real-time mode: set-up before node_ (its threads inherit it), hops, slow knob, figures.
   latency::ParticipantRealtime rt_;
   dds::BenchNode node_;
   dds::TopicReader<msg::SurfaceCommandPubSubType> command_;
   dds::TopicWriter<msg::ActuatorFeedbackPubSubType> feedback_;
+  dds::TopicReader<msg::FaultCommandPubSubType> fault_command_;
+  dds::TopicWriter<msg::FaultAckPubSubType> fault_ack_;
   can::CanServoBridge bridge_;
+  actuator::CommandFaultInjector injector_;
+  std::uint64_t fault_ack_seq_ = 0;
+  std::uint64_t fault_commands_ignored_ = 0;  // of another run (transient-local history)
+  msg::FaultCommand fault_msg_;
   std::uint64_t feedback_seq_ = 0;
   std::uint64_t can_step_ = 0;  // the step whose command frames are being written
   msg::SurfaceCommand u_msg_;

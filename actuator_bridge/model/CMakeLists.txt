@@ -1,5 +1,6 @@
 # Pure math: Eigen and the standard library only.
 add_library(hgv_actuator_model
+  src/command_fault_injector.cc
   src/fault_profile.cc
   src/servo_model.cc)
 target_include_directories(hgv_actuator_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

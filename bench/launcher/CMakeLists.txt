@@ -3,12 +3,13 @@ add_library(hgv_bench_dds_config bench_config.cc)
 target_include_directories(hgv_bench_dds_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # realtime_config.h and the latency run merge live in bench/latency.
 target_link_libraries(hgv_bench_dds_config PUBLIC hgv_bench_config hgv_latency_run
-                                           PRIVATE hgv_can_cannelloni hgv_warnings)
+                                           PRIVATE hgv_can_cannelloni hgv_actuator_model hgv_warnings)
 
 add_executable(hil_launcher
   launcher_main.cc
   session.cc
   recorder.cc
+  fault_commander.cc
   child_process.cc
   summary_extras.cc
   can_setup.cc

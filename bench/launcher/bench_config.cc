@@ -7,6 +7,7 @@
 #include <optional>
 #include <set>
 
+#include "hgv/actuator/command_fault_injector.h"
 #include "hgv/can/cannelloni_spec.h"
 
 namespace hgv::bench {
@@ -182,6 +183,27 @@ BenchConfig ParseBenchConfig(const ScenarioConfig& config) {
   b.can.candump = can.Bool("candump", true);
   can.Finish();
 
+  Section faults = root.Sub("faults");
+  b.faults.injection = faults.Enum<FaultInjection>(
+      "injection", FaultInjection::kServoEmulator,
+      {{"servo_emulator", FaultInjection::kServoEmulator}, {"bridge", FaultInjection::kBridge}});
+  if (b.faults.injection == FaultInjection::kBridge) {
+    if (b.actuator_path != ActuatorPath::kCan) {
+      faults.Fail("injection", "bridge needs bench.actuator_path: can (there is no bridge)",
+                  faults.Get("injection"));
+    }
+    const char* names[3] = {"aileron", "elevator", "rudder"};
+    for (int i = 0; i < 3; ++i) {
+      const std::string reason = actuator::CheckCommandPathFault(config.faults[i]);
+      if (!reason.empty()) {
+        faults.Fail("injection",
+                    std::string("bridge cannot inject faults.") + names[i] + ": " + reason,
+                    faults.Get("injection"));
+      }
+    }
+  }
+  faults.Finish();
+
   Section parts = root.Sub("participants");
   b.participants.plant = parts.Enum("plant", Launch::kLaunch, kLaunchValues);
   b.participants.controller = parts.Enum("controller", Launch::kLaunch, kLaunchValues);
@@ -268,6 +290,10 @@ BenchConfig ParseBenchConfig(const ScenarioConfig& config) {
               "equal steps.plant_step_s");
   }
   return b;
+}
+
+const char* ToString(FaultInjection injection) {
+  return injection == FaultInjection::kBridge ? "bridge" : "servo_emulator";
 }
 
 const char* ToString(ActuatorPath path) {

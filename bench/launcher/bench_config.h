@@ -26,6 +26,14 @@ enum class Launch {
 
 enum class CanEnvironment { kAuto, kHost, kUml };
 
+// Where the scenario's faults (eq. (14)) are applied on the CAN path.
+enum class FaultInjection {
+  kServoEmulator,  // the emulated servos run the scenario's profile (any mode; emulator only)
+  kBridge,         // the bridge applies u_F = lambda u + rho to each command before CAN, commanded
+                   // over DDS (fault_command, acknowledged on fault_ack): works with real servos;
+                   // gain/bias faults only
+};
+
 struct BenchConfig {
   // lockstep: deterministic, step by step; realtime: the plant on absolute deadlines at
   // realtime.plant.rate_hz, every hop timed (bench/latency/realtime_config.h).
@@ -51,6 +59,10 @@ struct BenchConfig {
     std::string mapping;  // CAN mapping YAML; default <config dir>/can/emulated_servos.yaml
     bool candump = true;  // record the bus with candump -L
   } can;
+
+  struct Faults {
+    FaultInjection injection = FaultInjection::kServoEmulator;
+  } faults;
 
   struct Participants {
     Launch plant = Launch::kLaunch;
@@ -90,5 +102,6 @@ BenchConfig ParseBenchConfig(const ScenarioConfig& config);
 const char* ToString(ActuatorPath path);
 const char* ToString(Launch launch);
 const char* ToString(CanEnvironment environment);
+const char* ToString(FaultInjection injection);
 
 }  // namespace hgv::bench

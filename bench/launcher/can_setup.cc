@@ -115,7 +115,13 @@ std::string PrepareCanMapping(const bench::ScenarioConfig& config, const bench::
   YAML::Node profile;
   profile["name"] = kScenarioFaultProfile;
   const char* names[3] = {"aileron", "elevator", "rudder"};
-  for (int i = 0; i < 3; ++i) profile["surfaces"][names[i]] = Surface(config.faults[i]);
+  // Faults injected by the bridge on the command path: the servos themselves stay healthy, or
+  // they would be applied twice.
+  const bool servo_side = bench.faults.injection == bench::FaultInjection::kServoEmulator;
+  for (int i = 0; i < 3; ++i) {
+    profile["surfaces"][names[i]] =
+        Surface(servo_side ? config.faults[i] : actuator::SurfaceFault{});
+  }
   YAML::Node profiles = emu["fault_profiles"];
   YAML::Node kept(YAML::NodeType::Sequence);
   if (profiles && profiles.IsSequence()) {

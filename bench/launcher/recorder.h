@@ -53,6 +53,8 @@ class Recorder {
   bench::RunResult Result() const;
 
   dds::Wakeup& wakeup() { return wakeup_; }
+  // The launcher's one participant, shared with its fault commander.
+  dds::DdsParticipant& participant() { return participant_; }
   std::uint64_t deadline_misses() const;
 
  private:

@@ -14,6 +14,7 @@
 #include "executables.h"
 #include "hgv/bench/report.h"
 #include "hgv/dds/bench_node.h"
+#include "fault_commander.h"
 #include "recorder.h"
 #include "summary_extras.h"
 #include "hgv/can/bus_factory.h"
@@ -39,11 +40,13 @@ struct Participant {
 class Run {
  public:
   Run(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
-      const SessionOptions& options, Recorder& recorder, int domain_id, std::string mapping_path)
+      const SessionOptions& options, Recorder& recorder, FaultCommander* faults, int domain_id,
+      std::string mapping_path)
       : config_(config),
         bench_(bench),
         options_(options),
         recorder_(recorder),
+        faults_(faults),
         domain_id_(domain_id),
         mapping_path_(std::move(mapping_path)) {}
 
@@ -57,11 +60,13 @@ class Run {
   std::string CheckHealth(bool running);
   bool StopRequested();
   void StopAll();
+  std::string InjectFaults(std::uint32_t run_id, RunStats& stats);
 
   const bench::ScenarioConfig& config_;
   const bench::BenchConfig& bench_;
   const SessionOptions& options_;
   Recorder& recorder_;
+  FaultCommander* faults_;  // null: the faults are not injected over DDS
   int domain_id_;
   std::string mapping_path_;
   std::vector<Participant> parts_;
@@ -201,6 +206,41 @@ void Run::StopAll() {
   }
 }
 
+// bench.faults.injection: bridge. Sends each surface's fault and waits, supervising, until the
+// bridge has acknowledged all three: a refusal, a dead participant or no answer within
+// start_timeout_s stops the start. Returns "" when every fault is in place.
+std::string Run::InjectFaults(std::uint32_t run_id, RunStats& stats) {
+  faults_->Send(run_id, config_.faults);
+  const auto deadline =
+      Clock::now() + std::chrono::duration<double>(bench_.supervision.start_timeout_s);
+  std::string error;
+  while (error.empty()) {
+    recorder_.Poll();
+    faults_->Poll();
+    if (faults_->complete()) break;
+    if (StopRequested()) error = "interrupted before the start";
+    if (error.empty()) error = CheckHealth(false);
+    if (error.empty() && !faults_->error().empty()) error = "launcher: " + faults_->error();
+    if (error.empty() && Clock::now() > deadline) {
+      error = "the bridge did not acknowledge the fault commands within " +
+              std::to_string(bench_.supervision.start_timeout_s) + " s: " + faults_->Missing();
+    }
+    recorder_.wakeup().WaitFor(std::chrono::milliseconds(20), [] { return false; });
+  }
+  stats.fault_injection = faults_->Summary();
+  if (error.empty() && !faults_->Rejections().empty()) {
+    error = "the bridge refused the scenario's fault: " + faults_->Rejections();
+  }
+  if (error.empty()) {
+    std::cout << "faults acknowledged by the bridge (command path):";
+    for (const auto& [surface, s] : stats.fault_injection["surfaces"].items()) {
+      std::cout << " " << surface << " " << s["applied"]["mode"].get<std::string>();
+    }
+    std::cout << "\n" << std::flush;
+  }
+  return error;
+}
+
 std::string Run::Execute(std::uint32_t run_id, bench::ControllerKind kind, RunStats& stats) {
   const std::string tag = bench::ToString(kind);
   recorder_.BeginRun(run_id, kind);
@@ -257,6 +297,7 @@ std::string Run::Execute(std::uint32_t run_id, bench::ControllerKind kind, RunSt
     }
     recorder_.wakeup().WaitFor(std::chrono::milliseconds(50), [] { return false; });
   }
+  if (error.empty() && faults_ != nullptr) error = InjectFaults(run_id, stats);
   stats.ready_s = Seconds(Clock::now() - t0);
 
   const std::uint64_t steps =
@@ -333,9 +374,20 @@ int RunSession(const bench::ScenarioConfig& config, const bench::BenchConfig& be
     std::cerr << "error: the bridge or the servo emulator was not built\n";
     return 1;
   }
+  bool any_fault = false;
+  for (const auto& f : config.faults) any_fault |= f.mode != actuator::FaultMode::kNone;
+  if (can && any_fault && bench.participants.servo_emulator == bench::Launch::kExternal &&
+      bench.faults.injection == bench::FaultInjection::kServoEmulator) {
+    std::cerr << "warning: the scenario's faults are left to the external servos (bench.faults."
+                 "injection: servo_emulator); real servos do not run them: use injection: bridge\n";
+  }
   const int domain = bench.dds.domain_id >= 0 ? bench.dds.domain_id : AutoDomain();
   const std::string mapping = can ? PrepareCanMapping(config, bench, options.out_dir) : "";
   Recorder recorder(config, bench, domain);
+  std::unique_ptr<FaultCommander> faults;
+  if (can && bench.faults.injection == bench::FaultInjection::kBridge) {
+    faults = std::make_unique<FaultCommander>(recorder.participant(), &recorder.wakeup());
+  }
 
   std::vector<bench::RunResult> results;
   std::vector<RunStats> stats;
@@ -344,7 +396,7 @@ int RunSession(const bench::ScenarioConfig& config, const bench::BenchConfig& be
   const auto t0 = Clock::now();
   for (std::size_t i = 0; i < config.controllers.size() && error.empty(); ++i) {
     const bench::ControllerKind kind = config.controllers[i];
-    Run run(config, bench, options, recorder, domain, mapping);
+    Run run(config, bench, options, recorder, faults.get(), domain, mapping);
     RunStats s;
     s.controller = kind;
     error = run.Execute(static_cast<std::uint32_t>(i + 1), kind, s);

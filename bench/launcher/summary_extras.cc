@@ -23,6 +23,9 @@ nlohmann::json WriteSummary(const bench::ScenarioConfig& config, const bench::Be
   j["can_backend"] = can ? nlohmann::json(bus.backend) : nlohmann::json();
   j["environment"] = options.environment;
   j["dds_domain_id"] = domain_id;
+  // Where the scenario's faults act: the model-in-the-loop comparison applies them in the servo
+  // model; the bridge applies the same eq. (14) on the command path (the same positions).
+  j["fault_injection"] = can ? bench::ToString(bench.faults.injection) : "plant";
   j["wall_time_s"] = wall_s;
   bool complete = results.size() == config.controllers.size();
   for (const auto& s : stats) {
@@ -34,6 +37,7 @@ nlohmann::json WriteSummary(const bench::ScenarioConfig& config, const bench::Be
     r["deadline_misses"] = s.deadline_misses;
     r["error"] = s.error.empty() ? nlohmann::json() : nlohmann::json(s.error);
     r["participants_last_detail"] = s.last_detail;
+    if (!s.fault_injection.is_null()) r["fault_injection"] = s.fault_injection;
     j["controllers"][bench::ToString(s.controller)]["bench"] = r;
     if (!s.error.empty()) complete = false;
   }

@@ -24,6 +24,7 @@ struct RunStats {
   std::uint64_t deadline_misses = 0;
   std::string error;
   std::map<std::string, std::string> last_detail;  // each participant's last heartbeat detail
+  nlohmann::json fault_injection;  // what the injector acknowledged (FaultCommander::Summary)
 };
 
 // Writes <out_dir>/summary.json and returns it.

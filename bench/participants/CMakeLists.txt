@@ -7,9 +7,10 @@ find_package(CLI11 REQUIRED)
 add_library(hgv_dds_node
   common/src/participant.cc
   common/src/topics.cc
-  common/src/bench_node.cc)
+  common/src/bench_node.cc
+  common/src/fault_messages.cc)
 target_include_directories(hgv_dds_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common/include)
-target_link_libraries(hgv_dds_node PUBLIC hgv_dds_types Eigen3::Eigen CLI11::CLI11
+target_link_libraries(hgv_dds_node PUBLIC hgv_dds_types hgv_actuator_model Eigen3::Eigen CLI11::CLI11
                                    PRIVATE hgv_warnings)
 
 add_executable(hil_plant_node plant/plant_main.cc plant/plant_node.cc plant/plant_realtime.cc)

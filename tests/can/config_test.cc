@@ -33,13 +33,15 @@ std::string ErrorWith(const std::string& from, const std::string& to) {
   const std::string path =
       ::testing::TempDir() + "/" + std::to_string(::getpid()) + "_can_config_test.yaml";
   std::ofstream(path) << text;
+  std::string error = "no error";
   try {
     LoadCanMappingFile(path);
     LoadEmulatorConfig(YamlReader::LoadFile(path));
   } catch (const ConfigError& e) {
-    return e.what();
+    error = e.what();
   }
-  return "no error";
+  std::remove(path.c_str());
+  return error;
 }
 
 TEST(CanConfig, ShippedFileReadsAsWritten) {

@@ -12,13 +12,17 @@ hgv_add_test(dds_pubsub_test LABEL integration TIMEOUT 120
 target_compile_definitions(dds_pubsub_test PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                    HGV_TEST_WORK_DIR="${HGV_DDS_TEST_WORK}")
 
+hgv_add_test(fault_messages_test LABEL unit
+  SOURCES fault_messages_test.cc
+  LIBS hgv_dds_node)
+
 hgv_add_test(bench_config_test LABEL unit
   SOURCES bench_config_test.cc
   LIBS hgv_bench_dds_config)
 target_compile_definitions(bench_config_test PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                      HGV_TEST_WORK_DIR="${HGV_DDS_TEST_WORK}")
 
-foreach(t launcher_host_test launcher_vcan_test)
+foreach(t launcher_host_test launcher_can_host_test launcher_vcan_test)
   if(t STREQUAL launcher_vcan_test)
     set(label vcan)
   else()

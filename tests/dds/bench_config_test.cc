@@ -45,6 +45,7 @@ TEST(BenchConfig, DefaultsWithoutSection) {
   EXPECT_EQ(b.can.mapping, std::string(HGV_SOURCE_DIR) + "/config/can/emulated_servos.yaml");
   EXPECT_EQ(b.participants.servo_emulator, Launch::kLaunch);
   EXPECT_EQ(b.record.batch_steps, 50);
+  EXPECT_EQ(b.faults.injection, FaultInjection::kServoEmulator);
 }
 
 TEST(BenchConfig, ValuesAreRead) {
@@ -97,6 +98,31 @@ TEST(BenchConfig, LockstepNeedsControlPeriodEqualToPlantStep) {
       Paper(), std::regex("control_period_s: [0-9.e-]+"), "control_period_s: 0.002");
   const std::string e = ErrorOf("", scenario);
   EXPECT_NE(e.find("steps.control_period_s must equal steps.plant_step_s"), std::string::npos) << e;
+}
+
+TEST(BenchConfig, FaultInjectionByTheBridgeTakesGainBiasFaultsOnly) {
+  EXPECT_EQ(Parse("bench:\n  faults:\n    injection: bridge\n").faults.injection,
+            FaultInjection::kBridge);
+  // The paper's elevator fault replaced by a stuck surface: the command path cannot do that.
+  const std::string stuck = std::regex_replace(
+      Paper(), std::regex("  elevator:\n    mode: gain_bias\n[^\n]*\n[^\n]*\n"),
+      "  elevator:\n    mode: stuck\n    t_start_s: 4.0\n");
+  ASSERT_NE(stuck, Paper());
+  std::string e = ErrorOf("bench:\n  faults:\n    injection: bridge\n", stuck);
+  EXPECT_NE(e.find("bench.faults.injection: bridge cannot inject faults.elevator: mode stuck"),
+            std::string::npos)
+      << e;
+  EXPECT_EQ(ErrorOf("", stuck), "") << "the servo emulator injects stuck surfaces";
+  e = ErrorOf("bench:\n  actuator_path: plant\n  faults:\n    injection: bridge\n");
+  EXPECT_NE(e.find("bench.faults.injection: bridge needs bench.actuator_path: can"),
+            std::string::npos)
+      << e;
+  e = ErrorOf("bench:\n  faults:\n    injection: software\n");
+  EXPECT_NE(e.find("bench.faults.injection: must be one of: bridge, servo_emulator"),
+            std::string::npos)
+      << e;
+  e = ErrorOf("bench:\n  faults:\n    inject: bridge\n");
+  EXPECT_NE(e.find("bench.faults.inject: unknown key"), std::string::npos) << e;
 }
 
 }  // namespace

@@ -1,0 +1,151 @@
+// The whole lockstep bench on the host, CAN included: plant, controller and bridge over DDS, the
+// bridge and the servo emulator over CAN frames carried by UDP (cannelloni), which needs no
+// SocketCAN. The scenario's faults injected by the bridge over DDS (fault_command, acknowledged on
+// fault_ack) act exactly as configured: every surface is acknowledged with the configured profile,
+// the sigmas match the model-in-the-loop runner's with the faults within 1 % (and are far from
+// the healthy vehicle's), and agree with the servo emulator's own injection.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "hgv/bench/closed_loop.h"
+#include "hgv/bench/scenario_config.h"
+#include "launcher_harness.h"
+
+namespace hgv::test {
+namespace {
+
+constexpr double kDurationS = 10.0;  // the faults start at 4 s and ramp until 9 s
+
+std::string CannelloniBench(const std::string& injection) {
+  return std::string("bench:\n  dds:\n    qos_profiles: ") + HGV_SOURCE_DIR +
+         "/config/qos/hgv_qos.xml\n  can:\n    backend: cannelloni\n    mapping: " +
+         HGV_SOURCE_DIR +
+         "/config/can/emulated_servos.yaml\n  faults:\n    injection: " + injection + "\n";
+}
+
+struct Runs {
+  std::string text, config;
+  nlohmann::json bridge, servo;
+  std::string bridge_output;
+};
+
+Runs BothInjections() {
+  Runs result;
+  {
+    Runs* r = &result;
+    const std::string dir = TestDir("can_host_faults");
+    for (const std::string injection : {"bridge", "servo_emulator"}) {
+      const std::string config = dir + "/" + injection + ".yaml";
+      const std::string text =
+          PaperVariant(kDurationS, "[proposed, baseline]", CannelloniBench(injection));
+      WriteText(config, text);
+      const LauncherRun run = RunLauncher(config, dir + "/" + injection);
+      EXPECT_EQ(run.exit_code, 0) << run.output;
+      const std::string summary = dir + "/" + injection + "/summary.json";
+      nlohmann::json j = std::filesystem::exists(summary) ? nlohmann::json::parse(ReadText(summary))
+                                                          : nlohmann::json::object();
+      if (injection == "bridge") {
+        r->text = text;
+        r->config = config;
+        r->bridge = j;
+        r->bridge_output = run.output;
+      } else {
+        r->servo = j;
+      }
+    }
+  }
+  return result;
+}
+
+void ExpectEverySurfacesFaultAcknowledgedAsConfigured(const Runs& r) {
+  ASSERT_TRUE(r.bridge.contains("controllers")) << r.bridge_output;
+  EXPECT_EQ(r.bridge["fault_injection"], "bridge");
+  EXPECT_EQ(r.bridge["can_backend"], "cannelloni");
+  EXPECT_TRUE(r.bridge["complete"].get<bool>());
+  EXPECT_NE(r.bridge_output.find("faults acknowledged by the bridge (command path): aileron "
+                                 "gain_bias elevator gain_bias rudder gain_bias"),
+            std::string::npos)
+      << r.bridge_output;
+  const bench::ScenarioConfig scenario = bench::ParseScenarioConfig(r.text, r.config);
+  const char* names[3] = {"aileron", "elevator", "rudder"};
+  for (const char* controller : {"proposed", "baseline"}) {
+    const auto& fi = r.bridge["controllers"][controller]["bench"]["fault_injection"];
+    ASSERT_TRUE(fi.contains("surfaces")) << fi.dump(1);
+    for (int i = 0; i < 3; ++i) {
+      const auto& s = fi["surfaces"][names[i]];
+      EXPECT_TRUE(s["acknowledged"].get<bool>()) << s.dump();
+      EXPECT_TRUE(s["accepted"].get<bool>()) << s.dump();
+      EXPECT_EQ(s["applied"]["mode"], "gain_bias");
+      // The acknowledged profile is the configured one, to the bit.
+      EXPECT_EQ(s["applied"]["gain"]["start"].get<double>(), scenario.faults[i].gain.start_value);
+      EXPECT_EQ(s["applied"]["gain"]["end"].get<double>(), scenario.faults[i].gain.end_value);
+      EXPECT_EQ(s["applied"]["bias_rad"]["end"].get<double>(),
+                scenario.faults[i].bias_rad.end_value);
+      EXPECT_EQ(s["applied"]["bias_rad"]["t_start_s"].get<double>(),
+                scenario.faults[i].bias_rad.t_start_s);
+    }
+  }
+}
+
+void ExpectModelInTheLoopSigmasWithFaults(const Runs& r) {
+  ASSERT_TRUE(r.bridge.contains("controllers")) << r.bridge_output;
+  const bench::ScenarioConfig faulty = bench::ParseScenarioConfig(r.text, r.config);
+  bench::ScenarioConfig healthy = faulty;
+  healthy.faults = {};
+  for (bench::ControllerKind kind : faulty.controllers) {
+    const char* name = bench::ToString(kind);
+    bench::RunOptions o = bench::DefaultRunOptions(faulty, kind);
+    o.record_history = false;
+    const bench::RunResult with_faults = bench::RunClosedLoop(faulty, o);
+    const bench::RunResult without = bench::RunClosedLoop(healthy, o);
+    const auto& sigma = r.bridge["controllers"][name]["sigma_deg"];
+    double largest_fault_effect = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const double bench_sigma = sigma[i].get<double>();
+      EXPECT_NEAR(bench_sigma / with_faults.sigma_deg[i], 1.0, 0.01) << name << " channel " << i;
+      largest_fault_effect = std::max(
+          largest_fault_effect, std::abs(without.sigma_deg[i] / with_faults.sigma_deg[i] - 1.0));
+    }
+    // The 1 % above tells faults applied from faults dropped only if they matter this much.
+    EXPECT_GT(largest_fault_effect, 0.05) << name;
+  }
+}
+
+void ExpectBridgeAndServoEmulatorInjectionAgree(const Runs& r) {
+  ASSERT_TRUE(r.bridge.contains("controllers") && r.servo.contains("controllers"));
+  EXPECT_EQ(r.servo["fault_injection"], "servo_emulator");
+  EXPECT_FALSE(r.servo["controllers"]["proposed"]["bench"].contains("fault_injection"));
+  for (const char* name : {"proposed", "baseline"}) {
+    for (int i = 0; i < 3; ++i) {
+      // Only where the 0.01 deg CAN quantization falls differs: before the fault (servo side)
+      // or after it (bridge side).
+      EXPECT_NEAR(r.bridge["controllers"][name]["sigma_deg"][i].get<double>() /
+                      r.servo["controllers"][name]["sigma_deg"][i].get<double>(),
+                  1.0, 0.01)
+          << name << " channel " << i;
+    }
+  }
+}
+
+// One test, so that the four 10 s runs are made once (CTest runs every test in its own process).
+TEST(LauncherCanHost, FaultsInjectedByTheBridgeActExactlyAsConfigured) {
+  const Runs& r = BothInjections();
+  {
+    SCOPED_TRACE("acknowledgements");
+    ExpectEverySurfacesFaultAcknowledgedAsConfigured(r);
+  }
+  {
+    SCOPED_TRACE("against the model-in-the-loop runner");
+    ExpectModelInTheLoopSigmasWithFaults(r);
+  }
+  {
+    SCOPED_TRACE("bridge against servo emulator injection");
+    ExpectBridgeAndServoEmulatorInjectionAgree(r);
+  }
+}
+
+}  // namespace
+}  // namespace hgv::test
