@@ -4,9 +4,9 @@
 #include <chrono>
 
 #include "hgv/can/bus_factory.h"
-#include "hgv/dds/fault_messages.h"
 #include "hgv/can/servo_message_map.h"
 #include "hgv/can/write_hook_bus.h"
+#include "hgv/dds/fault_messages.h"
 
 namespace hgv::participants {
 
@@ -65,6 +65,11 @@ std::string BridgeNode::Missing() const {
     }
     s += "); ";
   }
+  return s + QosErrors();
+}
+
+std::string BridgeNode::QosErrors() const {
+  std::string s;
   for (const std::string& e :
        {command_.error(), feedback_.error(), fault_command_.error(), fault_ack_.error()}) {
     if (!e.empty()) s += e + "; ";
@@ -75,8 +80,8 @@ std::string BridgeNode::Missing() const {
 int BridgeNode::Run() {
   std::uint64_t step = 0;
   try {
-    const msg::BenchControl start =
-        node_.WaitForStart([this] { return Ready(); }, [this] { return Missing(); });
+    const msg::BenchControl start = node_.WaitForStart(
+        [this] { return Ready(); }, [this] { return Missing(); }, [this] { return QosErrors(); });
     RunSteps(start.steps());
     step = start.steps();
     // Keep serving the bus (heartbeats) until the launcher stops the run.
@@ -139,9 +144,9 @@ void BridgeNode::RunSteps(std::uint64_t steps) {
     can_step_ = k;
 
     // t_k, the time the servo step starts from: where the servo-side fault is evaluated too.
-    const std::array<double, can::kSurfaceCount> u = injector_.Apply(
-        {u_msg_.command_rad()[0], u_msg_.command_rad()[1], u_msg_.command_rad()[2]},
-        static_cast<double>(k) * bridge_.config().timing.command_period_s);
+    const std::array<double, can::kSurfaceCount> u =
+        injector_.Apply({u_msg_.command_rad()[0], u_msg_.command_rad()[1], u_msg_.command_rad()[2]},
+                        static_cast<double>(k) * bridge_.config().timing.command_period_s);
     if (!bridge_.SendCommand(static_cast<std::uint32_t>(k), u)) {
       throw dds::NodeError(std::string("CAN bridge not active (") +
                            can::BridgeStateName(bridge_.state()) + ") at step " +

@@ -7,9 +7,9 @@
 
 #include <memory>
 
+#include "bench_config.h"
 #include "hgv/actuator/command_fault_injector.h"
 #include "hgv/can/servo_bridge.h"
-#include "bench_config.h"
 #include "hgv/dds/bench_node.h"
 #include "participant_rt.h"
 
@@ -26,6 +26,7 @@ class BridgeNode {
   void RunSteps(std::uint64_t steps);
   bool Ready();
   std::string Missing() const;
+  std::string QosErrors() const;  // incompatible QoS seen by this node's readers and writers
   // Applies and acknowledges every fault command that arrived (rare: not per step).
   void ServeFaultCommands(std::uint64_t step);
 

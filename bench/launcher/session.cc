@@ -12,13 +12,13 @@
 #include "can_setup.h"
 #include "child_process.h"
 #include "executables.h"
-#include "hgv/bench/report.h"
-#include "hgv/dds/bench_node.h"
 #include "fault_commander.h"
-#include "recorder.h"
-#include "summary_extras.h"
+#include "hgv/bench/report.h"
 #include "hgv/can/bus_factory.h"
+#include "hgv/dds/bench_node.h"
+#include "recorder.h"
 #include "run_latency.h"
+#include "summary_extras.h"
 
 namespace hgv::launcher {
 
@@ -131,8 +131,9 @@ void Run::Start(std::uint32_t run_id, const std::string& tag) {
     }
     // The servo emulator takes the other end of the link (cannelloni: local and remote swapped,
     // from the mapping) and, where candump cannot watch the bus, records it itself.
-    std::vector<std::string> emu{kServoEmulatorExe, "--config", mapping_path_, "--clock",
-                                 "lockstep", "--fault-profile", kScenarioFaultProfile};
+    std::vector<std::string> emu{
+        kServoEmulatorExe, "--config",        mapping_path_,        "--clock",
+        "lockstep",        "--fault-profile", kScenarioFaultProfile};
     if (watchable) {
       emu.insert(emu.end(), {"--interface", bus.interface});
     } else {
@@ -143,7 +144,8 @@ void Run::Start(std::uint32_t run_id, const std::string& tag) {
       const auto& s = bench_.realtime.servo_emulator;
       emu.insert(emu.end(), {"--latency-log", LatencyLogPath(options_.out_dir, "servo", tag)});
       if (bench_.realtime.lock_memory) emu.push_back("--realtime");
-      if (s.fifo_priority > 0) emu.insert(emu.end(), {"--rt-fifo", std::to_string(s.fifo_priority)});
+      if (s.fifo_priority > 0)
+        emu.insert(emu.end(), {"--rt-fifo", std::to_string(s.fifo_priority)});
       if (!s.cpus.empty()) {
         emu.push_back("--rt-cpus");
         for (int c : s.cpus) emu.push_back(std::to_string(c));
@@ -274,11 +276,31 @@ std::string Run::Execute(std::uint32_t run_id, bench::ControllerKind kind, RunSt
       error = "interrupted before the start";
       break;
     }
-    // Before the start a participant is not silent yet, only not ready.
+    // Before the start a participant is not silent yet, only not ready. One that failed (QoS that
+    // cannot match, a CAN interface missing) says why in its last heartbeat.
+    for (const auto& [name, s] : recorder_.participants()) {
+      if (error.empty() && s.state == dds::NodeState::kFailed) {
+        error = "participant '" + name + "' failed before the start: " + s.detail;
+      }
+    }
+    if (error.empty() && !recorder_.DdsErrors().empty()) {
+      error = "launcher: QoS cannot match: " + recorder_.DdsErrors();
+    }
     for (auto& p : parts_) {
-      if (p.process && !p.process->Running()) {
+      if (error.empty() && p.process && !p.process->Running()) {
         error = "participant '" + p.name + "' " + p.process->ExitDescription() +
                 " before the start; its log: " + p.process->log_path();
+        // Its failure heartbeat may still be on its way: wait briefly for the reason.
+        recorder_.wakeup().WaitFor(std::chrono::milliseconds(500), [&] {
+          recorder_.Poll();
+          auto it = recorder_.participants().find(p.name);
+          return it != recorder_.participants().end() &&
+                 it->second.state == dds::NodeState::kFailed;
+        });
+        auto it = recorder_.participants().find(p.name);
+        if (it != recorder_.participants().end() && it->second.state == dds::NodeState::kFailed) {
+          error += " (it said: " + it->second.detail + ")";
+        }
       }
     }
     if (error.empty() && Clock::now() > start_deadline) {
@@ -422,7 +444,25 @@ int RunSession(const bench::ScenarioConfig& config, const bench::BenchConfig& be
             << (can ? " and CAN (" + can::DescribeBus(bus) + ")"
                     : std::string(" (actuators in the plant)"))
             << ", " << options.environment << ", " << wall_s << " s wall\n";
-  bench::PrintSigmaTable(std::cout, results);
+  // A run that recorded nothing has no sigma; one that ended early has one over what it ran.
+  std::vector<bench::RunResult> recorded;
+  for (const bench::RunResult& r : results) {
+    if (r.control_steps > 0) recorded.push_back(r);
+  }
+  if (recorded.empty()) {
+    std::cout << "no step was recorded: no sigma table\n";
+  } else {
+    bench::PrintSigmaTable(std::cout, recorded);
+  }
+  const auto planned =
+      static_cast<std::uint64_t>(std::lround(config.duration_s / config.steps.control_period_s));
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    if (!stats[i].error.empty() && results[i].control_steps > 0) {
+      std::cout << "WARNING: the " << bench::ToString(results[i].controller)
+                << " run is incomplete: its sigma covers " << results[i].control_steps << " of "
+                << planned << " steps\n";
+    }
+  }
   if (bench.realtime_mode()) {
     // Every hop of every run, merged: latency.json, the histogram dump and PNG, the table.
     std::vector<latency::RunLatencyFiles> files;

@@ -42,6 +42,10 @@ nlohmann::json WriteSummary(const bench::ScenarioConfig& config, const bench::Be
     if (!s.error.empty()) complete = false;
   }
   j["complete"] = complete;
+  for (const auto& r : results) {
+    if (r.control_steps == 0)
+      j["controllers"][bench::ToString(r.controller)]["sigma_deg"] = nullptr;
+  }
 
   // The same scenario, same seed, by the model-in-the-loop runner: what lockstep must reproduce.
   nlohmann::json mil;

@@ -82,25 +82,62 @@ TEST(LauncherHost, BadConfigNamesTheKeyAndStartsNothing) {
   }
 }
 
-TEST(LauncherHost, MissingQosProfileStartsNothing) {
-  const std::string dir = TestDir("missing_qos");
+// The repository's QoS file with the first `from` after `profile_open` replaced by `to` (up to and
+// including `from` when `to_end` is set, i.e. `from` ends the erased block), written to dir, and
+// a 1 s plant-path scenario using it. Returns the scenario's path ("" if `from` is not there).
+std::string ScenarioWithEditedQos(const std::string& dir, const std::string& profile_open,
+                                  const std::string& from, const std::string& to, bool to_end,
+                                  const std::string& more_bench = "") {
   std::string xml = ReadText(std::string(HGV_SOURCE_DIR) + "/config/qos/hgv_qos.xml");
-  const std::string open = "<data_reader profile_name=\"actuator_feedback\">";
-  const auto begin = xml.find(open);
-  ASSERT_NE(begin, std::string::npos);
-  const auto end = xml.find("</data_reader>", begin) + std::string("</data_reader>").size();
-  xml.erase(begin, end - begin);
+  const auto begin = xml.find(profile_open);
+  const auto at = begin == std::string::npos ? begin : xml.find(from, begin);
+  if (at == std::string::npos) return "";
+  if (to_end) {
+    xml.replace(begin, at + from.size() - begin, to);
+  } else {
+    xml.replace(at, from.size(), to);
+  }
   WriteText(dir + "/qos.xml", xml);
   const std::string config = dir + "/scenario.yaml";
   WriteText(config, PaperVariant(1.0, "[proposed]",
                                  "bench:\n" + kPlantPath + "  dds:\n    qos_profiles: " + dir +
-                                     "/qos.xml\n"));
+                                     "/qos.xml\n" + more_bench));
+  return config;
+}
+
+TEST(LauncherHost, MissingQosProfileStartsNothing) {
+  const std::string dir = TestDir("missing_qos");
+  const std::string config = ScenarioWithEditedQos(
+      dir, "<data_reader profile_name=\"actuator_feedback\">", "</data_reader>", "", true);
+  ASSERT_FALSE(config.empty());
   const LauncherRun r = RunLauncher(config, dir + "/out");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("data_reader QoS profile 'actuator_feedback' not found"),
             std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(dir + "/out"));
+}
+
+TEST(LauncherHost, QosThatCannotMatchStopsTheStartNamingTopicAndPolicy) {
+  const std::string dir = TestDir("incompatible_qos");
+  // The plant's measurement writer offers best effort; the controller's reader requires reliable.
+  // A start timeout far beyond the test's: only failing at once passes.
+  const std::string config = ScenarioWithEditedQos(
+      dir, "<data_writer profile_name=\"measurement\">", "<reliability><kind>RELIABLE</kind>",
+      "<reliability><kind>BEST_EFFORT</kind>", false,
+      "  supervision:\n    start_timeout_s: 3000\n");
+  ASSERT_FALSE(config.empty());
+  const LauncherRun r = RunLauncher(config, dir + "/out");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("QoS cannot match"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("topic measurement"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("RELIABILITY"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("not ready within"), std::string::npos) << r.output;
+  // Nothing ran, so there is no sigma: not a table of zeros.
+  EXPECT_NE(r.output.find("no step was recorded: no sigma table"), std::string::npos) << r.output;
+  const nlohmann::json s = Summary(dir + "/out");
+  EXPECT_FALSE(s["complete"].get<bool>());
+  EXPECT_TRUE(s["controllers"]["proposed"]["sigma_deg"].is_null()) << s["controllers"].dump();
 }
 
 // Waits until the launcher has a child `comm` and `delay` has passed, then sends it `signal`.

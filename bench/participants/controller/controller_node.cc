@@ -2,8 +2,8 @@
 
 namespace hgv::participants {
 
-ControllerNode::ControllerNode(const bench::ScenarioConfig& config,
-                               const bench::BenchConfig& bench, const dds::NodeOptions& options)
+ControllerNode::ControllerNode(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
+                               const dds::NodeOptions& options)
     : config_(config),
       rt_(bench.realtime_mode(), bench.realtime, bench.realtime.controller, "controller",
           latency::kSourceController, options.latency_log, options.rt_stats),
@@ -34,6 +34,11 @@ std::string ControllerNode::Missing() const {
   if (measurement_.matched() == 0) s += "no writer of measurement (plant); ";
   if (command_.matched() == 0) s += "no reader of surface_command (bridge); ";
   if (estimate_.matched() == 0) s += "no reader of observer_estimate (launcher's recorder); ";
+  return s + QosErrors();
+}
+
+std::string ControllerNode::QosErrors() const {
+  std::string s;
   for (const std::string& e : {measurement_.error(), command_.error(), estimate_.error()}) {
     if (!e.empty()) s += e + "; ";
   }
@@ -43,8 +48,8 @@ std::string ControllerNode::Missing() const {
 int ControllerNode::Run() {
   std::uint64_t step = 0;
   try {
-    const msg::BenchControl start =
-        node_.WaitForStart([this] { return Matched(); }, [this] { return Missing(); });
+    const msg::BenchControl start = node_.WaitForStart(
+        [this] { return Matched(); }, [this] { return Missing(); }, [this] { return QosErrors(); });
     bench::ControllerKind kind;
     if (start.controller() == bench::ToString(bench::ControllerKind::kProposed)) {
       kind = bench::ControllerKind::kProposed;

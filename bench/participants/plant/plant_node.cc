@@ -59,6 +59,11 @@ std::string PlantNode::Missing() const {
   if (true_state_.matched() == 0) s += "no reader of true_state (launcher's recorder); ";
   if (feedback_ && feedback_->matched() == 0) s += "no writer of actuator_feedback (bridge); ";
   if (command_ && command_->matched() == 0) s += "no writer of surface_command (controller); ";
+  return s + QosErrors();
+}
+
+std::string PlantNode::QosErrors() const {
+  std::string s;
   for (const std::string& e : {measurement_.error(), true_state_.error(),
                                feedback_ ? feedback_->error() : command_->error()}) {
     if (!e.empty()) s += e + "; ";
@@ -69,8 +74,8 @@ std::string PlantNode::Missing() const {
 int PlantNode::Run() {
   std::uint64_t step = 0;
   try {
-    const msg::BenchControl start =
-        node_.WaitForStart([this] { return Matched(); }, [this] { return Missing(); });
+    const msg::BenchControl start = node_.WaitForStart(
+        [this] { return Matched(); }, [this] { return Missing(); }, [this] { return QosErrors(); });
     if (rt_.enabled()) {
       RunStepsRealtime(start.steps());
     } else {

@@ -92,11 +92,14 @@ void BenchNode::Beat(NodeState state, std::uint64_t step, const std::string& det
 }
 
 msg::BenchControl BenchNode::WaitForStart(const std::function<bool()>& matched,
-                                          const std::function<std::string()>& describe_missing) {
+                                          const std::function<std::string()>& describe_missing,
+                                          const std::function<std::string()>& qos_errors) {
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::duration<double>(options_.start_timeout_s);
   while (true) {
     if (stop_requested()) throw NodeError("stopped before the start");
+    const std::string qos = qos_errors();
+    if (!qos.empty()) throw NodeError("QoS cannot match: " + qos);
     const bool ok = matched();
     if (ok && started_) return start_;
     Beat(ok ? NodeState::kReady : NodeState::kStarting, 0, ok ? "" : describe_missing());

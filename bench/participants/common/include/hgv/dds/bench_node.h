@@ -66,9 +66,11 @@ class BenchNode {
   bool BeatDue(NodeState state) const;
 
   // Reports `starting` until matched() holds, then `ready` until the launcher's start command for
-  // this run arrives; returns it. Throws NodeError on timeout (naming describe_missing()) or stop.
+  // this run arrives; returns it. Throws NodeError on timeout (naming describe_missing()) or stop,
+  // and at once when qos_errors() is not empty: QoS that cannot match never will by waiting.
   msg::BenchControl WaitForStart(const std::function<bool()>& matched,
-                                 const std::function<std::string()>& describe_missing);
+                                 const std::function<std::string()>& describe_missing,
+                                 const std::function<std::string()>& qos_errors);
 
   // Waits until ready() holds, beating with (state, step). Returns false on stop; throws NodeError
   // after timeout_s naming `what`. on_idle runs after every resend period (--resend-period)
