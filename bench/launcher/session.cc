@@ -118,6 +118,13 @@ void Run::Start(std::uint32_t run_id, const std::string& tag) {
       const std::string log = logs + name + "_" + tag + ".log";
       p.process =
           std::make_unique<ChildProcess>(name, std::move(argv), out.empty() ? log : out, log);
+    } else {
+      // Started by hand, or replaced by something that speaks the same topics (or CAN frames).
+      std::string line;
+      for (const std::string& a : argv) line += (line.empty() ? "'" : " '") + a + "'";
+      std::cout << tag << ": participant '" << name << "' is external; waiting for it"
+                << (dds ? " (its heartbeat)" : "") << ". Start it with: " << line << "\n"
+                << std::flush;
     }
     parts_.push_back(std::move(p));
   };

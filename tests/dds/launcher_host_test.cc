@@ -140,6 +140,58 @@ TEST(LauncherHost, QosThatCannotMatchStopsTheStartNamingTopicAndPolicy) {
   EXPECT_TRUE(s["controllers"]["proposed"]["sigma_deg"].is_null()) << s["controllers"].dump();
 }
 
+// A participant switched to `external` is started by hand with the command line the launcher
+// prints; the run is then the same as with the launcher's own child, bit for bit.
+TEST(LauncherHost, ExternalParticipantStartedByHandRunsTheSameLoop) {
+  const std::string dir = TestDir("external_controller");
+  const std::string config = dir + "/scenario.yaml";
+  const std::string text = PaperVariant(
+      1.0, "[proposed]", BenchSection(kPlantPath + "  participants:\n    controller: external\n"));
+  WriteText(config, text);
+  const std::string out = dir + "/out";
+  const std::string marker = "Start it with: ";
+  pid_t by_hand = -1;
+  const LauncherRun r = RunLauncher(config, out, [&](pid_t) {
+    const std::string log = ReadText(out + ".log");
+    const auto at = log.find(marker);
+    if (at == std::string::npos) return false;
+    const auto end = log.find('\n', at);
+    if (end == std::string::npos) return false;
+    const std::string command = log.substr(at + marker.size(), end - at - marker.size());
+    by_hand = fork();
+    if (by_hand == 0) {
+      const std::string sh = command + " > '" + dir + "/controller_by_hand.log' 2>&1";
+      execl("/bin/sh", "sh", "-c", sh.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    return true;
+  });
+  ASSERT_GT(by_hand, 0) << "the launcher never printed how to start the external controller\n"
+                        << r.output;
+  int status = 0;
+  for (int i = 0; i < 500 && waitpid(by_hand, &status, WNOHANG) == 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (waitpid(by_hand, &status, WNOHANG) == 0) {
+    kill(by_hand, SIGKILL);
+    waitpid(by_hand, &status, 0);
+    ADD_FAILURE() << "the hand-started controller did not leave on the launcher's stop";
+  }
+  ASSERT_EQ(r.exit_code, 0) << r.output << ReadText(dir + "/controller_by_hand.log");
+  EXPECT_NE(r.output.find("participant 'controller' is external"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out + "/logs/controller_proposed.log")) << "the launcher started it";
+
+  const bench::ScenarioConfig scenario = bench::ParseScenarioConfig(text, config);
+  bench::RunOptions o = bench::DefaultRunOptions(scenario, bench::ControllerKind::kProposed);
+  o.record_history = false;
+  const bench::RunResult mil = bench::RunClosedLoop(scenario, o);
+  const nlohmann::json s = Summary(out);
+  EXPECT_TRUE(s["complete"].get<bool>());
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_DOUBLE_EQ(s["controllers"]["proposed"]["sigma_deg"][i].get<double>(), mil.sigma_deg[i]);
+  }
+}
+
 // Waits until the launcher has a child `comm` and `delay` has passed, then sends it `signal`.
 std::function<bool(pid_t)> SignalChildAfter(const std::string& comm, int signal,
                                             std::chrono::milliseconds delay, pid_t* victim) {
