@@ -143,10 +143,13 @@ void BridgeNode::RunSteps(std::uint64_t steps) {
     rt_.MaybeSlow(k);
     can_step_ = k;
 
-    // t_k, the time the servo step starts from: where the servo-side fault is evaluated too.
+    // t_k, the time the servo step starts from: where the servo-side fault is evaluated too. The
+    // last feedback is the positions at t_k (a stuck fault freezes them).
+    const auto& before = bridge_.Feedback();
     const std::array<double, can::kSurfaceCount> u =
         injector_.Apply({u_msg_.command_rad()[0], u_msg_.command_rad()[1], u_msg_.command_rad()[2]},
-                        static_cast<double>(k) * bridge_.config().timing.command_period_s);
+                        static_cast<double>(k) * bridge_.config().timing.command_period_s,
+                        {before[0].position_rad, before[1].position_rad, before[2].position_rad});
     if (!bridge_.SendCommand(static_cast<std::uint32_t>(k), u)) {
       throw dds::NodeError(std::string("CAN bridge not active (") +
                            can::BridgeStateName(bridge_.state()) + ") at step " +

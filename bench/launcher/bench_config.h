@@ -31,7 +31,8 @@ enum class FaultInjection {
   kServoEmulator,  // the emulated servos run the scenario's profile (any mode; emulator only)
   kBridge,         // the bridge applies u_F = lambda u + rho to each command before CAN, commanded
                    // over DDS (fault_command, acknowledged on fault_ack): works with real servos;
-                   // gain/bias faults only
+                   // gain/bias, and stuck where it is (the command holds the position fed
+                   // back at t_start); not floating or stuck at a given position
 };
 
 struct BenchConfig {

@@ -17,9 +17,9 @@ namespace {
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 TEST(CommandFaultInjector, OffUnlessConfigured) {
-  const CommandFaultInjector injector;
+  CommandFaultInjector injector;
   const std::array<double, 3> u{0.1, -0.2, 0.3};
-  EXPECT_EQ(injector.Apply(u, 10.0), u);
+  EXPECT_EQ(injector.Apply(u, 10.0, {0.5, 0.5, 0.5}), u);
   for (const AppliedFault& a : injector.Applied(10.0)) {
     EXPECT_EQ(a.mode, FaultMode::kNone);
     EXPECT_FALSE(a.active);
@@ -46,7 +46,8 @@ TEST(CommandFaultInjector, PaperFaultsOnTheCommandPathEqualServoSideFaultsBitFor
     for (int i = 0; i < 3; ++i) {
       u[i] = (45.0 * std::sin(3.14159 * t + 2.0 * i) + noise_deg(rng)) * kDeg;
     }
-    const std::array<double, 3> uf = injector.Apply({u[0], u[1], u[2]}, t);
+    const Eigen::Vector3d p = healthy.positions_rad();
+    const std::array<double, 3> uf = injector.Apply({u[0], u[1], u[2]}, t, {p[0], p[1], p[2]});
     const Eigen::Vector3d a = servo_side.Step(u, t, dt);
     const Eigen::Vector3d b = healthy.Step(Eigen::Vector3d(uf[0], uf[1], uf[2]), t, dt);
     ASSERT_EQ(a, b) << "step " << k;
@@ -66,7 +67,8 @@ TEST(CommandFaultInjector, AcknowledgesEquations41To43) {
   EXPECT_NEAR(applied[1].bias_rad, 0.0, 1e-12);
   EXPECT_TRUE(applied[2].active);
   // u_F = 0.6 * 2 deg - 0.5 deg for the rudder at 6.5 s.
-  EXPECT_NEAR(injector.Apply({0, 0, 2.0 * kDeg}, 6.5)[2], (0.6 * 2.0 - 0.5) * kDeg, 1e-15);
+  EXPECT_NEAR(injector.Apply({0, 0, 2.0 * kDeg}, 6.5, {0, 0, 0})[2], (0.6 * 2.0 - 0.5) * kDeg,
+              1e-15);
   EXPECT_FALSE(injector.Applied(3.0)[0].active);
 }
 
@@ -74,18 +76,53 @@ TEST(CommandFaultInjector, NonFiniteCommandPassesUnchanged) {
   CommandFaultInjector injector;
   ASSERT_EQ(injector.Set(0, PaperFaults()[0]), "");
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const auto out = injector.Apply({nan, 0.0, 0.0}, 5.0);
+  const auto out = injector.Apply({nan, 0.0, 0.0}, 5.0, {0.0, 0.0, 0.0});
   EXPECT_TRUE(std::isnan(out[0]));
 }
 
-TEST(CommandFaultInjector, RefusesServoFailuresAndBadProfilesAndKeepsTheOldFault) {
+// A stuck surface (where it is) on the command path: the command becomes the position measured at
+// t_start. Against ActuatorSet's stuck surface, bit for bit, while the other two surfaces carry the
+// paper's faults; and the stuck surface really stays put while its command keeps moving.
+TEST(CommandFaultInjector, StuckOnTheCommandPathEqualsAStuckServoBitForBit) {
+  std::array<SurfaceFault, 3> faults = PaperFaults();
+  faults[1] = SurfaceFault{};
+  faults[1].mode = FaultMode::kStuck;
+  faults[1].t_start_s = 4.0;
+  const ServoParams params;
+  ActuatorSet servo_side(params, faults);
+  ActuatorSet healthy(params, {});
+  CommandFaultInjector injector;
+  for (int i = 0; i < 3; ++i) ASSERT_EQ(injector.Set(i, faults[i]), "");
+  const double dt = 0.001;
+  double stuck_at = 0.0;
+  for (int k = 0; k < 8000; ++k) {
+    const double t = k * dt;
+    const Eigen::Vector3d u(10.0 * kDeg * std::sin(t), 20.0 * kDeg * std::sin(2.0 * t),
+                            -5.0 * kDeg * std::cos(t));
+    const Eigen::Vector3d p = healthy.positions_rad();
+    const std::array<double, 3> uf = injector.Apply({u[0], u[1], u[2]}, t, {p[0], p[1], p[2]});
+    const Eigen::Vector3d a = servo_side.Step(u, t, dt);
+    const Eigen::Vector3d b = healthy.Step(Eigen::Vector3d(uf[0], uf[1], uf[2]), t, dt);
+    ASSERT_EQ(a, b) << "step " << k;
+    if (k == 4000) stuck_at = b[1];
+    if (k > 4000) {
+      ASSERT_EQ(b[1], stuck_at) << "step " << k;
+    }
+  }
+  EXPECT_GT(std::abs(stuck_at), 1.0 * kDeg) << "stuck where it was, not at 0";
+  EXPECT_TRUE(injector.Applied(5.0)[1].active);
+  EXPECT_EQ(injector.Applied(5.0)[1].mode, FaultMode::kStuck);
+}
+
+TEST(CommandFaultInjector, RefusesWhatNoCommandReproducesAndBadProfilesAndKeepsTheOldFault) {
   CommandFaultInjector injector;
   const SurfaceFault paper = PaperFaults()[1];
   ASSERT_EQ(injector.Set(1, paper), "");
 
-  SurfaceFault stuck;
-  stuck.mode = FaultMode::kStuck;
-  EXPECT_NE(injector.Set(1, stuck).find("stuck"), std::string::npos);
+  SurfaceFault given;
+  given.mode = FaultMode::kStuck;
+  given.stuck_at_given_position = true;
+  EXPECT_NE(injector.Set(1, given).find("stuck at a given position"), std::string::npos);
   SurfaceFault floating;
   floating.mode = FaultMode::kFloating;
   EXPECT_NE(injector.Set(1, floating).find("floating"), std::string::npos);

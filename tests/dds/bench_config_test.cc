@@ -100,19 +100,26 @@ TEST(BenchConfig, LockstepNeedsControlPeriodEqualToPlantStep) {
   EXPECT_NE(e.find("steps.control_period_s must equal steps.plant_step_s"), std::string::npos) << e;
 }
 
-TEST(BenchConfig, FaultInjectionByTheBridgeTakesGainBiasFaultsOnly) {
+TEST(BenchConfig, FaultInjectionByTheBridgeRefusesWhatTheCommandPathCannotDo) {
   EXPECT_EQ(Parse("bench:\n  faults:\n    injection: bridge\n").faults.injection,
             FaultInjection::kBridge);
-  // The paper's elevator fault replaced by a stuck surface: the command path cannot do that.
-  const std::string stuck = std::regex_replace(
-      Paper(), std::regex("  elevator:\n    mode: gain_bias\n[^\n]*\n[^\n]*\n"),
-      "  elevator:\n    mode: stuck\n    t_start_s: 4.0\n");
-  ASSERT_NE(stuck, Paper());
-  std::string e = ErrorOf("bench:\n  faults:\n    injection: bridge\n", stuck);
-  EXPECT_NE(e.find("bench.faults.injection: bridge cannot inject faults.elevator: mode stuck"),
+  // The paper's elevator fault replaced by a floating surface: the command path cannot do that;
+  // a surface stuck where it is, it can.
+  const auto elevator = [](const std::string& fault) {
+    return std::regex_replace(Paper(),
+                              std::regex("  elevator:\n    mode: gain_bias\n[^\n]*\n[^\n]*\n"),
+                              "  elevator:\n" + fault);
+  };
+  const std::string floating =
+      elevator("    mode: floating\n    t_start_s: 4.0\n    time_constant_s: 0.5\n");
+  ASSERT_NE(floating, Paper());
+  std::string e = ErrorOf("bench:\n  faults:\n    injection: bridge\n", floating);
+  EXPECT_NE(e.find("bench.faults.injection: bridge cannot inject faults.elevator: mode floating"),
             std::string::npos)
       << e;
-  EXPECT_EQ(ErrorOf("", stuck), "") << "the servo emulator injects stuck surfaces";
+  EXPECT_EQ(ErrorOf("", floating), "") << "the servo emulator injects floating surfaces";
+  const std::string stuck = elevator("    mode: stuck\n    t_start_s: 4.0\n");
+  EXPECT_EQ(ErrorOf("bench:\n  faults:\n    injection: bridge\n", stuck), "");
   e = ErrorOf("bench:\n  actuator_path: plant\n  faults:\n    injection: bridge\n");
   EXPECT_NE(e.find("bench.faults.injection: bridge needs bench.actuator_path: can"),
             std::string::npos)

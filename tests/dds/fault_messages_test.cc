@@ -50,8 +50,8 @@ TEST(FaultMessages, AcceptedCommandIsAppliedAndAcknowledgedAsApplied) {
   EXPECT_EQ(ack.applied().gain().end_value(), 0.4);  // eq. (41): lambda_1 ends at 0.4
   // And it acts: u_F = 0.4 u + 9 deg after 9 s.
   const double u = 0.01;
-  EXPECT_NEAR(injector.Apply({u, 0, 0}, 10.0)[0], 0.4 * u + 9.0 * 3.14159265358979323846 / 180.0,
-              1e-15);
+  EXPECT_NEAR(injector.Apply({u, 0, 0}, 10.0, {0, 0, 0})[0],
+              0.4 * u + 9.0 * 3.14159265358979323846 / 180.0, 1e-15);
 }
 
 TEST(FaultMessages, RefusalsNameTheReasonAndChangeNothing) {
@@ -59,11 +59,11 @@ TEST(FaultMessages, RefusalsNameTheReasonAndChangeNothing) {
   ASSERT_TRUE(
       ApplyFaultCommand(Command(1, 1, actuator::PaperFaults()[1]), injector, "b").accepted());
 
-  actuator::SurfaceFault stuck;
-  stuck.mode = actuator::FaultMode::kStuck;
-  msg::FaultAck ack = ApplyFaultCommand(Command(2, 1, stuck), injector, "b");
+  actuator::SurfaceFault floating;
+  floating.mode = actuator::FaultMode::kFloating;
+  msg::FaultAck ack = ApplyFaultCommand(Command(2, 1, floating), injector, "b");
   EXPECT_FALSE(ack.accepted());
-  EXPECT_NE(ack.reason().to_string().find("stuck"), std::string::npos) << ack.reason();
+  EXPECT_NE(ack.reason().to_string().find("floating"), std::string::npos) << ack.reason();
   EXPECT_EQ(ack.applied().mode(), 1) << "the ack must say the old fault still acts";
 
   msg::FaultCommand bad_mode = Command(3, 1, actuator::SurfaceFault{});

@@ -7,6 +7,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -144,6 +148,81 @@ TEST(LauncherCanHost, FaultsInjectedByTheBridgeActExactlyAsConfigured) {
   {
     SCOPED_TRACE("bridge against servo emulator injection");
     ExpectBridgeAndServoEmulatorInjectionAgree(r);
+  }
+}
+
+// A surface stuck where it is, injected on the command path: the bridge holds the position fed
+// back at t_start, which is the model-in-the-loop runner's frozen position to within the CAN
+// resolution (0.005 deg, half a bit). The run then equals the runner's with the surface stuck at
+// that held position, within 1 %. (Against the runner's own frozen position the half bit shows:
+// it moved the baseline's alpha sigma by 1.2 % here, whose sigma is only 0.07 deg.)
+TEST(LauncherCanHost, StuckSurfaceOnTheCommandPathHoldsTheMeasuredPosition) {
+  const std::string dir = TestDir("can_host_stuck");
+  std::string text = PaperVariant(kDurationS, "[proposed, baseline]", CannelloniBench("bridge"));
+  for (const char* surface : {"aileron", "elevator", "rudder"}) {
+    const std::string with =
+        std::string(surface) == "elevator" ? "mode: stuck\n    t_start_s: 4.0\n" : "mode: none\n";
+    text = std::regex_replace(
+        text, std::regex(std::string("  ") + surface + ":\n    mode: gain_bias\n[^\n]*\n[^\n]*\n"),
+        std::string("  ") + surface + ":\n    " + with);
+  }
+  const std::string config = dir + "/scenario.yaml";
+  WriteText(config, text);
+  const bench::ScenarioConfig stuck = bench::ParseScenarioConfig(text, config);
+  ASSERT_EQ(stuck.faults[1].mode, actuator::FaultMode::kStuck);
+  ASSERT_EQ(stuck.faults[0].mode, actuator::FaultMode::kNone);
+  const LauncherRun run = RunLauncher(config, dir + "/out");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("elevator stuck"), std::string::npos) << run.output;
+  const nlohmann::json j = nlohmann::json::parse(ReadText(dir + "/out/summary.json"));
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  for (bench::ControllerKind kind : stuck.controllers) {
+    const char* name = bench::ToString(kind);
+    // The held position: the bench's elevator deflection after t_start (column defl_elevator_deg).
+    std::ifstream csv(dir + "/out/history_" + name + ".csv");
+    std::string line;
+    std::getline(csv, line);
+    double held_deg = NAN;
+    while (std::getline(csv, line)) {
+      std::stringstream row(line);
+      std::string cell;
+      std::vector<double> v;
+      while (std::getline(row, cell, ',')) v.push_back(std::stod(cell));
+      if (v.size() > 18 && v[0] > 4.5) {
+        held_deg = v[17];
+        break;
+      }
+    }
+    ASSERT_TRUE(std::isfinite(held_deg)) << name;
+
+    bench::RunOptions o = bench::DefaultRunOptions(stuck, kind);
+    const bench::RunResult mil = bench::RunClosedLoop(stuck, o);
+    ASSERT_FALSE(mil.diverged);
+    double frozen_rad = NAN;
+    for (const auto& h : mil.history) {
+      if (h.t_s > 4.5) {
+        frozen_rad = h.deflection_rad[1];
+        break;
+      }
+    }
+    EXPECT_LE(std::abs(held_deg * kDeg - frozen_rad), 0.005 * kDeg + 1e-12)
+        << name << ": held " << held_deg << " deg, frozen in MIL " << frozen_rad / kDeg;
+
+    bench::ScenarioConfig at_held = stuck;
+    at_held.faults[1].stuck_at_given_position = true;
+    at_held.faults[1].stuck_position_rad = held_deg * kDeg;
+    o.record_history = false;
+    const bench::RunResult mil_held = bench::RunClosedLoop(at_held, o);
+    bench::ScenarioConfig healthy = stuck;
+    healthy.faults = {};
+    const bench::RunResult free = bench::RunClosedLoop(healthy, o);
+    const auto& sigma = j["controllers"][name]["sigma_deg"];
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(sigma[i].get<double>() / mil_held.sigma_deg[i], 1.0, 0.01)
+          << name << " channel " << i;
+    }
+    // The comparison tells a stuck surface from a free one: alpha moves far more than 1 %.
+    EXPECT_GT(std::abs(free.sigma_deg[1] / mil_held.sigma_deg[1] - 1.0), 0.05) << name;
   }
 }
 

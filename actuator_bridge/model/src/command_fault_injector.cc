@@ -31,8 +31,12 @@ std::string CheckCommandPathFault(const SurfaceFault& fault) {
       return "";
     }
     case FaultMode::kStuck:
-      return "mode stuck is a servo failure: the command path cannot hold the surface (use the "
-             "servo emulator's injection)";
+      if (!std::isfinite(fault.t_start_s)) return "t_start_s is not finite";
+      if (fault.stuck_at_given_position) {
+        return "mode stuck at a given position: on the command path the servo would travel there "
+               "with its own dynamics (use the servo emulator's injection)";
+      }
+      return "";
     case FaultMode::kFloating:
       return "mode floating is a servo failure: the command path cannot unpower the surface (use "
              "the servo emulator's injection)";
@@ -43,15 +47,30 @@ std::string CheckCommandPathFault(const SurfaceFault& fault) {
 std::string CommandFaultInjector::Set(int surface, const SurfaceFault& fault) {
   if (surface < 0 || surface >= 3) return "surface index out of range (0..2)";
   std::string reason = CheckCommandPathFault(fault);
-  if (reason.empty()) faults_[surface] = fault;
+  if (reason.empty()) {
+    faults_[surface] = fault;
+    frozen_[surface] = false;
+  }
   return reason;
 }
 
 std::array<double, 3> CommandFaultInjector::Apply(const std::array<double, 3>& command_rad,
-                                                  double t_s) const {
+                                                  double t_s,
+                                                  const std::array<double, 3>& position_rad) {
   std::array<double, 3> out = command_rad;
   for (int i = 0; i < 3; ++i) {
-    if (std::isfinite(command_rad[i])) out[i] = FaultyReference(faults_[i], command_rad[i], t_s);
+    const SurfaceFault& f = faults_[i];
+    if (f.mode == FaultMode::kStuck && t_s >= f.t_start_s) {
+      // The first stuck step freezes the surface where it was measured; a measurement that is
+      // not a number cannot be a position to hold, so the command of that step is held instead.
+      if (!frozen_[i]) {
+        frozen_[i] = true;
+        frozen_position_rad_[i] = std::isfinite(position_rad[i]) ? position_rad[i] : command_rad[i];
+      }
+      out[i] = frozen_position_rad_[i];
+    } else if (std::isfinite(command_rad[i])) {
+      out[i] = FaultyReference(f, command_rad[i], t_s);
+    }
   }
   return out;
 }
