@@ -16,6 +16,13 @@ hgv_add_test(fault_messages_test LABEL unit
   SOURCES fault_messages_test.cc
   LIBS hgv_dds_node)
 
+# The launcher's fault commander, compiled in (it is part of the launcher executable).
+hgv_add_test(fault_commander_test LABEL integration TIMEOUT 120
+  SOURCES fault_commander_test.cc ${PROJECT_SOURCE_DIR}/bench/launcher/fault_commander.cc
+  LIBS hgv_dds_node nlohmann_json::nlohmann_json)
+target_include_directories(fault_commander_test PRIVATE ${PROJECT_SOURCE_DIR}/bench/launcher)
+target_compile_definitions(fault_commander_test PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 hgv_add_test(bench_config_test LABEL unit
   SOURCES bench_config_test.cc
   LIBS hgv_bench_dds_config)
