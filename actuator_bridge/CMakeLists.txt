@@ -29,7 +29,7 @@ add_library(hgv_can_protocol
 target_include_directories(hgv_can_protocol PUBLIC ${HGV_CAN_INCLUDE})
 # The loader checks a cannelloni endpoint spec; the factory makes the bus.
 target_link_libraries(hgv_can_protocol PUBLIC hgv_can_bus yaml-cpp
-                                       PRIVATE hgv_can_cannelloni hgv_warnings)
+                                       PRIVATE hgv_can_cannelloni hgv_actuator_model hgv_warnings)
 
 # The bridge's CAN half (used by the DDS bridge process).
 add_library(hgv_can_bridge

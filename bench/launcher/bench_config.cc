@@ -192,13 +192,13 @@ BenchConfig ParseBenchConfig(const ScenarioConfig& config) {
       faults.Fail("injection", "bridge needs bench.actuator_path: can (there is no bridge)",
                   faults.Get("injection"));
     }
-    const char* names[3] = {"aileron", "elevator", "rudder"};
     for (int i = 0; i < 3; ++i) {
       const std::string reason = actuator::CheckCommandPathFault(config.faults[i]);
       if (!reason.empty()) {
-        faults.Fail("injection",
-                    std::string("bridge cannot inject faults.") + names[i] + ": " + reason,
-                    faults.Get("injection"));
+        faults.Fail(
+            "injection",
+            std::string("bridge cannot inject faults.") + actuator::SurfaceName(i) + ": " + reason,
+            faults.Get("injection"));
       }
     }
   }

@@ -7,6 +7,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "hgv/actuator/fault_profile.h"
 #include "hgv/can/can_mapping_loader.h"
 #include "hgv/can/emulator_config.h"
 
@@ -114,12 +115,11 @@ std::string PrepareCanMapping(const bench::ScenarioConfig& config, const bench::
   emu["rate_limit_degps"] = config.servo.rate_limit_radps * kDegPerRad;
   YAML::Node profile;
   profile["name"] = kScenarioFaultProfile;
-  const char* names[3] = {"aileron", "elevator", "rudder"};
   // Faults injected by the bridge on the command path: the servos themselves stay healthy, or
   // they would be applied twice.
   const bool servo_side = bench.faults.injection == bench::FaultInjection::kServoEmulator;
   for (int i = 0; i < 3; ++i) {
-    profile["surfaces"][names[i]] =
+    profile["surfaces"][actuator::SurfaceName(i)] =
         Surface(servo_side ? config.faults[i] : actuator::SurfaceFault{});
   }
   YAML::Node profiles = emu["fault_profiles"];

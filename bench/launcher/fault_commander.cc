@@ -5,8 +5,6 @@
 namespace hgv::launcher {
 
 namespace {
-const char* kSurfaceNames[3] = {"aileron", "elevator", "rudder"};
-
 nlohmann::json RampJson(const msg::FaultRamp& r) {
   return {{"before", r.before()},
           {"start", r.start_value()},
@@ -32,7 +30,8 @@ void FaultCommander::Send(std::uint32_t run_id,
     c.surface(static_cast<std::uint8_t>(i));
     c.fault(dds::ToMessage(faults[i]));
     if (!command_.Write(c)) {
-      throw dds::DdsError(std::string("fault_command write refused for ") + kSurfaceNames[i]);
+      throw dds::DdsError(std::string("fault_command write refused for ") +
+                          actuator::SurfaceName(i));
     }
     sent_[next_id_++] = i;
   }
@@ -52,8 +51,8 @@ std::string FaultCommander::Rejections() const {
   std::string s;
   for (const auto& [surface, a] : acks_) {
     if (a.accepted()) continue;
-    s +=
-        std::string(s.empty() ? "" : "; ") + kSurfaceNames[surface] + ": " + a.reason().to_string();
+    s += std::string(s.empty() ? "" : "; ") + actuator::SurfaceName(surface) + ": " +
+         a.reason().to_string();
   }
   return s;
 }
@@ -62,7 +61,7 @@ std::string FaultCommander::Missing() const {
   std::string s;
   for (const auto& [id, surface] : sent_) {
     if (acks_.count(surface)) continue;
-    s += std::string(s.empty() ? "" : ", ") + kSurfaceNames[surface] + " (command " +
+    s += std::string(s.empty() ? "" : ", ") + actuator::SurfaceName(surface) + " (command " +
          std::to_string(id) + ")";
   }
   if (ack_.matched() == 0) s += "; no fault_ack writer (bridge) matched";
@@ -92,14 +91,12 @@ nlohmann::json FaultCommander::Summary() const {
       s["accepted"] = a.accepted();
       s["by"] = a.injector().to_string();
       s["reason"] = a.reason().to_string();
-      s["applied"] = {{"mode", mode <= static_cast<std::uint8_t>(actuator::FaultMode::kFloating)
-                                   ? dds::FaultModeName(static_cast<actuator::FaultMode>(mode))
-                                   : "invalid"},
+      s["applied"] = {{"mode", dds::FaultModeName(static_cast<actuator::FaultMode>(mode))},
                       {"gain", RampJson(a.applied().gain())},
                       {"bias_rad", RampJson(a.applied().bias_rad())}};
       s["acknowledged_at_step"] = a.stamp().step();
     }
-    j["surfaces"][kSurfaceNames[surface]] = s;
+    j["surfaces"][actuator::SurfaceName(surface)] = s;
   }
   return j;
 }

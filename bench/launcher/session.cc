@@ -31,6 +31,11 @@ double Seconds(Clock::duration d) {
   return std::chrono::duration<double>(d).count();
 }
 
+// The control steps of the scenario: what a run is asked for, and what an incomplete one missed.
+std::uint64_t PlannedSteps(const bench::ScenarioConfig& config) {
+  return static_cast<std::uint64_t>(std::lround(config.duration_s / config.steps.control_period_s));
+}
+
 struct Participant {
   std::string name;
   bool dds = false;                       // publishes a heartbeat
@@ -329,8 +334,7 @@ std::string Run::Execute(std::uint32_t run_id, bench::ControllerKind kind, RunSt
   if (error.empty() && faults_ != nullptr) error = InjectFaults(run_id, stats);
   stats.ready_s = Seconds(Clock::now() - t0);
 
-  const std::uint64_t steps =
-      static_cast<std::uint64_t>(std::lround(config_.duration_s / config_.steps.control_period_s));
+  const std::uint64_t steps = PlannedSteps(config_);
   const auto t_start = Clock::now();
   if (error.empty()) {
     recorder_.SendStart(steps);
@@ -461,8 +465,7 @@ int RunSession(const bench::ScenarioConfig& config, const bench::BenchConfig& be
   } else {
     bench::PrintSigmaTable(std::cout, recorded);
   }
-  const auto planned =
-      static_cast<std::uint64_t>(std::lround(config.duration_s / config.steps.control_period_s));
+  const std::uint64_t planned = PlannedSteps(config);
   for (std::size_t i = 0; i < results.size(); ++i) {
     if (!stats[i].error.empty() && results[i].control_steps > 0) {
       std::cout << "WARNING: the " << bench::ToString(results[i].controller)

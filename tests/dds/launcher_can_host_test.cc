@@ -232,13 +232,9 @@ TEST(LauncherCanHost, TwoLockstepRunsOverCanAreIdentical) {
   const std::string dir = TestDir("can_host_repeat");
   const std::string config = dir + "/scenario.yaml";
   WriteText(config, PaperVariant(5.0, "[proposed]", CannelloniBench("bridge")));
-  const LauncherRun a = RunLauncher(config, dir + "/a");
-  ASSERT_EQ(a.exit_code, 0) << a.output;
-  const LauncherRun b = RunLauncher(config, dir + "/b");
-  ASSERT_EQ(b.exit_code, 0) << b.output;
-  const std::string history = "/history_proposed.csv";
-  EXPECT_EQ(CsvRows(dir + "/a" + history), 500);
-  EXPECT_EQ(ReadText(dir + "/a" + history), ReadText(dir + "/b" + history));
+  const std::string history = ExpectTwoLockstepRunsIdentical(config, dir);
+  ASSERT_NE(history, "");
+  EXPECT_EQ(CsvRows(history), 500);
 }
 
 }  // namespace

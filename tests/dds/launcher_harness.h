@@ -119,4 +119,21 @@ inline int CsvRows(const std::string& path) {
   return n;
 }
 
+// Lockstep is deterministic: the launcher twice on `config` (into dir/a and dir/b) must succeed
+// and give the same proposed-controller history to the last digit (summaries in dir/a and dir/b).
+// Returns the path of the first run's history, "" if a run failed.
+inline std::string ExpectTwoLockstepRunsIdentical(const std::string& config,
+                                                  const std::string& dir) {
+  const LauncherRun a = RunLauncher(config, dir + "/a");
+  EXPECT_EQ(a.exit_code, 0) << a.output;
+  if (a.exit_code != 0) return "";
+  const LauncherRun b = RunLauncher(config, dir + "/b");
+  EXPECT_EQ(b.exit_code, 0) << b.output;
+  if (b.exit_code != 0) return "";
+  const std::string history = "/history_proposed.csv";
+  EXPECT_EQ(ReadText(dir + "/a" + history), ReadText(dir + "/b" + history))
+      << "two lockstep runs of the same config and seed differ";
+  return dir + "/a" + history;
+}
+
 }  // namespace hgv::test

@@ -70,11 +70,7 @@ TEST(LauncherVcan, TwoLockstepRunsAreIdentical) {
   const std::string dir = TestDir("vcan_repeat");
   const std::string config = dir + "/scenario.yaml";
   WriteText(config, PaperVariant(0.2, "[proposed]", BenchSection("")));
-  const LauncherRun a = RunLauncher(config, dir + "/a");
-  ASSERT_EQ(a.exit_code, 0) << a.output;
-  const LauncherRun b = RunLauncher(config, dir + "/b");
-  ASSERT_EQ(b.exit_code, 0) << b.output;
-  EXPECT_EQ(ReadText(dir + "/a/history_proposed.csv"), ReadText(dir + "/b/history_proposed.csv"));
+  ASSERT_NE(ExpectTwoLockstepRunsIdentical(config, dir), "");
   EXPECT_EQ(Summary(dir + "/a")["controllers"]["proposed"]["sigma_deg"],
             Summary(dir + "/b")["controllers"]["proposed"]["sigma_deg"]);
 }

@@ -8,6 +8,19 @@ namespace {
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 }
 
+const char* SurfaceName(int surface) {
+  switch (surface) {
+    case 0:
+      return "aileron";
+    case 1:
+      return "elevator";
+    case 2:
+      return "rudder";
+    default:
+      return "unknown";
+  }
+}
+
 double PiecewiseRamp::At(double t_s) const {
   if (t_s < t_start_s) return before;
   if (t_s >= t_end_s) return end_value;

@@ -1,18 +1,11 @@
 #include "hgv/can/can_mapping.h"
 
+#include "hgv/actuator/fault_profile.h"
+
 namespace hgv::can {
 
 const char* SurfaceName(int surface) {
-  switch (surface) {
-    case 0:
-      return "aileron";
-    case 1:
-      return "elevator";
-    case 2:
-      return "rudder";
-    default:
-      return "unknown";
-  }
+  return actuator::SurfaceName(surface);
 }
 
 namespace {

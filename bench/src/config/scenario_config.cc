@@ -5,14 +5,13 @@
 #include <sstream>
 
 #include "config/yaml_reader.h"
+#include "hgv/actuator/fault_profile.h"
 
 namespace hgv::bench {
 
 namespace {
 
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
-
-const char* const kSurfaceNames[3] = {"aileron", "elevator", "rudder"};
 
 void ReadInitialState(YamlMap m, plant::PlantState& s) {
   s.x[plant::kX] = m.Number("x_m");
@@ -307,7 +306,7 @@ ScenarioConfig ParseScenarioConfig(const std::string& yaml_text, const std::stri
   ReadServo(m.Map("actuators"), c.servo);
   {
     YamlMap f = m.Map("faults");
-    for (int i = 0; i < 3; ++i) c.faults[i] = ReadFault(f.Map(kSurfaceNames[i]));
+    for (int i = 0; i < 3; ++i) c.faults[i] = ReadFault(f.Map(actuator::SurfaceName(i)));
     f.Finish();
   }
   ReadNoise(m.Map("noise"), c.noise);

@@ -3,13 +3,13 @@
 #include <iomanip>
 #include <stdexcept>
 
+#include "hgv/actuator/fault_profile.h"
 #include "hgv/bench/report.h"
 
 namespace hgv::bench {
 
 namespace {
 
-const char* const kSurfaces[3] = {"aileron", "elevator", "rudder"};
 const char* const kChannels[3] = {"mu", "alpha", "beta"};
 
 // JSON has no NaN/inf: those become null.
@@ -42,7 +42,7 @@ nlohmann::json ControllerJson(const RunResult& r) {
   j["sigma_deg"] = Array3(r.sigma_deg);
   nlohmann::json sat;
   for (int i = 0; i < 3; ++i) {
-    sat[kSurfaces[i]] = {{"position_limited_s", r.saturation[i].position_limited_s},
+    sat[actuator::SurfaceName(i)] = {{"position_limited_s", r.saturation[i].position_limited_s},
                          {"rate_limited_s", r.saturation[i].rate_limited_s},
                          {"first_saturation_s", Num(r.saturation[i].first_saturation_s < 0
                                                         ? NAN

@@ -84,7 +84,7 @@ const char* FaultModeName(actuator::FaultMode mode) {
     case actuator::FaultMode::kFloating:
       return "floating";
   }
-  return "?";
+  return "invalid";
 }
 
 }  // namespace hgv::dds

@@ -6,6 +6,10 @@
 
 namespace hgv::actuator {
 
+// The surfaces in the order of every array here: 0 aileron, 1 elevator, 2 rudder (the config's and
+// the reports' names); "unknown" for any other index.
+const char* SurfaceName(int surface);
+
 // A scalar that holds `before` until t_start_s, jumps to `start_value` at t_start_s, ramps linearly
 // to `end_value` at t_end_s and holds it. t_end_s == t_start_s is a step. Eqs. (41)-(43) are each
 // one of these (e.g. lambda_1: before 1, start 0.7, end 0.4, 4 s .. 9 s).

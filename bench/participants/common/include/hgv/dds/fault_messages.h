@@ -21,7 +21,7 @@ msg::FaultAck ApplyFaultCommand(const msg::FaultCommand& command,
                                 actuator::CommandFaultInjector& injector,
                                 const std::string& injector_name);
 
-// "none", "gain_bias", "stuck", "floating" (the config's words).
+// "none", "gain_bias", "stuck", "floating" (the config's words); "invalid" for any other value.
 const char* FaultModeName(actuator::FaultMode mode);
 
 }  // namespace hgv::dds
