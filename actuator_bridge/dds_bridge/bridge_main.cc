@@ -4,7 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "bench_config.h"
+#include "hgv/config/bench_config.h"
 #include "bridge_node.h"
 #include "hgv/can/can_mapping_loader.h"
 

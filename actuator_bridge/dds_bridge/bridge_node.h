@@ -7,11 +7,11 @@
 
 #include <memory>
 
-#include "bench_config.h"
+#include "hgv/config/bench_config.h"
 #include "hgv/actuator/command_fault_injector.h"
 #include "hgv/can/servo_bridge.h"
-#include "hgv/dds/bench_node.h"
-#include "participant_rt.h"
+#include "hgv/node/bench_node.h"
+#include "hgv/node/participant_rt.h"
 
 namespace hgv::participants {
 

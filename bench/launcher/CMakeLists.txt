@@ -1,21 +1,17 @@
-# The launcher of the distributed bench and the loader of the scenario's bench: section.
-add_library(hgv_bench_dds_config bench_config.cc)
-target_include_directories(hgv_bench_dds_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# realtime_config.h and the latency run merge live in bench/latency.
-target_link_libraries(hgv_bench_dds_config PUBLIC hgv_bench_config hgv_latency_run
-                                           PRIVATE hgv_can_cannelloni hgv_actuator_model hgv_warnings)
-
-add_executable(hil_launcher
-  launcher_main.cc
-  session.cc
-  recorder.cc
-  fault_commander.cc
-  child_process.cc
-  summary_extras.cc
-  can_setup.cc
-  uml_guest.cc)
-target_link_libraries(hil_launcher PRIVATE hgv_bench_dds_config hgv_mil hgv_dds_node
-                                           hgv_servo_emulator_core hgv_latency_run hgv_warnings)
+# The launcher of the distributed bench: a library (process set, supervision, recorder, fault
+# commander, CAN set-up, user-mode-Linux guest) and a thin main.
+add_library(hgv_launcher
+  src/session.cc
+  src/recorder.cc
+  src/fault_commander.cc
+  src/child_process.cc
+  src/summary_extras.cc
+  src/can_setup.cc
+  src/uml_guest.cc)
+target_include_directories(hgv_launcher PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(hgv_launcher PUBLIC hgv_config hgv_report hgv_dds hgv_node hgv_can_protocol
+                                   PRIVATE hgv_servo_emulator_core hgv_warnings)
 set(HGV_BRIDGE_EXE "")
 if(TARGET hil_dds_bridge)
   set(HGV_BRIDGE_EXE $<TARGET_FILE:hil_dds_bridge>)
@@ -24,10 +20,18 @@ set(HGV_EMULATOR_EXE "")
 if(TARGET hgv_servo_emulator)
   set(HGV_EMULATOR_EXE $<TARGET_FILE:hgv_servo_emulator>)
 endif()
-target_compile_definitions(hil_launcher PRIVATE
+target_compile_definitions(hgv_launcher PRIVATE
   HGV_PLANT_NODE_EXE="$<TARGET_FILE:hil_plant_node>"
   HGV_CONTROLLER_NODE_EXE="$<TARGET_FILE:hil_controller_node>"
   HGV_DDS_BRIDGE_EXE="${HGV_BRIDGE_EXE}"
   HGV_SERVO_EMULATOR_EXE="${HGV_EMULATOR_EXE}"
   HGV_LAUNCHER_EXE="$<TARGET_FILE:hil_launcher>"
   HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(hil_launcher launcher_main.cc)
+target_link_libraries(hil_launcher PRIVATE hgv_launcher CLI11::CLI11 hgv_warnings)
+# The launcher starts these: building it builds them (./bench/hil run builds only this).
+add_dependencies(hil_launcher hil_plant_node hil_controller_node)
+if(TARGET hil_dds_bridge)
+  add_dependencies(hil_launcher hil_dds_bridge hgv_servo_emulator)
+endif()

@@ -8,13 +8,13 @@
 
 #include <CLI/CLI.hpp>
 
-#include "bench_config.h"
-#include "can_setup.h"
-#include "hgv/bench/scenario_config.h"
-#include "hgv/dds/bench_node.h"
+#include "hgv/config/bench_config.h"
+#include "hgv/launcher/can_setup.h"
+#include "hgv/config/scenario_config.h"
+#include "hgv/node/bench_node.h"
 #include "hgv/dds/participant.h"
-#include "session.h"
-#include "uml_guest.h"
+#include "hgv/launcher/session.h"
+#include "hgv/launcher/uml_guest.h"
 
 namespace fs = std::filesystem;
 

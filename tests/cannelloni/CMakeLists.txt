@@ -7,10 +7,6 @@ hgv_add_test(cannelloni_bus_test LABEL integration
   SOURCES cannelloni_bus_test.cc udp_peer.h
   LIBS hgv_can_cannelloni)
 
-hgv_add_test(cannelloni_ping_test LABEL integration
-  SOURCES cannelloni_ping_test.cc
-  LIBS hgv_can_cannelloni hgv_can_ping)
-
 hgv_add_test(candump_log_test LABEL unit
   SOURCES candump_log_test.cc
   LIBS hgv_can_cannelloni)

@@ -3,13 +3,13 @@
 // of the fault-tolerant controller (or the baseline) and publishes u_k and the observer estimates.
 // It has no clock of its own: the plant's measurements pace it.
 
-#include "hgv/bench/scenario_config.h"
+#include "hgv/config/scenario_config.h"
 #include "hgv/controller/ftc_controller.h"
 #include "hgv/controller/reference_generator.h"
-#include "hgv/dds/bench_node.h"
+#include "hgv/node/bench_node.h"
 
-#include "bench_config.h"
-#include "participant_rt.h"
+#include "hgv/config/bench_config.h"
+#include "hgv/node/participant_rt.h"
 
 namespace hgv::participants {
 

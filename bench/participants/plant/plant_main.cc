@@ -1,6 +1,6 @@
 // hil_plant_node: the plant participant of the distributed bench (started by hil_launcher, or by
 // hand with the same options).
-#include "hgv/dds/node_main.h"
+#include "hgv/node/node_main.h"
 #include "plant_node.h"
 
 int main(int argc, char** argv) {

@@ -5,13 +5,13 @@
 
 #include <memory>
 
-#include "bench_config.h"
+#include "hgv/config/bench_config.h"
 #include "hgv/actuator/servo_model.h"
-#include "hgv/bench/scenario_config.h"
-#include "hgv/dds/bench_node.h"
+#include "hgv/config/scenario_config.h"
+#include "hgv/node/bench_node.h"
 #include "hgv/plant/hgv_model.h"
 #include "hgv/plant/measurement.h"
-#include "participant_rt.h"
+#include "hgv/node/participant_rt.h"
 
 namespace hgv::participants {
 

@@ -1,0 +1,94 @@
+#pragma once
+// The launcher's own DDS participant: it commands the runs (bench_control), hears every
+// participant's heartbeat, and records the true state and the controller's estimates step by step
+// into the model-in-the-loop runner's RunResult (sigma of eq. (44) on x1 - x1d, histories).
+// What arrived is kept whatever happens to the participants.
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "hgv/config/bench_config.h"
+#include "hgv/mil/closed_loop.h"
+#include "hgv/loop/run_metrics.h"
+#include "hgv/controller/ftc_controller.h"
+#include "hgv/dds/participant.h"
+#include "hgv/dds/topic_reader.h"
+#include "hgv/dds/topic_writer.h"
+#include "hgv/dds/topics.h"
+#include "hgv/dds/wakeup.h"
+#include "hgv/plant/hgv_model.h"
+
+namespace hgv::launcher {
+
+struct ParticipantStatus {
+  dds::NodeState state = dds::NodeState::kStarting;
+  std::uint64_t step = 0;
+  std::string detail;
+  std::chrono::steady_clock::time_point last_heard{};
+  bool heard = false;
+};
+
+class Recorder {
+ public:
+  Recorder(const bench::ScenarioConfig& config, const bench::BenchConfig& bench, int domain_id);
+
+  // Starts recording run `run_id` with `kind` (clears the previous run's record).
+  void BeginRun(std::uint32_t run_id, bench::ControllerKind kind);
+  void SendStart(std::uint64_t steps);
+  void SendStop();
+
+  // Takes every sample that arrived. Call from the supervision loop.
+  void Poll();
+
+  const std::map<std::string, ParticipantStatus>& participants() const { return status_; }
+  bool recorder_matched() const { return true_state_.matched() > 0 && estimate_.matched() > 0; }
+  std::string DdsErrors() const;  // incompatible QoS seen by the launcher's own entities
+
+  // Steps joined so far (both the plant's true state and the controller's estimate arrived).
+  std::uint64_t steps_recorded() const { return joined_; }
+  // The plant reported its end of run and every step before it is joined.
+  bool complete() const { return end_seen_ && joined_ >= end_step_; }
+  // The record so far, as the model-in-the-loop runner reports it.
+  bench::RunResult Result() const;
+
+  dds::Wakeup& wakeup() { return wakeup_; }
+  // The launcher's one participant, shared with its fault commander.
+  dds::DdsParticipant& participant() { return participant_; }
+  std::uint64_t deadline_misses() const;
+
+ private:
+  void Join();
+
+  const bench::ScenarioConfig& config_;
+  const bench::BenchConfig& bench_;
+  plant::HgvModel truth_;
+  plant::HgvModel nominal_;
+  control::FtcController g2_source_;  // only for G2 (nominal model) in Delta_3 "true"
+  double dt_s_;
+  long record_every_;
+
+  dds::Wakeup wakeup_;
+  dds::DdsParticipant participant_;
+  dds::TopicWriter<msg::BenchControlPubSubType> control_;
+  dds::TopicReader<msg::HeartbeatPubSubType> heartbeat_;
+  dds::TopicReader<msg::TrueStateBatchPubSubType> true_state_;
+  dds::TopicReader<msg::ObserverEstimateBatchPubSubType> estimate_;
+  std::uint64_t control_seq_ = 0;
+
+  std::uint32_t run_id_ = 0;
+  bench::ControllerKind kind_ = bench::ControllerKind::kProposed;
+  std::map<std::string, ParticipantStatus> status_;
+  std::map<std::uint64_t, msg::TrueState> pending_x_;
+  std::map<std::uint64_t, msg::ObserverEstimate> pending_e_;
+  std::uint64_t joined_ = 0;
+  bool end_seen_ = false;
+  std::uint64_t end_step_ = 0;
+  bool diverged_ = false;
+  bench::SigmaAccumulator sigma_;
+  bench::RunResult result_;
+  // Measured saturation from the fed-back positions (the servos are on the other side of CAN).
+  Eigen::Vector3d previous_deflection_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace hgv::launcher

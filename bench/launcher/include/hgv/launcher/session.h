@@ -1,0 +1,25 @@
+#pragma once
+// One launcher session in the environment that has the CAN interface (the host, or the
+// user-mode-Linux guest): for each controller of the config, start the participants, wait until
+// every one is discovered, matched and ready, start the run, supervise it, stop everyone, and
+// write the record.
+
+#include <string>
+
+#include "hgv/config/bench_config.h"
+#include "hgv/config/scenario_config.h"
+
+namespace hgv::launcher {
+
+struct SessionOptions {
+  std::string config_path;
+  std::string out_dir;      // exists
+  std::string environment;  // "host" or "user-mode-linux", for the summary
+  std::string stop_file;    // if it appears, stop as on Ctrl-C (the UML guest's Ctrl-C)
+};
+
+// Returns the exit code: 0 complete, 1 a run failed (the record is kept), 130 interrupted.
+int RunSession(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
+               const SessionOptions& options);
+
+}  // namespace hgv::launcher

@@ -1,0 +1,42 @@
+#pragma once
+// What the distributed bench adds to the model-in-the-loop runner's summary.json: mode,
+// environment and CAN interface, per-run timing and errors, and the same scenario re-run by the
+// model-in-the-loop runner for comparison (the difference is the CAN quantization).
+
+#include <map>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "hgv/config/bench_config.h"
+#include "hgv/mil/closed_loop.h"
+#include "hgv/launcher/session.h"
+
+namespace hgv::launcher {
+
+struct RunStats {
+  bench::ControllerKind controller = bench::ControllerKind::kProposed;
+  double ready_s = 0.0;  // processes started to all matched and ready
+  double run_s = 0.0;    // start command to the last step recorded
+  std::uint64_t steps = 0;
+  std::uint64_t deadline_misses = 0;
+  std::string error;
+  std::map<std::string, std::string> last_detail;  // each participant's last heartbeat detail
+  nlohmann::json fault_injection;  // what the injector acknowledged (FaultCommander::Summary)
+};
+
+// Writes <out_dir>/summary.json and returns it.
+nlohmann::json WriteSummary(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
+                            const SessionOptions& options,
+                            const std::vector<bench::RunResult>& results,
+                            const std::vector<RunStats>& stats, int domain_id, double wall_s);
+
+// The lockstep-vs-model-in-the-loop table.
+void PrintMilComparison(std::ostream& out, const nlohmann::json& summary);
+
+// bench/report/scripts/plot_run.py on the folder (the model-in-the-loop runner's figures).
+bool RunPlots(const std::string& out_dir);
+
+}  // namespace hgv::launcher

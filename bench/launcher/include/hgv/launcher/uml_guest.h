@@ -1,0 +1,22 @@
+#pragma once
+// Running the whole bench inside Debian's user-mode-linux kernel, for hosts whose kernel has no
+// SocketCAN (shared/notes/vcan-anywhere.md): the guest mounts the host's root through hostfs, gets
+// /dev/shm (Fast DDS shared memory) and lo (DDS over UDP), loads can/can-raw/can-dev/vcan, creates
+// the interface, and runs this launcher again inside with --inside-uml. The guest's exit status is
+// not the run's: the inner launcher's exit code is written to a file on the host's disk.
+
+#include <string>
+
+#include "hgv/config/bench_config.h"
+
+namespace hgv::launcher {
+
+// True if `interface` exists on this machine or could be created here (root and a vcan module).
+bool HostHasCanInterface(const std::string& interface);
+
+// Boots the guest and runs `hil_launcher <config> --out <out_dir> --inside-uml` in it. Ctrl-C on
+// the host asks the guest to stop through a stop file. Returns the inner launcher's exit code.
+int RunInsideUml(const bench::BenchConfig& bench, const std::string& config_path,
+                 const std::string& out_dir);
+
+}  // namespace hgv::launcher

@@ -1,0 +1,161 @@
+#include "hgv/launcher/can_setup.h"
+
+#include <cmath>
+#include <unistd.h>
+
+#include <fstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "hgv/actuator/fault_profile.h"
+#include "hgv/can/can_mapping_loader.h"
+#include "hgv/can/emulator_config.h"
+
+namespace hgv::launcher {
+
+namespace {
+
+constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
+
+YAML::Node Ramp(const actuator::PiecewiseRamp& r, double scale) {
+  YAML::Node n;
+  n["before"] = r.before * scale;
+  n["start"] = r.start_value * scale;
+  n["end"] = r.end_value * scale;
+  n["t_start_s"] = r.t_start_s;
+  n["t_end_s"] = r.t_end_s;
+  return n;
+}
+
+YAML::Node Surface(const actuator::SurfaceFault& f) {
+  YAML::Node n;
+  switch (f.mode) {
+    case actuator::FaultMode::kNone:
+      n["mode"] = "none";
+      break;
+    case actuator::FaultMode::kGainBias:
+      n["mode"] = "gain_bias";
+      n["gain"] = Ramp(f.gain, 1.0);
+      n["bias_deg"] = Ramp(f.bias_rad, kDegPerRad);
+      break;
+    case actuator::FaultMode::kStuck:
+      n["mode"] = "stuck";
+      n["t_start_s"] = f.t_start_s;
+      if (f.stuck_at_given_position) n["stuck_position_deg"] = f.stuck_position_rad * kDegPerRad;
+      break;
+    case actuator::FaultMode::kFloating:
+      n["mode"] = "floating";
+      n["t_start_s"] = f.t_start_s;
+      n["floating_time_constant_s"] = f.floating_time_constant_s;
+      break;
+  }
+  return n;
+}
+
+}  // namespace
+
+can::BusConfig BridgeBus(const bench::BenchConfig& bench) {
+  can::BusConfig bus;
+  bus.backend = bench.can.backend;
+  bus.interface = bench.can.interface;
+  if (bus.backend == "cannelloni" && bus.interface == "auto") {
+    const int base = 40000 + static_cast<int>(getpid() % 10000) * 2;
+    bus.interface = "local=127.0.0.1:" + std::to_string(base) +
+                    ",remote=127.0.0.1:" + std::to_string(base + 1);
+  }
+  return bus;
+}
+
+std::string PrepareCanMapping(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
+                              const std::string& out_dir) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(bench.can.mapping);
+  } catch (const YAML::Exception& e) {
+    throw bench::ConfigError(bench.can.mapping + ": " + e.what());
+  }
+  const can::BusConfig bus = BridgeBus(bench);
+  root["bus"]["backend"] = bus.backend;
+  root["bus"]["interface"] = bus.interface;
+  root["timing"]["command_period_s"] = config.steps.control_period_s;
+  // Lockstep: a step may take far longer than its period in wall time (user-mode Linux, a loaded
+  // machine). The wall-clock timeouts of bridge and servos must not fire then, or the fail-safe
+  // would inject hold/neutral commands and the run would depend on timing. The launcher's own
+  // supervision (step timeout, heartbeats, process exits) catches a real stall instead.
+  const double wall_timeout_s = bench.supervision.step_timeout_s;
+  root["timing"]["heartbeat_timeout_s"] = wall_timeout_s;
+  root["timing"]["feedback_timeout_s"] = wall_timeout_s;
+  root["timing"]["command_timeout_s"] = wall_timeout_s;
+  // The servos' own command timeout must exceed the bridge's by its keepalive (emulator_config.h).
+  root["emulator"]["command_timeout_s"] = 1.25 * wall_timeout_s + 1.0;
+  if (bench.participants.servo_emulator == bench::Launch::kLaunch) {
+    // The model-in-the-loop runner feeds the controller's u, before any limit, to the fault of
+    // eq. (14) and limits only the servo's position. Emulated servos must see the same u, so the
+    // command range becomes what the int16 field can carry (real servos keep their own range).
+    const double deg_per_bit =
+        root["defaults"]["deflection_deg_per_bit"]
+            ? root["defaults"]["deflection_deg_per_bit"].as<double>()
+            : 0.01;
+    const double range = std::floor(32767.0 * deg_per_bit * 0.98);
+    YAML::Node r(YAML::NodeType::Sequence);
+    r.push_back(-range);
+    r.push_back(range);
+    root["defaults"]["command_range_deg"] = r;
+    if (root["servos"] && root["servos"].IsMap()) {
+      for (auto s : root["servos"]) {
+        if (s.second["command_range_deg"]) s.second["command_range_deg"] = r;
+      }
+    }
+  }
+  YAML::Node emu = root["emulator"];
+  emu["clock"] = "lockstep";
+  emu["servo_period_s"] = config.steps.plant_step_s;
+  emu["bandwidth_radps"] = config.servo.bandwidth_radps;
+  emu["position_limit_deg"] = config.servo.position_limit_rad * kDegPerRad;
+  emu["rate_limit_degps"] = config.servo.rate_limit_radps * kDegPerRad;
+  YAML::Node profile;
+  profile["name"] = kScenarioFaultProfile;
+  // Faults injected by the bridge on the command path: the servos themselves stay healthy, or
+  // they would be applied twice.
+  const bool servo_side = bench.faults.injection == bench::FaultInjection::kServoEmulator;
+  for (int i = 0; i < 3; ++i) {
+    profile["surfaces"][actuator::SurfaceName(i)] =
+        Surface(servo_side ? config.faults[i] : actuator::SurfaceFault{});
+  }
+  YAML::Node profiles = emu["fault_profiles"];
+  YAML::Node kept(YAML::NodeType::Sequence);
+  if (profiles && profiles.IsSequence()) {
+    for (const auto& p : profiles) {
+      if (p["name"] && p["name"].as<std::string>() == kScenarioFaultProfile) continue;
+      kept.push_back(p);
+    }
+  }
+  kept.push_back(profile);
+  emu["fault_profiles"] = kept;
+  emu["fault_profile"] = kScenarioFaultProfile;
+
+  const std::string path = out_dir + "/can_mapping.yaml";
+  {
+    YAML::Emitter out;
+    out.SetDoublePrecision(17);
+    out << root;
+    std::ofstream f(path);
+    f << "# Generated by hil_launcher from " << bench.can.mapping << " and " << config.source_path
+      << ":\n# the scenario's interface, step, servo parameters and faults (profile '"
+      << kScenarioFaultProfile << "').\n"
+      << out.c_str() << "\n";
+    if (!f) throw bench::ConfigError(path + ": cannot write");
+  }
+  try {
+    const can::CanMappingConfig mapping = can::LoadCanMappingFile(path);
+    const can::EmulatorConfig emulator = can::LoadEmulatorConfig(can::YamlReader::LoadFile(path));
+    (void)mapping;
+    (void)emulator;
+  } catch (const std::exception& e) {
+    throw bench::ConfigError(std::string("CAN mapping (from ") + bench.can.mapping +
+                             "): " + e.what());
+  }
+  return path;
+}
+
+}  // namespace hgv::launcher

@@ -1,0 +1,55 @@
+#include "hgv/loop/run_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace hgv::bench {
+
+namespace {
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+}
+
+void SigmaAccumulator::Add(const Eigen::Vector3d& e) {
+  sum_sq_ += e.cwiseProduct(e);
+  ++n_;
+}
+
+std::array<double, 3> SigmaAccumulator::SigmaDeg() const {
+  std::array<double, 3> s{};
+  for (int i = 0; i < 3; ++i) {
+    s[i] = n_ > 0 ? std::sqrt(sum_sq_[i] / n_) * kRadToDeg : 0.0;
+  }
+  return s;
+}
+
+std::array<double, 3> ImprovementPct(const std::array<double, 3>& proposed,
+                                     const std::array<double, 3>& baseline) {
+  std::array<double, 3> pct{};
+  for (int i = 0; i < 3; ++i) {
+    pct[i] = baseline[i] > 0.0 ? 100.0 * (1.0 - proposed[i] / baseline[i])
+                               : std::numeric_limits<double>::quiet_NaN();
+  }
+  return pct;
+}
+
+double Percentile(std::vector<double> v, double fraction) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  const double pos = fraction * (v.size() - 1);
+  const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - lo) * (v[hi] - v[lo]);
+}
+
+Distribution Describe(std::vector<double> v) {
+  if (v.empty()) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    return {nan, nan, nan, nan};
+  }
+  const double mean = std::accumulate(v.begin(), v.end(), 0.0) / v.size();
+  return {mean, Percentile(v, 0.5), Percentile(v, 0.95), *std::max_element(v.begin(), v.end())};
+}
+
+}  // namespace hgv::bench

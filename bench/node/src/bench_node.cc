@@ -1,0 +1,157 @@
+#include "hgv/node/bench_node.h"
+
+#include <atomic>
+#include <csignal>
+#include <iostream>
+
+namespace hgv::dds {
+
+namespace {
+std::atomic<bool> g_stop{false};
+void OnStopSignal(int) {
+  g_stop = true;
+}
+constexpr auto kPollSlice = std::chrono::milliseconds(50);
+}  // namespace
+
+void InstallStopSignals() {
+  struct sigaction sa {};
+  sa.sa_handler = OnStopSignal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+bool StopSignalled() {
+  return g_stop.load();
+}
+
+void AddNodeOptions(CLI::App& app, NodeOptions& o) {
+  app.add_option("--config", o.config_path, "scenario YAML")->required()->check(CLI::ExistingFile);
+  app.add_option("--qos", o.qos_file, "Fast DDS XML QoS profiles")->required();
+  app.add_option("--participant-profile", o.participant_profile,
+                 "participant profile in the QoS file");
+  app.add_option("--domain", o.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--run-id", o.run_id, "run id whose start/stop commands are obeyed");
+  app.add_option("--heartbeat-period", o.heartbeat_period_s, "s")->check(CLI::PositiveNumber);
+  app.add_option("--start-timeout", o.start_timeout_s, "s")->check(CLI::PositiveNumber);
+  app.add_option("--step-timeout", o.step_timeout_s, "s")->check(CLI::PositiveNumber);
+  app.add_option("--resend-period", o.resend_period_s, "s")->check(CLI::PositiveNumber);
+  app.add_option("--latency-log", o.latency_log, "real-time mode: write this node's latency hops");
+  app.add_option("--rt-stats", o.rt_stats, "real-time mode: write its real-time figures (JSON)");
+}
+
+BenchNode::BenchNode(const std::string& name, const NodeOptions& options)
+    : name_(name), options_(options) {
+  participant_ = std::make_unique<DdsParticipant>(options.qos_file, options.participant_profile,
+                                                  options.domain_id, name);
+  heartbeat_ = std::make_unique<TopicWriter<msg::HeartbeatPubSubType>>(*participant_,
+                                                                       kHeartbeatTopic, &wakeup_);
+  control_ = std::make_unique<TopicReader<msg::BenchControlPubSubType>>(
+      *participant_, kBenchControlTopic, &wakeup_);
+}
+
+BenchNode::~BenchNode() {
+  control_.reset();
+  heartbeat_.reset();
+  participant_.reset();
+}
+
+void BenchNode::PollControl() {
+  msg::BenchControl c;
+  while (control_->Take(c)) {
+    if (c.stamp().run_id() != options_.run_id) continue;  // an earlier run's command
+    if (c.command() == kCommandStop) stop_commanded_ = true;
+    if (c.command() == kCommandStart && !started_) {
+      started_ = true;
+      start_ = c;
+    }
+  }
+}
+
+bool BenchNode::stop_requested() {
+  PollControl();
+  return stop_commanded_ || StopSignalled();
+}
+
+bool BenchNode::BeatDue(NodeState state) const {
+  return state != last_state_ || std::chrono::steady_clock::now() - last_beat_ >=
+                                     std::chrono::duration<double>(options_.heartbeat_period_s);
+}
+
+void BenchNode::Beat(NodeState state, std::uint64_t step, const std::string& detail) {
+  if (!BeatDue(state)) return;
+  const auto now = std::chrono::steady_clock::now();
+  last_state_ = state;
+  last_beat_ = now;
+  msg::Heartbeat hb;
+  hb.participant(name_);
+  FillStamp(hb.stamp(), step, 0.0, options_.run_id, heartbeat_sequence_);
+  hb.state(static_cast<std::uint8_t>(state));
+  hb.detail(detail.substr(0, 255));
+  heartbeat_->Write(hb);
+}
+
+msg::BenchControl BenchNode::WaitForStart(const std::function<bool()>& matched,
+                                          const std::function<std::string()>& describe_missing,
+                                          const std::function<std::string()>& qos_errors) {
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(options_.start_timeout_s);
+  while (true) {
+    if (stop_requested()) throw NodeError("stopped before the start");
+    const std::string qos = qos_errors();
+    if (!qos.empty()) throw NodeError("QoS cannot match: " + qos);
+    const bool ok = matched();
+    if (ok && started_) return start_;
+    Beat(ok ? NodeState::kReady : NodeState::kStarting, 0, ok ? "" : describe_missing());
+    if (std::chrono::steady_clock::now() > deadline) {
+      throw NodeError(ok ? "no start command from the launcher within " +
+                               std::to_string(options_.start_timeout_s) + " s"
+                         : "discovery/matching not complete within " +
+                               std::to_string(options_.start_timeout_s) +
+                               " s: " + describe_missing());
+    }
+    wakeup_.WaitFor(kPollSlice, [&] { return false; });
+  }
+}
+
+bool BenchNode::WaitUntil(const std::function<bool()>& ready, double timeout_s, NodeState state,
+                          std::uint64_t step, const std::string& what,
+                          const std::function<void()>& on_idle) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto deadline = start + std::chrono::duration<double>(timeout_s);
+  const auto resend = std::chrono::duration<double>(options_.resend_period_s);
+  auto next_resend = start + resend;
+  while (true) {
+    if (wakeup_.WaitFor(kPollSlice, ready)) return true;
+    if (stop_requested()) return false;
+    Beat(state, step);
+    const auto now = std::chrono::steady_clock::now();
+    if (on_idle && now > next_resend) {
+      on_idle();
+      ++resends_;
+      next_resend = now + resend;
+    }
+    if (now > deadline) {
+      throw NodeError("no " + what + " within " + std::to_string(timeout_s) + " s (step " +
+                      std::to_string(step) + ")");
+    }
+  }
+}
+
+void BenchNode::WaitForStop(std::uint64_t step, double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (!stop_requested() && std::chrono::steady_clock::now() < deadline) {
+    Beat(NodeState::kDone, step);
+    wakeup_.WaitFor(kPollSlice, [&] { return false; });
+  }
+}
+
+void BenchNode::Fail(const std::string& message, std::uint64_t step) {
+  std::cerr << name_ << ": " << message << "\n";
+  try {
+    Beat(NodeState::kFailed, step, message);
+  } catch (...) {
+  }
+}
+
+}  // namespace hgv::dds

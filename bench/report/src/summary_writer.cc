@@ -1,0 +1,145 @@
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <stdexcept>
+
+#include "hgv/actuator/fault_profile.h"
+#include "hgv/report/report.h"
+
+namespace hgv::bench {
+
+namespace {
+
+const char* const kChannels[3] = {"mu", "alpha", "beta"};
+
+// JSON has no NaN/inf: those become null.
+nlohmann::json Num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+nlohmann::json Array3(const std::array<double, 3>& a) {
+  return nlohmann::json::array({Num(a[0]), Num(a[1]), Num(a[2])});
+}
+
+nlohmann::json DistributionJson(const std::array<Distribution, 3>& d) {
+  nlohmann::json j;
+  j["mean"] = Array3({d[0].mean, d[1].mean, d[2].mean});
+  j["median"] = Array3({d[0].median, d[1].median, d[2].median});
+  j["p95"] = Array3({d[0].p95, d[1].p95, d[2].p95});
+  j["worst"] = Array3({d[0].worst, d[1].worst, d[2].worst});
+  return j;
+}
+
+const RunResult* Find(const std::vector<RunResult>& results, ControllerKind kind) {
+  for (const auto& r : results) {
+    if (r.controller == kind) return &r;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+nlohmann::json ControllerJson(const RunResult& r) {
+  nlohmann::json j;
+  j["sigma_deg"] = Array3(r.sigma_deg);
+  nlohmann::json sat;
+  for (int i = 0; i < 3; ++i) {
+    sat[actuator::SurfaceName(i)] = {{"position_limited_s", r.saturation[i].position_limited_s},
+                         {"rate_limited_s", r.saturation[i].rate_limited_s},
+                         {"first_saturation_s", Num(r.saturation[i].first_saturation_s < 0
+                                                        ? NAN
+                                                        : r.saturation[i].first_saturation_s)}};
+  }
+  j["saturation_s"] = sat;
+  j["diverged"] = r.diverged;
+  j["diverged_at_s"] = Num(r.diverged ? r.diverged_at_s : NAN);
+  j["simulated_s"] = r.simulated_s;
+  j["control_steps"] = r.control_steps;
+  j["non_finite_replaced"] = r.non_finite_replaced;
+  j["aero_clamped_steps"] = r.aero_clamped_steps;
+  return j;
+}
+
+nlohmann::json MonteCarloJson(const MonteCarloSummary& mc, std::uint64_t seed) {
+  nlohmann::json j;
+  j["runs"] = mc.runs.size();
+  j["seed"] = seed;
+  j["channels"] = {"mu", "alpha", "beta"};
+  j["proposed"]["sigma_deg"] = DistributionJson(mc.proposed_sigma);
+  j["baseline"]["sigma_deg"] = DistributionJson(mc.baseline_sigma);
+  j["improvement_pct"]["median"] = Array3(mc.improvement_median_pct);
+  j["improvement_pct"]["min"] = Array3(mc.improvement_min_pct);
+  j["improvement_pct"]["max"] = Array3(mc.improvement_max_pct);
+  j["win_fraction"] = Array3(mc.win_fraction);
+  j["diverged_runs"] = mc.diverged_runs;
+  return j;
+}
+
+nlohmann::json SummaryJson(const ScenarioConfig& config, const std::vector<RunResult>& results,
+                           const std::string& mode) {
+  nlohmann::json j;
+  j["scenario"] = config.name;
+  j["config"] = config.source_path;
+  j["mode"] = mode;
+  j["seed"] = config.seed;
+  j["duration_s"] = config.duration_s;
+  j["plant_step_s"] = config.steps.plant_step_s;
+  j["control_period_s"] = config.steps.control_period_s;
+  j["channels"] = {"mu", "alpha", "beta"};
+  for (const auto& r : results) j["controllers"][ToString(r.controller)] = ControllerJson(r);
+  const RunResult* p = Find(results, ControllerKind::kProposed);
+  const RunResult* b = Find(results, ControllerKind::kBaseline);
+  if (p && b) j["improvement_pct"] = Array3(ImprovementPct(p->sigma_deg, b->sigma_deg));
+  j["paper"]["proposed_sigma_deg"] = Array3(PaperFigures::kProposedSigmaDeg);
+  j["paper"]["baseline_sigma_deg"] = Array3(PaperFigures::kBaselineSigmaDeg);
+  j["paper"]["improvement_pct"] = Array3(PaperFigures::kImprovementPct);
+  return j;
+}
+
+void WriteJson(const nlohmann::json& j, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot open for writing");
+  out << std::setw(2) << j << "\n";
+  out.flush();
+  if (!out) throw std::runtime_error(path + ": write failed");
+}
+
+void PrintSigmaTable(std::ostream& out, const std::vector<RunResult>& results) {
+  const RunResult* p = Find(results, ControllerKind::kProposed);
+  const RunResult* b = Find(results, ControllerKind::kBaseline);
+  out << "sigma (eq. 44, deg)   baseline    proposed   improvement |  paper: baseline proposed "
+         "improvement\n";
+  std::array<double, 3> imp{NAN, NAN, NAN};
+  if (p && b) imp = ImprovementPct(p->sigma_deg, b->sigma_deg);
+  char line[200];
+  for (int i = 0; i < 3; ++i) {
+    std::snprintf(line, sizeof line, "sigma_%d (%-5s)    %9.4f   %9.4f   %9.2f %%  |  %7.2f  %7.2f   %7.2f %%\n",
+                  i + 1, kChannels[i], b ? b->sigma_deg[i] : NAN, p ? p->sigma_deg[i] : NAN, imp[i],
+                  PaperFigures::kBaselineSigmaDeg[i], PaperFigures::kProposedSigmaDeg[i],
+                  PaperFigures::kImprovementPct[i]);
+    out << line;
+  }
+  for (const auto& r : results) {
+    if (r.diverged) {
+      out << "WARNING: " << ToString(r.controller) << " left the envelope at t = " << r.diverged_at_s
+          << " s; its sigma covers only the run up to there\n";
+    }
+  }
+}
+
+void PrintMonteCarloTable(std::ostream& out, const MonteCarloSummary& mc) {
+  char line[240];
+  out << "Monte Carlo, " << mc.runs.size() << " paired runs (sigma in deg)\n";
+  out << "channel   baseline median/p95    proposed median/p95   improvement median [min, max]   "
+         "proposed wins\n";
+  for (int i = 0; i < 3; ++i) {
+    std::snprintf(line, sizeof line,
+                  "%-7s   %7.4f / %7.4f     %7.4f / %7.4f     %7.2f %% [%7.2f, %7.2f]        %5.1f %%\n",
+                  kChannels[i], mc.baseline_sigma[i].median, mc.baseline_sigma[i].p95,
+                  mc.proposed_sigma[i].median, mc.proposed_sigma[i].p95,
+                  mc.improvement_median_pct[i], mc.improvement_min_pct[i],
+                  mc.improvement_max_pct[i], 100.0 * mc.win_fraction[i]);
+    out << line;
+  }
+  if (mc.diverged_runs > 0) out << "WARNING: " << mc.diverged_runs << " runs left the envelope\n";
+}
+
+}  // namespace hgv::bench

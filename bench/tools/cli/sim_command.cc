@@ -1,0 +1,89 @@
+#include "sim_command.h"
+
+#include <chrono>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "run_folder.h"
+#include "hgv/mil/closed_loop.h"
+#include "hgv/mil/monte_carlo.h"
+#include "hgv/report/report.h"
+#include "hgv/config/scenario_config.h"
+
+namespace hgv::bench::cli {
+
+namespace {
+
+struct SimArgs {
+  std::string config = "config/paper.yaml";
+  std::string out;
+  int monte_carlo = 0;
+  std::uint64_t seed = 1;
+  int threads = 0;
+  bool plots = true;
+};
+
+int RunSim(const SimArgs& args) {
+  const ScenarioConfig config = LoadScenarioConfig(args.config);
+  const std::string dir = MakeRunFolder(args.out, config.name);
+  CopyFile(args.config, dir + "/config.yaml");
+
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<RunResult> results;
+  for (ControllerKind kind : config.controllers) {
+    results.push_back(RunClosedLoop(config, DefaultRunOptions(config, kind)));
+    WriteHistoryCsv(results.back(), dir + "/history_" + ToString(kind) + ".csv");
+  }
+  const double single_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  nlohmann::json summary = SummaryJson(config, results, "model-in-the-loop");
+  std::cout << "scenario " << config.name << " (" << args.config << "), " << config.duration_s
+            << " s, noise seed " << config.seed << ", model-in-the-loop\n";
+  PrintSigmaTable(std::cout, results);
+
+  if (args.monte_carlo > 0) {
+    const int threads = args.threads > 0
+                            ? args.threads
+                            : std::max(1u, std::thread::hardware_concurrency());
+    const auto t1 = std::chrono::steady_clock::now();
+    const MonteCarloSummary mc = RunMonteCarlo(config, args.monte_carlo, args.seed, threads);
+    const double mc_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    summary["monte_carlo"] = MonteCarloJson(mc, args.seed);
+    WriteMonteCarloCsv(mc, dir + "/monte_carlo.csv");
+    std::cout << "\n";
+    PrintMonteCarloTable(std::cout, mc);
+    std::cout << "(" << args.monte_carlo << " x 2 runs in " << mc_s << " s on " << threads
+              << " threads)\n";
+  }
+  summary["wall_time_single_runs_s"] = single_s;
+  WriteJson(summary, dir + "/summary.json");
+  if (args.plots) {
+    RunPlotScript("plot_run.py", dir);
+  }
+  std::cout << "results in " << dir << "/ (summary.json, history_*.csv"
+            << (args.monte_carlo > 0 ? ", monte_carlo.csv" : "") << (args.plots ? ", *.png" : "")
+            << ")\n";
+  return 0;
+}
+
+}  // namespace
+
+void AddSimCommand(CLI::App& app, std::function<int()>& action) {
+  auto args = std::make_shared<SimArgs>();
+  CLI::App* sim = app.add_subcommand(
+      "sim", "model-in-the-loop: both controllers on one scenario, sigma table, figures");
+  sim->add_option("config", args->config, "scenario YAML")->check(CLI::ExistingFile);
+  sim->add_option("--out", args->out, "output folder (default runs/<scenario>-<time>/)");
+  sim->add_option("--monte-carlo", args->monte_carlo, "number of paired Monte Carlo runs")
+      ->check(CLI::Range(1, 100000));
+  sim->add_option("--seed", args->seed, "Monte Carlo master seed");
+  sim->add_option("--threads", args->threads, "Monte Carlo worker threads (default: all cores)")
+      ->check(CLI::Range(1, 256));
+  sim->add_flag("!--no-plots", args->plots, "skip the PNG figures");
+  sim->callback([args, &action]() { action = [args]() { return RunSim(*args); }; });
+}
+
+}  // namespace hgv::bench::cli

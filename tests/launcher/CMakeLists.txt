@@ -1,0 +1,30 @@
+# Tests of the distributed bench through its launcher. `integration`: DDS on the host, no CAN
+# needed. `vcan`: the whole bench over DDS and a real vcan (inside user-mode Linux where the host
+# has none).
+if(NOT TARGET hil_launcher)
+  return()
+endif()
+set(HGV_LAUNCHER_TEST_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
+
+# The launcher's fault commander against an in-process stand-in bridge.
+hgv_add_test(fault_commander_test LABEL integration TIMEOUT 120
+  SOURCES fault_commander_test.cc
+  LIBS hgv_launcher)
+target_compile_definitions(fault_commander_test PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+foreach(t launcher_host_test launcher_can_host_test launcher_vcan_test realtime_run_test)
+  if(t STREQUAL launcher_vcan_test)
+    set(label vcan)
+  else()
+    set(label integration)
+  endif()
+  hgv_add_test(${t} LABEL ${label} TIMEOUT 600
+    SOURCES ${t}.cc
+    LIBS hgv_report)
+  target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${t} PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                          HGV_TEST_WORK_DIR="${HGV_LAUNCHER_TEST_WORK}"
+                                          HGV_LAUNCHER_EXE="$<TARGET_FILE:hil_launcher>")
+  # Building the launcher builds every participant it starts.
+  add_dependencies(${t} hil_launcher)
+endforeach()

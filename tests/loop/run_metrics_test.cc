@@ -1,0 +1,50 @@
+// sigma (44), the improvement rate and the distribution statistics against hand computation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hgv/loop/run_metrics.h"
+
+namespace hgv::bench {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+TEST(Sigma, SineHasRmsAmplitudeOverRootTwo) {
+  // One full period of A sin(2 pi t / T) sampled uniformly: RMS = A / sqrt(2).
+  SigmaAccumulator acc;
+  const double A_rad = 2.0 * kPi / 180.0;  // 2 deg
+  const int n = 10000;
+  for (int k = 0; k < n; ++k) {
+    const double s = std::sin(2.0 * kPi * k / n);
+    acc.Add(Eigen::Vector3d(A_rad * s, 0.5 * A_rad, 0.0));
+  }
+  const auto sigma = acc.SigmaDeg();
+  EXPECT_NEAR(sigma[0], 2.0 / std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR(sigma[1], 1.0, 1e-9);  // constant 1 deg
+  EXPECT_EQ(sigma[2], 0.0);
+  EXPECT_EQ(acc.samples(), n);
+}
+
+TEST(Improvement, MatchesPaperArithmetic) {
+  // The paper: 0.77 -> 0.45 deg is a 41.56 % improvement.
+  const auto pct = ImprovementPct({0.45, 0.31, 0.26}, {0.77, 0.59, 0.51});
+  EXPECT_NEAR(pct[0], 41.56, 0.01);
+  EXPECT_NEAR(pct[1], 47.46, 0.01);
+  EXPECT_NEAR(pct[2], 49.02, 0.01);
+}
+
+TEST(Distribution, PercentilesOfKnownSample) {
+  // 1..101: median 51, p95 at rank 0.95*100 = 95 -> 96, worst 101, mean 51.
+  std::vector<double> v;
+  for (int i = 101; i >= 1; --i) v.push_back(i);
+  const Distribution d = Describe(v);
+  EXPECT_DOUBLE_EQ(d.median, 51.0);
+  EXPECT_DOUBLE_EQ(d.p95, 96.0);
+  EXPECT_DOUBLE_EQ(d.worst, 101.0);
+  EXPECT_DOUBLE_EQ(d.mean, 51.0);
+  EXPECT_DOUBLE_EQ(Percentile({1.0, 2.0}, 0.5), 1.5);
+}
+
+}  // namespace
+}  // namespace hgv::bench
