@@ -15,6 +15,16 @@ target_compile_options(hgv_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
+# Precompiled headers: one per kind of target (the test suite's, the DDS processes'), each
+# compiled once and reused; -DHGV_PCH=OFF compiles without them.
+option(HGV_PCH "Use precompiled headers" ON)
+# hgv_use_pch(<target> <kind>): <target> reuses the precompiled header of hgv_<kind>_pch.
+function(hgv_use_pch target kind)
+  if(HGV_PCH)
+    target_precompile_headers(${target} REUSE_FROM hgv_${kind}_pch)
+  endif()
+endfunction()
+
 option(HGV_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HGV_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(HGV_BUILD_DDS "Build the Fast DDS participants" ON)
@@ -23,13 +33,14 @@ option(HGV_BUILD_DDS "Build the Fast DDS participants" ON)
 # actuator_bridge/model is the pure actuator model; the rest of actuator_bridge/ does CAN I/O.
 add_subdirectory(plant)
 add_subdirectory(controller)
+# Topic types (and the DDS targets' precompiled header), before every target that uses them.
+if(HGV_BUILD_DDS)
+  add_subdirectory(idl)
+endif()
 add_subdirectory(actuator_bridge)
 
 # Everything with I/O.
 add_subdirectory(bench)
-if(HGV_BUILD_DDS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/idl/CMakeLists.txt)
-  add_subdirectory(idl)
-endif()
 
 if(HGV_BUILD_TESTS)
   enable_testing()

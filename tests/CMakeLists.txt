@@ -1,11 +1,24 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# One precompiled header for the whole suite (GoogleTest, Eigen, the standard library), compiled
+# once and reused by every test target: most test files are one translation unit each, and
+# parsing gtest.h and Eigen was most of their compile time.
+add_library(hgv_test_pch OBJECT support/pch_anchor.cc)
+target_link_libraries(hgv_test_pch PRIVATE GTest::gtest Eigen3::Eigen hgv_warnings)
+if(HGV_PCH)
+  target_precompile_headers(hgv_test_pch PRIVATE <gtest/gtest.h> <Eigen/Core> <Eigen/Dense>
+                            <cmath> <cstdint> <fstream> <sstream> <string> <vector>)
+endif()
+
 # hgv_add_test(<name> LABEL <unit|integration|vcan> SOURCES ... LIBS ...)
 function(hgv_add_test name)
   cmake_parse_arguments(T "" "LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main hgv_warnings)
+  if(HGV_PCH)
+    target_precompile_headers(${name} REUSE_FROM hgv_test_pch)
+  endif()
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
@@ -13,7 +26,7 @@ function(hgv_add_test name)
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(area plant controller actuator can cannelloni config loop realtime mil report dds launcher tools)
+foreach(area plant controller actuator can cannelloni config loop realtime mil report dds launcher tools layers)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

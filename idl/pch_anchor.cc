@@ -1,0 +1,1 @@
+// The translation unit that carries the DDS targets' precompiled header (idl/CMakeLists.txt).
