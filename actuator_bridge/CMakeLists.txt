@@ -17,46 +17,46 @@ add_library(hgv_can_bus
 target_include_directories(hgv_can_bus PUBLIC ${HGV_CAN_INCLUDE})
 target_link_libraries(hgv_can_bus PRIVATE hgv_warnings)
 
-# Protocol: CRC, E2E, codec, mapping config and its YAML loader.
+# Protocol: CRC, E2E, codec, reject reasons, mapping config and its YAML loader.
 add_library(hgv_can_protocol
   src/protocol/crc8.cc
   src/protocol/e2e.cc
+  src/protocol/reject_reason.cc
   src/protocol/servo_codec.cc
   src/protocol/can_mapping.cc
   src/protocol/can_mapping_loader.cc
   src/protocol/servo_message_map.cc
   src/protocol/yaml_reader.cc)
 target_include_directories(hgv_can_protocol PUBLIC ${HGV_CAN_INCLUDE})
-# The loader checks a cannelloni endpoint spec; the factory makes the bus.
+# The loader checks a cannelloni endpoint spec.
 target_link_libraries(hgv_can_protocol PUBLIC hgv_can_bus yaml-cpp
-                                       PRIVATE hgv_can_cannelloni hgv_actuator_model hgv_warnings)
+                                       PRIVATE hgv_can_cannelloni hgv_actuator_model hgv_units
+                                               hgv_warnings)
 
-# The bridge's CAN half (used by the DDS bridge process).
+# The bus a mapping's bus: section names (SocketCAN, cannelloni, bit-rate emulation, candump log),
+# for every process on the CAN side: bridge, servo emulator, launcher, latency bench.
+add_library(hgv_can_bus_factory src/factory/bus_factory.cc)
+target_include_directories(hgv_can_bus_factory PUBLIC ${HGV_CAN_INCLUDE})
+target_link_libraries(hgv_can_bus_factory PUBLIC hgv_can_protocol hgv_can_bus
+                                          PRIVATE hgv_can_cannelloni hgv_warnings)
+
+# The bridge's CAN half (used by the DDS bridge process). Its users make its bus with the factory.
 add_library(hgv_can_bridge
   src/bridge/servo_bridge.cc
-  src/bridge/bridge_counters.cc
-  src/bridge/bus_factory.cc)
+  src/bridge/bridge_counters.cc)
 target_include_directories(hgv_can_bridge PUBLIC ${HGV_CAN_INCLUDE})
-target_link_libraries(hgv_can_bridge PUBLIC hgv_can_protocol hgv_can_bus hgv_can_cannelloni
-                                     PRIVATE hgv_warnings)
+target_link_libraries(hgv_can_bridge PUBLIC hgv_can_protocol hgv_can_bus hgv_can_bus_factory
+                                     PRIVATE hgv_units hgv_warnings)
 
-# Emulated servos: protocol + the shared actuator model.
+# Emulated servos: protocol + the shared actuator model (the bridge stands beside it, not below).
 add_library(hgv_servo_emulator_core
   src/emulator/emulator_config.cc
   src/emulator/servo_emulator.cc)
 target_include_directories(hgv_servo_emulator_core PUBLIC ${HGV_CAN_INCLUDE})
 target_link_libraries(hgv_servo_emulator_core
-  PUBLIC hgv_can_protocol hgv_can_bridge hgv_actuator_model PRIVATE hgv_warnings)
+  PUBLIC hgv_can_protocol hgv_actuator_model PRIVATE hgv_units hgv_warnings)
 
-# hgv_realtime (bench/realtime, std only): process set-up and the servo hops of the latency log.
-add_executable(hgv_servo_emulator apps/servo_emulator_main.cc apps/run_control.cc
-                                  apps/emulator_latency.cc)
-target_link_libraries(hgv_servo_emulator PRIVATE hgv_servo_emulator_core hgv_realtime CLI11::CLI11
-  nlohmann_json::nlohmann_json hgv_warnings)
-
-add_executable(hgv_can_bridge_probe apps/bridge_probe_main.cc apps/run_control.cc)
-target_link_libraries(hgv_can_bridge_probe PRIVATE hgv_can_bridge CLI11::CLI11
-  nlohmann_json::nlohmann_json hgv_warnings)
+add_subdirectory(apps)
 
 # CAN over UDP (cannelloni wire format), a backend for hosts without SocketCAN (issue 5).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cannelloni/CMakeLists.txt)

@@ -8,4 +8,4 @@ add_library(hgv_controller
   src/terminal_sliding_mode.cc
   src/ftc_controller.cc)
 target_include_directories(hgv_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(hgv_controller PUBLIC hgv_plant Eigen3::Eigen PRIVATE hgv_warnings)
+target_link_libraries(hgv_controller PUBLIC hgv_plant hgv_units Eigen3::Eigen PRIVATE hgv_warnings)

@@ -1,6 +1,7 @@
 # Pure math: Eigen and the standard library only.
 
-# hgv/units.h (pi, degrees): header only, used by every layer.
+# hgv/units.h (pi, degrees) and hgv/name_table.h (enum <-> word tables): header only, used by
+# every layer.
 add_library(hgv_units INTERFACE)
 target_include_directories(hgv_units INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/units/include)
 

@@ -11,6 +11,7 @@ add_library(hgv_launcher
 target_include_directories(hgv_launcher PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(hgv_launcher PUBLIC hgv_config hgv_report hgv_dds hgv_node hgv_can_protocol
+                                          hgv_can_bus_factory
                                    PRIVATE hgv_servo_emulator_core hgv_warnings)
 set(HGV_BRIDGE_EXE "")
 if(TARGET hil_dds_bridge)

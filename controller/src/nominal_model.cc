@@ -3,13 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hgv/units.h"
+
 namespace hgv::control {
-namespace {
-
-constexpr double kDegPerRad = 57.29577951308232;
-
-}  // namespace
-
 Eigen::Matrix3d NominalModel::G1(double alpha_rad, double beta_rad) {
   const double ca = std::cos(alpha_rad), sa = std::sin(alpha_rad);
   const double secb = 1.0 / std::cos(beta_rad), tanb = std::tan(beta_rad);
@@ -52,7 +48,7 @@ Eigen::Vector3d NominalModel::F2(const Eigen::Vector3d& x1, const Eigen::Vector3
   // The fits are only valid inside AeroValidity; clamp as the plant does.
   const double mach = std::clamp(air.mach, validity_.mach_min, validity_.mach_max);
   const double alpha_deg =
-      std::clamp(x1[1] * kDegPerRad, validity_.alpha_min_deg, validity_.alpha_max_deg);
+      std::clamp(x1[1] * kRadToDeg, validity_.alpha_min_deg, validity_.alpha_max_deg);
   const plant::AeroTerms t = plant::WingedConeTerms(mach, alpha_deg);
   const double beta = x1[2];
   const double p = x2[0], q = x2[1], r = x2[2];

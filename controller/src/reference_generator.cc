@@ -5,10 +5,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "hgv/units.h"
+
 namespace hgv::control {
 namespace {
 
-constexpr double kRad = 3.14159265358979323846 / 180.0;
 constexpr const char* kChannelName[3] = {"mu", "alpha", "beta"};
 
 // Closed-form solution of e'' + 2 wn e' + wn^2 e = 0 (e = x - c) over h:
@@ -25,8 +26,8 @@ void AdvanceExact(double c, double wn, double h, double* x, double* v) {
 
 ReferenceProfile PaperReferenceProfile() {
   ReferenceProfile p;
-  p.channel[0] = {{0.0, 0.0}, {2.0, 10.0 * kRad}, {10.0, -10.0 * kRad}, {16.0, 0.0}};
-  p.channel[1] = {{0.0, 2.0 * kRad}, {1.0, 6.0 * kRad}, {12.0, 4.0 * kRad}};
+  p.channel[0] = {{0.0, 0.0}, {2.0, 10.0 * kDegToRad}, {10.0, -10.0 * kDegToRad}, {16.0, 0.0}};
+  p.channel[1] = {{0.0, 2.0 * kDegToRad}, {1.0, 6.0 * kDegToRad}, {12.0, 4.0 * kDegToRad}};
   p.channel[2] = {{0.0, 0.0}};
   p.omega_n_radps = 2.0;
   return p;

@@ -5,13 +5,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "hgv/units.h"
+
 namespace hgv::plant {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-// Exact 180/pi (NOTES.md rounds it to 57.2958) so that g2 u equals the linear part of the
-// coefficients this file computes from radians.
-constexpr double kDegPerRad = 180.0 / kPi;
+// hgv::kRadToDeg is the exact 180/pi (NOTES.md rounds it to 57.2958), so that g2 u equals the
+// linear part of the coefficients this file computes from radians.
 
 void RequireFinite(double value, const char* function, const char* name) {
   if (!std::isfinite(value)) {
@@ -122,13 +122,13 @@ AeroCoefficients WingedConeCoefficients(double mach, double alpha_rad, double be
   bool clamped = false;
   const double M = ClampInto(mach, validity.mach_min, validity.mach_max, &clamped);
   const double a =
-      ClampInto(alpha_rad * kDegPerRad, validity.alpha_min_deg, validity.alpha_max_deg, &clamped);
-  const double da_deg = deflection_rad[0] * kDegPerRad;
-  const double de_deg = deflection_rad[1] * kDegPerRad;
+      ClampInto(alpha_rad * kRadToDeg, validity.alpha_min_deg, validity.alpha_max_deg, &clamped);
+  const double da_deg = deflection_rad[0] * kRadToDeg;
+  const double de_deg = deflection_rad[1] * kRadToDeg;
   const double dmax = validity.deflection_max_deg;
   const double re = ClampInto(de_deg + da_deg, -dmax, dmax, &clamped);
   const double le = ClampInto(de_deg - da_deg, -dmax, dmax, &clamped);
-  const double dr = ClampInto(deflection_rad[2] * kDegPerRad, -dmax, dmax, &clamped);
+  const double dr = ClampInto(deflection_rad[2] * kRadToDeg, -dmax, dmax, &clamped);
   // The aileron moment follows what the elevons achieve once clamped.
   const double da_achieved = 0.5 * (re - le);
 
@@ -159,14 +159,14 @@ ControlDerivatives WingedConeControlDerivatives(double mach, double alpha_rad,
   RequireFinite(alpha_rad, kFn, "alpha_rad");
   const double M = std::clamp(mach, validity.mach_min, validity.mach_max);
   const double a =
-      std::clamp(alpha_rad * kDegPerRad, validity.alpha_min_deg, validity.alpha_max_deg);
+      std::clamp(alpha_rad * kRadToDeg, validity.alpha_min_deg, validity.alpha_max_deg);
   const double aM = a * M;
 
   ControlDerivatives d{};
-  d.Cl_da_per_rad = WingedConeClDaPerDeg(M, a) * kDegPerRad;
+  d.Cl_da_per_rad = WingedConeClDaPerDeg(M, a) * kRadToDeg;
   // d/d(de) of Cm_e(de + da) + Cm_e(de - da) at zero deflection: both elevons' d-coefficient.
-  d.Cm_de_per_rad = 2.0 * (2.89E-04 + 4.48E-06 * a - 5.87E-06 * M + 9.72E-08 * aM) * kDegPerRad;
-  d.Cn_dr_per_rad = (-5.28E-04 + 1.39E-05 * a + 1.65E-05 * M - 3.13E-07 * aM) * kDegPerRad;
+  d.Cm_de_per_rad = 2.0 * (2.89E-04 + 4.48E-06 * a - 5.87E-06 * M + 9.72E-08 * aM) * kRadToDeg;
+  d.Cn_dr_per_rad = (-5.28E-04 + 1.39E-05 * a + 1.65E-05 * M - 3.13E-07 * aM) * kRadToDeg;
   return d;
 }
 

@@ -10,11 +10,10 @@
 
 #include "hgv/actuator/command_fault_injector.h"
 #include "hgv/actuator/servo_model.h"
+#include "hgv/units.h"
 
 namespace hgv::actuator {
 namespace {
-
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 TEST(CommandFaultInjector, OffUnlessConfigured) {
   CommandFaultInjector injector;
@@ -44,7 +43,7 @@ TEST(CommandFaultInjector, PaperFaultsOnTheCommandPathEqualServoSideFaultsBitFor
     const double t = k * dt;
     Eigen::Vector3d u;
     for (int i = 0; i < 3; ++i) {
-      u[i] = (45.0 * std::sin(3.14159 * t + 2.0 * i) + noise_deg(rng)) * kDeg;
+      u[i] = (45.0 * std::sin(kPi * t + 2.0 * i) + noise_deg(rng)) * kDegToRad;
     }
     const Eigen::Vector3d p = healthy.positions_rad();
     const std::array<double, 3> uf = injector.Apply({u[0], u[1], u[2]}, t, {p[0], p[1], p[2]});
@@ -67,8 +66,8 @@ TEST(CommandFaultInjector, AcknowledgesEquations41To43) {
   EXPECT_NEAR(applied[1].bias_rad, 0.0, 1e-12);
   EXPECT_TRUE(applied[2].active);
   // u_F = 0.6 * 2 deg - 0.5 deg for the rudder at 6.5 s.
-  EXPECT_NEAR(injector.Apply({0, 0, 2.0 * kDeg}, 6.5, {0, 0, 0})[2], (0.6 * 2.0 - 0.5) * kDeg,
-              1e-15);
+  EXPECT_NEAR(injector.Apply({0, 0, 2.0 * kDegToRad}, 6.5, {0, 0, 0})[2],
+              (0.6 * 2.0 - 0.5) * kDegToRad, 1e-15);
   EXPECT_FALSE(injector.Applied(3.0)[0].active);
 }
 
@@ -97,8 +96,8 @@ TEST(CommandFaultInjector, StuckOnTheCommandPathEqualsAStuckServoBitForBit) {
   double stuck_at = 0.0;
   for (int k = 0; k < 8000; ++k) {
     const double t = k * dt;
-    const Eigen::Vector3d u(10.0 * kDeg * std::sin(t), 20.0 * kDeg * std::sin(2.0 * t),
-                            -5.0 * kDeg * std::cos(t));
+    const Eigen::Vector3d u(10.0 * kDegToRad * std::sin(t), 20.0 * kDegToRad * std::sin(2.0 * t),
+                            -5.0 * kDegToRad * std::cos(t));
     const Eigen::Vector3d p = healthy.positions_rad();
     const std::array<double, 3> uf = injector.Apply({u[0], u[1], u[2]}, t, {p[0], p[1], p[2]});
     const Eigen::Vector3d a = servo_side.Step(u, t, dt);
@@ -109,7 +108,7 @@ TEST(CommandFaultInjector, StuckOnTheCommandPathEqualsAStuckServoBitForBit) {
       ASSERT_EQ(b[1], stuck_at) << "step " << k;
     }
   }
-  EXPECT_GT(std::abs(stuck_at), 1.0 * kDeg) << "stuck where it was, not at 0";
+  EXPECT_GT(std::abs(stuck_at), 1.0 * kDegToRad) << "stuck where it was, not at 0";
   EXPECT_TRUE(injector.Applied(5.0)[1].active);
   EXPECT_EQ(injector.Applied(5.0)[1].mode, FaultMode::kStuck);
 }

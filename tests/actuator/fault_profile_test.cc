@@ -4,11 +4,10 @@
 #include <cmath>
 
 #include "hgv/actuator/fault_profile.h"
+#include "hgv/units.h"
 
 namespace hgv::actuator {
 namespace {
-
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 struct PaperPoint {
   double t_s;
@@ -19,12 +18,9 @@ struct PaperPoint {
 // Values hand-computed from the printed equations, e.g. lambda_1(6.5) = 0.7 - 2.5/5 * 0.3 = 0.55,
 // rho_3(6.5) = 9 - 2.5/5 * 19 = -0.5.
 const PaperPoint kPaperTable[] = {
-    {0.0, {1.0, 1.0, 1.0}, {0.0, 0.0, 0.0}},
-    {3.999, {1.0, 1.0, 1.0}, {0.0, 0.0, 0.0}},
-    {4.0, {0.7, 0.7, 0.7}, {5.0, -9.0, 9.0}},
-    {6.5, {0.55, 0.6, 0.6}, {7.0, 0.0, -0.5}},
-    {9.0, {0.4, 0.5, 0.5}, {9.0, 9.0, -10.0}},
-    {12.0, {0.4, 0.5, 0.5}, {9.0, 9.0, -10.0}},
+    {0.0, {1.0, 1.0, 1.0}, {0.0, 0.0, 0.0}},   {3.999, {1.0, 1.0, 1.0}, {0.0, 0.0, 0.0}},
+    {4.0, {0.7, 0.7, 0.7}, {5.0, -9.0, 9.0}},  {6.5, {0.55, 0.6, 0.6}, {7.0, 0.0, -0.5}},
+    {9.0, {0.4, 0.5, 0.5}, {9.0, 9.0, -10.0}}, {12.0, {0.4, 0.5, 0.5}, {9.0, 9.0, -10.0}},
 };
 
 TEST(PaperFaults, MatchEquations41To43) {
@@ -33,7 +29,8 @@ TEST(PaperFaults, MatchEquations41To43) {
     for (int i = 0; i < 3; ++i) {
       const AppliedFault a = Evaluate(faults[i], point.t_s);
       EXPECT_NEAR(a.gain, point.lambda[i], 1e-12) << "surface " << i << " t=" << point.t_s;
-      EXPECT_NEAR(a.bias_rad, point.rho_deg[i] * kDeg, 1e-12) << "surface " << i << " t=" << point.t_s;
+      EXPECT_NEAR(a.bias_rad, point.rho_deg[i] * kDegToRad, 1e-12)
+          << "surface " << i << " t=" << point.t_s;
       EXPECT_EQ(a.active, point.t_s >= 4.0);
     }
   }
@@ -41,11 +38,11 @@ TEST(PaperFaults, MatchEquations41To43) {
 
 TEST(PaperFaults, FaultyReferenceIsGainTimesCommandPlusBias) {
   const auto faults = PaperFaults();
-  const double u = 2.0 * kDeg;
+  const double u = 2.0 * kDegToRad;
   // Elevator at 6.5 s: 0.6 * 2 deg + 0 deg.
   EXPECT_NEAR(FaultyReference(faults[1], u, 6.5), 0.6 * u, 1e-12);
   // Aileron at 12 s: 0.4 * 2 deg + 9 deg.
-  EXPECT_NEAR(FaultyReference(faults[0], u, 12.0), 0.4 * u + 9.0 * kDeg, 1e-12);
+  EXPECT_NEAR(FaultyReference(faults[0], u, 12.0), 0.4 * u + 9.0 * kDegToRad, 1e-12);
 }
 
 TEST(PiecewiseRamp, StepWhenStartEqualsEnd) {

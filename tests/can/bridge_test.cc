@@ -7,13 +7,13 @@
 
 #include "can_rig.h"
 #include "hgv/can/e2e.h"
+#include "hgv/units.h"
 
 namespace hgv::can {
 namespace {
 
 using std::chrono::milliseconds;
 using std::chrono::nanoseconds;
-using test::kRad;
 using test::Rig;
 
 int Rejected(const CanServoBridge& b, int surface, RejectReason r) {
@@ -80,7 +80,7 @@ TEST(Bridge, SilentServoLeadsToHoldLastFailSafe) {
     const CanFrame& f = rig.last_seen.at(rig.map.servos[i].command.can_id);
     CommandMessage m;
     ServoCodec(rig.map.servos[i]).DecodeCommand(f.data.data(), &m);
-    EXPECT_NEAR(m.deflection_rad / kRad, hold[i], 1e-9);
+    EXPECT_NEAR(m.deflection_rad / kDegToRad, hold[i], 1e-9);
     EXPECT_EQ(m.mode, CommandMode::kFailSafeHold);
     EXPECT_EQ(m.step, 5);
   }
@@ -102,7 +102,7 @@ TEST(Bridge, NeutralFailSafeSendsTheConfiguredNeutral) {
     CommandMessage m;
     ServoCodec(rig.map.servos[i])
         .DecodeCommand(rig.last_seen.at(rig.map.servos[i].command.can_id).data.data(), &m);
-    EXPECT_NEAR(m.deflection_rad / kRad, neutral[i], 1e-9);
+    EXPECT_NEAR(m.deflection_rad / kDegToRad, neutral[i], 1e-9);
     EXPECT_EQ(m.mode, CommandMode::kFailSafeNeutral);
   }
 }
@@ -145,7 +145,7 @@ TEST(Bridge, CommandsStoppingKeepsTheServosFedWithTheFailSafeCommand) {
   ServoCodec(rig.map.servos[0]).DecodeCommand(keepalive.back().data.data(), &m);
   EXPECT_EQ(m.step, 2);  // the last step again: a lockstep servo's time does not move
   EXPECT_EQ(m.mode, CommandMode::kFailSafeHold);
-  EXPECT_NEAR(m.deflection_rad / kRad, 2.0, 1e-9);
+  EXPECT_NEAR(m.deflection_rad / kDegToRad, 2.0, 1e-9);
   EXPECT_EQ(rig.emu->status(0).state, ServoState::kOperational);  // fed, so not timed out
   rig.Step(3, {2, 2, 2});
   EXPECT_EQ(rig.bridge->state(), BridgeState::kOperational);
@@ -246,7 +246,7 @@ class Injector {
     CanFrame f;
     f.id = ch_.feedback.can_id;
     f.dlc = 8;
-    ServoCodec(ch_).EncodeFeedback({position_deg * kRad, step, 0.0}, f.data.data());
+    ServoCodec(ch_).EncodeFeedback({position_deg * kDegToRad, step, 0.0}, f.data.data());
     f.data[1] = static_cast<uint8_t>(((as.data_id >> 8) & 0xF) << 4 | counter);
     f.data[0] = E2eCrc(rig_.map.e2e, as, f.data.data(), 8);
     return f;
@@ -312,8 +312,8 @@ TEST(Bridge, SaturatedCommandsAreCountedAndSentAtTheLimit) {
   EXPECT_EQ(rig.bridge->Counters().surfaces[0].command_saturations, 1u);
   EXPECT_EQ(rig.bridge->Counters().surfaces[1].command_saturations, 1u);
   EXPECT_EQ(rig.bridge->Counters().surfaces[2].command_saturations, 0u);
-  EXPECT_NEAR(rig.bridge->sent_deflections_rad()[0] / kRad, 30.0, 1e-9);
-  EXPECT_NEAR(rig.bridge->sent_deflections_rad()[1] / kRad, -30.0, 1e-9);
+  EXPECT_NEAR(rig.bridge->sent_deflections_rad()[0] / kDegToRad, 30.0, 1e-9);
+  EXPECT_NEAR(rig.bridge->sent_deflections_rad()[1] / kDegToRad, -30.0, 1e-9);
 }
 
 TEST(Bridge, NothingIsSentBeforeActivation) {

@@ -12,14 +12,14 @@
 #include "hgv/can/servo_bridge.h"
 #include "hgv/can/servo_codec.h"
 #include "hgv/can/servo_emulator.h"
+#include "hgv/units.h"
 
 namespace hgv::can::test {
 
-constexpr double kRad = 3.14159265358979323846 / 180.0;
 using Deg3 = std::array<double, 3>;
 
 inline std::array<double, 3> Rad(const Deg3& deg) {
-  return {deg[0] * kRad, deg[1] * kRad, deg[2] * kRad};
+  return {deg[0] * kDegToRad, deg[1] * kDegToRad, deg[2] * kDegToRad};
 }
 
 struct Rig {
@@ -87,7 +87,9 @@ struct Rig {
     return out;
   }
   std::map<uint32_t, CanFrame> last_seen;
-  double PositionDeg(int surface) const { return bridge->Feedback()[surface].position_rad / kRad; }
+  double PositionDeg(int surface) const {
+    return bridge->Feedback()[surface].position_rad / kDegToRad;
+  }
 };
 
 }  // namespace hgv::can::test

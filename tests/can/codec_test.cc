@@ -8,11 +8,11 @@
 #include <random>
 
 #include "hgv/can/servo_codec.h"
+#include "hgv/units.h"
 
 namespace hgv::can {
 namespace {
 
-constexpr double kRad = 3.14159265358979323846 / 180.0;
 using Frame = std::array<uint8_t, 8>;
 
 ServoChannelConfig Channel(ByteOrder order = ByteOrder::kLittleEndian) {
@@ -24,7 +24,7 @@ ServoChannelConfig Channel(ByteOrder order = ByteOrder::kLittleEndian) {
 TEST(Codec, CommandBytesLittleEndian) {
   ServoCodec codec(Channel());
   Frame f{};
-  CommandMessage m{12.34 * kRad, 0xBEEF, CommandMode::kFailSafeNeutral};
+  CommandMessage m{12.34 * kDegToRad, 0xBEEF, CommandMode::kFailSafeNeutral};
   EXPECT_EQ(codec.EncodeCommand(m, f.data()), EncodeStatus::kOk);
   // 12.34 deg / 0.01 = 1234 = 0x04D2.
   EXPECT_EQ(f[2], 0xD2);
@@ -38,12 +38,12 @@ TEST(Codec, CommandBytesLittleEndian) {
 TEST(Codec, CommandBytesBigEndianAndNegative) {
   ServoCodec codec(Channel(ByteOrder::kBigEndian));
   Frame f{};
-  codec.EncodeCommand({-0.01 * kRad, 0x0102, CommandMode::kNormal}, f.data());
+  codec.EncodeCommand({-0.01 * kDegToRad, 0x0102, CommandMode::kNormal}, f.data());
   EXPECT_EQ(f[2], 0xFF);  // -1 = 0xFFFF
   EXPECT_EQ(f[3], 0xFF);
   EXPECT_EQ(f[4], 0x01);
   EXPECT_EQ(f[5], 0x02);
-  codec.EncodeCommand({-29.99 * kRad, 0, CommandMode::kNormal}, f.data());
+  codec.EncodeCommand({-29.99 * kDegToRad, 0, CommandMode::kNormal}, f.data());
   EXPECT_EQ(f[2], 0xF4);  // -2999 = 0xF449
   EXPECT_EQ(f[3], 0x49);
 }
@@ -51,13 +51,13 @@ TEST(Codec, CommandBytesBigEndianAndNegative) {
 TEST(Codec, CommandSaturatesAtTheConfiguredRange) {
   ServoCodec codec(Channel());
   Frame f{};
-  EXPECT_EQ(codec.EncodeCommand({45.0 * kRad, 0, CommandMode::kNormal}, f.data()),
+  EXPECT_EQ(codec.EncodeCommand({45.0 * kDegToRad, 0, CommandMode::kNormal}, f.data()),
             EncodeStatus::kSaturated);
   EXPECT_EQ(GetU16(f.data() + 2, ByteOrder::kLittleEndian), 3000);
-  EXPECT_EQ(codec.EncodeCommand({-45.0 * kRad, 0, CommandMode::kNormal}, f.data()),
+  EXPECT_EQ(codec.EncodeCommand({-45.0 * kDegToRad, 0, CommandMode::kNormal}, f.data()),
             EncodeStatus::kSaturated);
   EXPECT_EQ(static_cast<int16_t>(GetU16(f.data() + 2, ByteOrder::kLittleEndian)), -3000);
-  EXPECT_EQ(codec.EncodeCommand({30.0 * kRad, 0, CommandMode::kNormal}, f.data()),
+  EXPECT_EQ(codec.EncodeCommand({30.0 * kDegToRad, 0, CommandMode::kNormal}, f.data()),
             EncodeStatus::kOk);
   EXPECT_EQ(GetU16(f.data() + 2, ByteOrder::kLittleEndian), 3000);
 }
@@ -80,7 +80,7 @@ TEST(Codec, CommandDecodeRejectsOutOfRangeAndUnknownMode) {
   EXPECT_EQ(codec.DecodeCommand(f.data(), &m), DecodeStatus::kOutOfRange);
   PutU16(f.data() + 2, 3000, ByteOrder::kLittleEndian);
   EXPECT_EQ(codec.DecodeCommand(f.data(), &m), DecodeStatus::kOk);
-  EXPECT_NEAR(m.deflection_rad, 30.0 * kRad, 1e-12);
+  EXPECT_NEAR(m.deflection_rad, 30.0 * kDegToRad, 1e-12);
   f[6] = 3;
   EXPECT_EQ(codec.DecodeCommand(f.data(), &m), DecodeStatus::kOutOfRange);
 }
@@ -88,14 +88,15 @@ TEST(Codec, CommandDecodeRejectsOutOfRangeAndUnknownMode) {
 TEST(Codec, FeedbackFieldsAndRange) {
   ServoCodec codec(Channel());
   Frame f{};
-  EXPECT_EQ(codec.EncodeFeedback({-7.5 * kRad, 65535, 123.4 * kRad}, f.data()), EncodeStatus::kOk);
+  EXPECT_EQ(codec.EncodeFeedback({-7.5 * kDegToRad, 65535, 123.4 * kDegToRad}, f.data()),
+            EncodeStatus::kOk);
   EXPECT_EQ(static_cast<int16_t>(GetU16(f.data() + 2, ByteOrder::kLittleEndian)), -750);
   EXPECT_EQ(GetU16(f.data() + 4, ByteOrder::kLittleEndian), 65535);
   EXPECT_EQ(GetU16(f.data() + 6, ByteOrder::kLittleEndian), 1234);
   FeedbackMessage m;
   EXPECT_EQ(codec.DecodeFeedback(f.data(), &m), DecodeStatus::kOk);
-  EXPECT_NEAR(m.position_rad, -7.5 * kRad, 1e-12);
-  EXPECT_NEAR(m.rate_radps, 123.4 * kRad, 1e-9);
+  EXPECT_NEAR(m.position_rad, -7.5 * kDegToRad, 1e-12);
+  EXPECT_NEAR(m.rate_radps, 123.4 * kDegToRad, 1e-9);
   EXPECT_EQ(m.step, 65535);
 
   PutU16(f.data() + 2, 3500, ByteOrder::kLittleEndian);  // 35.00: the edge is in range
@@ -111,7 +112,7 @@ TEST(Codec, FeedbackRateSaturatesItsInt16) {
   ServoCodec codec(Channel());
   Frame f{};
   // 4000 deg/s / 0.1 = 40000 > 32767.
-  EXPECT_EQ(codec.EncodeFeedback({0.0, 0, 4000.0 * kRad}, f.data()), EncodeStatus::kSaturated);
+  EXPECT_EQ(codec.EncodeFeedback({0.0, 0, 4000.0 * kDegToRad}, f.data()), EncodeStatus::kSaturated);
   EXPECT_EQ(GetU16(f.data() + 6, ByteOrder::kLittleEndian), 32767);
 }
 
@@ -119,7 +120,8 @@ TEST(Codec, HeartbeatFieldsAndRange) {
   ServoCodec codec(Channel());
   Frame f{};
   HeartbeatMessage h{ServoState::kFailSafeHold, ActiveFault::kGainBias,
-                     error_flags::kRateLimited | error_flags::kCommandTimeout, 0.4, -10.0 * kRad};
+                     error_flags::kRateLimited | error_flags::kCommandTimeout, 0.4,
+                     -10.0 * kDegToRad};
   EXPECT_EQ(codec.EncodeHeartbeat(h, f.data()), EncodeStatus::kOk);
   EXPECT_EQ(f[2], 2);
   EXPECT_EQ(f[3], 1);
@@ -129,7 +131,7 @@ TEST(Codec, HeartbeatFieldsAndRange) {
   HeartbeatMessage d;
   EXPECT_EQ(codec.DecodeHeartbeat(f.data(), &d), DecodeStatus::kOk);
   EXPECT_DOUBLE_EQ(d.gain, 0.4);
-  EXPECT_NEAR(d.bias_rad, -10.0 * kRad, 1e-12);
+  EXPECT_NEAR(d.bias_rad, -10.0 * kDegToRad, 1e-12);
   f[2] = 4;
   EXPECT_EQ(codec.DecodeHeartbeat(f.data(), &d), DecodeStatus::kOutOfRange);
   f[2] = 1;
@@ -155,7 +157,7 @@ TEST(Codec, HeartbeatGainSaturatesAt255Bits) {
 TEST(Codec, FaultCommandFields) {
   ServoCodec codec(Channel());
   Frame f{};
-  codec.EncodeFaultCommand({FaultAction::kGainBias, 0, 0.5, 2.0 * kRad}, f.data());
+  codec.EncodeFaultCommand({FaultAction::kGainBias, 0, 0.5, 2.0 * kDegToRad}, f.data());
   EXPECT_EQ(f[2], 1);
   EXPECT_EQ(f[4], 100);
   EXPECT_EQ(GetU16(f.data() + 5, ByteOrder::kLittleEndian), 200);
@@ -171,7 +173,7 @@ TEST(Codec, OtherScalingFromConfig) {
   c.scaling.deflection_deg_per_bit = 0.05;
   ServoCodec codec(c);
   Frame f{};
-  codec.EncodeCommand({10.0 * kRad, 0, CommandMode::kNormal}, f.data());
+  codec.EncodeCommand({10.0 * kDegToRad, 0, CommandMode::kNormal}, f.data());
   EXPECT_EQ(GetU16(f.data() + 2, ByteOrder::kBigEndian), 200);
   EXPECT_EQ(f[2], 0x00);
   EXPECT_EQ(f[3], 0xC8);
@@ -186,16 +188,16 @@ TEST(Codec, RoundTripWithinHalfABit) {
       Frame f{};
       const double p = pos(rng), r = rate(rng);
       const auto step = static_cast<uint16_t>(rng());
-      codec.EncodeFeedback({p * kRad, step, r * kRad}, f.data());
+      codec.EncodeFeedback({p * kDegToRad, step, r * kDegToRad}, f.data());
       FeedbackMessage m;
       ASSERT_EQ(codec.DecodeFeedback(f.data(), &m), DecodeStatus::kOk);
-      EXPECT_LE(std::fabs(m.position_rad / kRad - p), 0.005 + 1e-9);
-      EXPECT_LE(std::fabs(m.rate_radps / kRad - r), 0.05 + 1e-9);
+      EXPECT_LE(std::fabs(m.position_rad / kDegToRad - p), 0.005 + 1e-9);
+      EXPECT_LE(std::fabs(m.rate_radps / kDegToRad - r), 0.05 + 1e-9);
       EXPECT_EQ(m.step, step);
-      codec.EncodeCommand({p * kRad, step, CommandMode::kNormal}, f.data());
+      codec.EncodeCommand({p * kDegToRad, step, CommandMode::kNormal}, f.data());
       CommandMessage c;
       ASSERT_EQ(codec.DecodeCommand(f.data(), &c), DecodeStatus::kOk);
-      EXPECT_LE(std::fabs(c.deflection_rad / kRad - p), 0.005 + 1e-9);
+      EXPECT_LE(std::fabs(c.deflection_rad / kDegToRad - p), 0.005 + 1e-9);
     }
   }
 }

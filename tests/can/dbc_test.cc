@@ -13,11 +13,10 @@
 
 #include "hgv/can/e2e.h"
 #include "hgv/can/servo_codec.h"
+#include "hgv/units.h"
 
 namespace hgv::can {
 namespace {
-
-constexpr double kRad = 3.14159265358979323846 / 180.0;
 
 struct Signal {
   int start, length;
@@ -96,28 +95,29 @@ TEST_F(Dbc, SignalsDecodeWhatTheCodecEncoded) {
     E2eProtector cmd_tx(map_.e2e, ch.command);
     for (int n = 0; n < 200; ++n) {
       std::array<uint8_t, 8> f{};
-      const CommandMessage c{deg(rng) * kRad, static_cast<uint16_t>(rng()),
+      const CommandMessage c{deg(rng) * kDegToRad, static_cast<uint16_t>(rng()),
                              static_cast<CommandMode>(rng() % 3)};
       codec.EncodeCommand(c, f.data());
       cmd_tx.Protect(f.data(), 8);
       cmd_tx.Advance();
       const uint32_t id = ch.command.can_id;
-      EXPECT_NEAR(Sig(id, "DeflectionCmd", f), c.deflection_rad / kRad, 0.005 + 1e-9);
+      EXPECT_NEAR(Sig(id, "DeflectionCmd", f), c.deflection_rad / kDegToRad, 0.005 + 1e-9);
       EXPECT_EQ(Sig(id, "Step", f), c.step);
       EXPECT_EQ(Sig(id, "Mode", f), static_cast<int>(c.mode));
       EXPECT_EQ(Sig(id, "CRC", f), f[0]);
       EXPECT_EQ(Sig(id, "AliveCounter", f), n % 15);
       EXPECT_EQ(Sig(id, "DataIdNibble", f), (ch.command.data_id >> 8) & 0xF);
 
-      const FeedbackMessage b{deg(rng) * kRad, static_cast<uint16_t>(rng()), rate(rng) * kRad};
+      const FeedbackMessage b{deg(rng) * kDegToRad, static_cast<uint16_t>(rng()),
+                              rate(rng) * kDegToRad};
       codec.EncodeFeedback(b, f.data());
-      EXPECT_NEAR(Sig(ch.feedback.can_id, "Position", f), b.position_rad / kRad, 0.005 + 1e-9);
+      EXPECT_NEAR(Sig(ch.feedback.can_id, "Position", f), b.position_rad / kDegToRad, 0.005 + 1e-9);
       EXPECT_EQ(Sig(ch.feedback.can_id, "Step", f), b.step);
-      EXPECT_NEAR(Sig(ch.feedback.can_id, "Rate", f), b.rate_radps / kRad, 0.05 + 1e-9);
+      EXPECT_NEAR(Sig(ch.feedback.can_id, "Rate", f), b.rate_radps / kDegToRad, 0.05 + 1e-9);
 
       const HeartbeatMessage h{static_cast<ServoState>(rng() % 4),
                                static_cast<ActiveFault>(rng() % 4),
-                               static_cast<uint8_t>(rng() % 16), gain(rng), deg(rng) * kRad};
+                               static_cast<uint8_t>(rng() % 16), gain(rng), deg(rng) * kDegToRad};
       codec.EncodeHeartbeat(h, f.data());
       const uint32_t hb = ch.heartbeat.can_id;
       EXPECT_EQ(Sig(hb, "State", f), static_cast<int>(h.state));
@@ -130,16 +130,16 @@ TEST_F(Dbc, SignalsDecodeWhatTheCodecEncoded) {
       EXPECT_EQ(Sig(hb, "CommandRejected", f),
                 (h.error_flags & error_flags::kCommandRejected) ? 1 : 0);
       EXPECT_NEAR(Sig(hb, "Gain", f), h.gain, 0.0025 + 1e-9);
-      EXPECT_NEAR(Sig(hb, "Bias", f), h.bias_rad / kRad, 0.005 + 1e-9);
+      EXPECT_NEAR(Sig(hb, "Bias", f), h.bias_rad / kDegToRad, 0.005 + 1e-9);
 
       const FaultCommandMessage fc{static_cast<FaultAction>(rng() % 5), static_cast<uint8_t>(rng()),
-                                   gain(rng), deg(rng) * kRad};
+                                   gain(rng), deg(rng) * kDegToRad};
       codec.EncodeFaultCommand(fc, f.data());
       const uint32_t fid = ch.fault.can_id;
       EXPECT_EQ(Sig(fid, "Action", f), static_cast<int>(fc.action));
       EXPECT_EQ(Sig(fid, "ProfileIndex", f), fc.profile_index);
       EXPECT_NEAR(Sig(fid, "Gain", f), fc.gain, 0.0025 + 1e-9);
-      EXPECT_NEAR(Sig(fid, "Bias", f), fc.bias_rad / kRad, 0.005 + 1e-9);
+      EXPECT_NEAR(Sig(fid, "Bias", f), fc.bias_rad / kDegToRad, 0.005 + 1e-9);
     }
   }
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "hgv/can/e2e.h"
+#include "hgv/units.h"
 
 namespace hgv::can {
 namespace {
@@ -204,8 +205,7 @@ namespace {
 TEST(ReadmeExample, AileronCommandFrame) {
   const CanMappingConfig map = DefaultCanMapping();
   Frame f{};
-  ServoCodec(map.servos[0])
-      .EncodeCommand({12.34 * 3.14159265358979323846 / 180.0, 5, CommandMode::kNormal}, f.data());
+  ServoCodec(map.servos[0]).EncodeCommand({12.34 * kDegToRad, 5, CommandMode::kNormal}, f.data());
   E2eProtector(map.e2e, map.servos[0].command).Protect(f.data(), 8);
   const Frame expected = {0xBA, 0x30, 0xD2, 0x04, 0x05, 0x00, 0x00, 0x00};
   EXPECT_EQ(f, expected);

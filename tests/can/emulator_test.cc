@@ -6,12 +6,12 @@
 
 #include "can_rig.h"
 #include "hgv/can/e2e.h"
+#include "hgv/units.h"
 
 namespace hgv::can {
 namespace {
 
 using std::chrono::nanoseconds;
-using test::kRad;
 using test::Rig;
 
 // Eqs. (41)-(43) as printed in the paper (rho in degrees).
@@ -58,7 +58,7 @@ TEST(Emulator, PaperFaultsShowInTheFeedbackAsTheProfileSays) {
     const HeartbeatMessage& h = rig.bridge->Feedback()[i].heartbeat;
     EXPECT_EQ(h.fault, ActiveFault::kGainBias);
     EXPECT_NEAR(h.gain, gain[i], 0.0025);
-    EXPECT_NEAR(h.bias_rad / kRad, bias[i], 0.005);
+    EXPECT_NEAR(h.bias_rad / kDegToRad, bias[i], 0.005);
   }
 }
 
@@ -68,7 +68,7 @@ TEST(Emulator, FaultCommandFrameChangesTheFaultWhileRunning) {
   rig.BringUp();
   for (uint32_t k = 0; k < 100; ++k) rig.Step(k, {6, 6, 6});
   EXPECT_NEAR(rig.PositionDeg(2), 6.0, 0.0051);
-  FaultCommandMessage f{FaultAction::kGainBias, 0, 0.5, 2.0 * kRad};
+  FaultCommandMessage f{FaultAction::kGainBias, 0, 0.5, 2.0 * kDegToRad};
   ASSERT_TRUE(rig.bridge->SendFaultCommand(2, f));
   for (uint32_t k = 100; k < 300; ++k) rig.Step(k, {6, 6, 6});
   EXPECT_NEAR(rig.PositionDeg(2), 0.5 * 6 + 2, 0.0051);  // u_F = lambda u + rho, eq. (14)
@@ -77,7 +77,7 @@ TEST(Emulator, FaultCommandFrameChangesTheFaultWhileRunning) {
   const HeartbeatMessage& h = rig.bridge->Feedback()[2].heartbeat;
   EXPECT_EQ(h.fault, ActiveFault::kGainBias);
   EXPECT_NEAR(h.gain, 0.5, 1e-9);
-  EXPECT_NEAR(h.bias_rad / kRad, 2.0, 1e-9);
+  EXPECT_NEAR(h.bias_rad / kDegToRad, 2.0, 1e-9);
   ASSERT_TRUE(rig.bridge->SendFaultCommand(2, {FaultAction::kClear, 0, 1.0, 0.0}));
   for (uint32_t k = 300; k < 500; ++k) rig.Step(k, {6, 6, 6});
   EXPECT_NEAR(rig.PositionDeg(2), 6.0, 0.0051);
@@ -121,7 +121,7 @@ TEST(Emulator, RateLimitOfTheSharedModel) {
   rig.Step(0, {30, 0, 0});
   // The lag asks for 30 x 40 = 1200 deg/s; the limit is 200 deg/s: 2.00 deg after 10 ms.
   EXPECT_NEAR(rig.PositionDeg(0), 2.0, 0.0051);
-  EXPECT_NEAR(rig.bridge->Feedback()[0].rate_radps / kRad, 200.0, 0.051);
+  EXPECT_NEAR(rig.bridge->Feedback()[0].rate_radps / kDegToRad, 200.0, 0.051);
   rig.Idle(0.06);
   EXPECT_TRUE(rig.bridge->Feedback()[0].heartbeat.error_flags & error_flags::kRateLimited);
   EXPECT_FALSE(rig.bridge->Feedback()[1].heartbeat.error_flags & error_flags::kRateLimited);
@@ -138,7 +138,7 @@ TEST(Emulator, ServoGoesToItsOwnFailSafeWhenCommandsStop) {
     rig.ServiceEmulator();
     rig.bridge->Poll(nanoseconds(0));
   }
-  EXPECT_NEAR(rig.emu->status(0).position_rad / kRad, 10.0 * (1 - std::exp(-40 * 0.3)), 0.05);
+  EXPECT_NEAR(rig.emu->status(0).position_rad / kDegToRad, 10.0 * (1 - std::exp(-40 * 0.3)), 0.05);
   EXPECT_EQ(rig.emu->status(0).state, ServoState::kOperational);
   // The bridge is gone: nothing polls it, nothing is sent.
   for (int k = 0; k < 1000; ++k) {
@@ -148,7 +148,7 @@ TEST(Emulator, ServoGoesToItsOwnFailSafeWhenCommandsStop) {
   EXPECT_EQ(rig.emu->status(0).state, ServoState::kFailSafeNeutral);
   EXPECT_EQ(rig.emu->counters(0).command_timeouts, 1u);
   // 0.5 s timeout, then 0.5 s towards neutral: 10 x exp(-40 x 0.5) ~ 0.
-  EXPECT_NEAR(rig.emu->status(0).position_rad / kRad, 0.0, 0.01);
+  EXPECT_NEAR(rig.emu->status(0).position_rad / kDegToRad, 0.0, 0.01);
 }
 
 TEST(Emulator, RejectsCorruptedCommandFramesAndSaysSoInItsHeartbeat) {

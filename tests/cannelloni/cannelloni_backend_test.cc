@@ -18,6 +18,7 @@
 #include "hgv/can/emulator_config.h"
 #include "hgv/can/servo_bridge.h"
 #include "hgv/can/servo_emulator.h"
+#include "hgv/units.h"
 
 namespace hgv::can {
 namespace {
@@ -46,8 +47,7 @@ uint16_t BasePort(int offset) {
   return static_cast<uint16_t>(30000 + (::getpid() % 5000) * 4 + offset);
 }
 std::string Spec(uint16_t local, uint16_t remote) {
-  return "local=127.0.0.1:" + std::to_string(local) + ",remote=127.0.0.1:" +
-         std::to_string(remote);
+  return "local=127.0.0.1:" + std::to_string(local) + ",remote=127.0.0.1:" + std::to_string(remote);
 }
 
 TEST(CannelloniBackend, LoaderAcceptsItAndKeepsTheSpec) {
@@ -133,8 +133,7 @@ TEST(CannelloniBackend, BridgeAndServosTalkOverUdpWithACandumpLog) {
   for (int i = 0; i < 200 && bridge.state() != BridgeState::kOperational; ++i) serve(1);
   ASSERT_EQ(bridge.state(), BridgeState::kOperational) << "no heartbeats over UDP";
 
-  constexpr double kDeg = 3.14159265358979323846 / 180.0;
-  const std::array<double, 3> u{2.0 * kDeg, -3.0 * kDeg, 1.0 * kDeg};
+  const std::array<double, 3> u{2.0 * kDegToRad, -3.0 * kDegToRad, 1.0 * kDegToRad};
   for (uint32_t k = 0; k < 50; ++k) {
     ASSERT_TRUE(bridge.SendCommand(k, u));
     bool answered = false;
@@ -148,7 +147,8 @@ TEST(CannelloniBackend, BridgeAndServosTalkOverUdpWithACandumpLog) {
   // 50 steps of 40/(s+40) at 1 ms: each surface has moved 1 - exp(-40 * 0.05) of the way.
   for (int s = 0; s < kSurfaceCount; ++s) {
     const double expected = u[s] * (1.0 - std::exp(-40.0 * 0.05));
-    EXPECT_NEAR(bridge.Feedback()[s].position_rad, expected, 0.02 * std::abs(u[s]) + 0.01 * kDeg)
+    EXPECT_NEAR(bridge.Feedback()[s].position_rad, expected,
+                0.02 * std::abs(u[s]) + 0.01 * kDegToRad)
         << SurfaceName(s);
   }
   EXPECT_EQ(bridge.Counters().RejectedTotal(), 0u);

@@ -13,20 +13,20 @@
 
 #include "hgv/controller/vector_ops.h"
 #include "hgv/plant/rk4.h"
+#include "hgv/units.h"
 
 namespace hgv::control {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 ControllerInput GlideInput() {
   ControllerInput in;
-  in.attitude_rad = Eigen::Vector3d(1.0 * kDeg, 3.0 * kDeg, -0.5 * kDeg);
+  in.attitude_rad = Eigen::Vector3d(1.0 * kDegToRad, 3.0 * kDegToRad, -0.5 * kDegToRad);
   in.body_rates_radps = Eigen::Vector3d(0.01, -0.02, 0.005);
   in.air_data = plant::AirData{82.8e3, 9.94, 3000.0, 0.0};
-  in.reference.x1d = Eigen::Vector3d(0.0, 2.0 * kDeg, 0.0);
+  in.reference.x1d = Eigen::Vector3d(0.0, 2.0 * kDegToRad, 0.0);
   in.reference.x1d_dot = Eigen::Vector3d(0.001, 0.0, 0.0);
   in.reference.x1d_ddot = Eigen::Vector3d(0.0, 0.002, 0.0);
   return in;
@@ -164,7 +164,7 @@ TEST(FtcController, SingularBKeepsTheLastCommand) {
 // Statistics over the last second: the discontinuous observers chatter at the control period, so
 // means and maxima say more than one sample.
 const Eigen::Vector3d kDelta1(0.02, -0.04, 0.01);
-const Eigen::Vector3d kRho(0.5 * kDeg, -1.0 * kDeg, 0.3 * kDeg);
+const Eigen::Vector3d kRho(0.5 * kDegToRad, -1.0 * kDegToRad, 0.3 * kDegToRad);
 
 struct LoopResult {
   double y1_max;  // max ||y1|| over the last second
@@ -182,10 +182,10 @@ LoopResult CloseTheLoop(const ControllerGains& g, double dt_s, double t_end_s) {
   FtcController c(g, vehicle);
   using State = Eigen::Matrix<double, 6, 1>;
   State x;
-  x << 1.0 * kDeg, 3.0 * kDeg, -0.5 * kDeg, 0.0, 0.0, 0.0;
+  x << 1.0 * kDegToRad, 3.0 * kDegToRad, -0.5 * kDegToRad, 0.0, 0.0, 0.0;
   ControllerInput in;
   in.air_data = air;
-  in.reference.x1d = Eigen::Vector3d(0.0, 2.0 * kDeg, 0.0);
+  in.reference.x1d = Eigen::Vector3d(0.0, 2.0 * kDegToRad, 0.0);
   in.reference.x1d_dot.setZero();
   in.reference.x1d_ddot.setZero();
   LoopResult r{0.0, Eigen::Vector3d::Zero(), 0.0, 0.0, 0.0, 0.0, 0.0};

@@ -10,11 +10,10 @@
 
 #include "hgv/controller/ftc_controller.h"
 #include "hgv/plant/aerodynamics.h"
+#include "hgv/units.h"
 
 namespace hgv::control {
 namespace {
-
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 void ExpectMatrixNear(const Eigen::Matrix3d& actual, const Eigen::Matrix3d& expected, double tol) {
   for (int i = 0; i < 3; ++i)
@@ -28,7 +27,7 @@ TEST(NominalModelG1, HandValuesAtAlpha30Beta0) {
   expected << 0.8660254037844386, 0, 0.5,  //
       0, 1, 0,                             //
       0.5, 0, -0.8660254037844386;
-  ExpectMatrixNear(FtcController::G1(30 * kDeg, 0.0), expected, 1e-15);
+  ExpectMatrixNear(FtcController::G1(30 * kDegToRad, 0.0), expected, 1e-15);
 }
 
 TEST(NominalModelG1, HandValuesAtAlpha60Beta45) {
@@ -37,7 +36,7 @@ TEST(NominalModelG1, HandValuesAtAlpha60Beta45) {
   expected << 0.7071067811865476, 0, 1.2247448713915890,  //
       -0.5, 1, -0.8660254037844386,                       //
       0.8660254037844386, 0, -0.5;
-  ExpectMatrixNear(FtcController::G1(60 * kDeg, 45 * kDeg), expected, 1e-14);
+  ExpectMatrixNear(FtcController::G1(60 * kDegToRad, 45 * kDegToRad), expected, 1e-14);
 }
 
 TEST(NominalModelG1, TimesRatesIsTheKinematicPartOfEq3) {
@@ -75,7 +74,7 @@ class NominalModelAero : public ::testing::Test {
   NominalModel model{vehicle, plant::AeroValidity{}};
   // The glide condition of NOTES.md item 2.
   plant::AirData air{82.8e3, 9.94, 3000.0, 0.0};
-  double alpha = 2 * kDeg;
+  double alpha = 2 * kDegToRad;
 };
 
 TEST_F(NominalModelAero, G2MatchesEq13AndTheNotesValues) {

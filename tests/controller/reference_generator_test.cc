@@ -7,11 +7,10 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include "hgv/units.h"
 
 namespace hgv::control {
 namespace {
-
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 struct Analytic {
   double x, v, a;
@@ -79,7 +78,7 @@ TEST(ReferenceGenerator, PaperProfile) {
   EXPECT_DOUBLE_EQ(p.omega_n_radps, 2.0);
   ReferenceGenerator gen(p);
   EXPECT_NEAR(gen.current().x1d[0], 0.0, 1e-15);
-  EXPECT_NEAR(gen.current().x1d[1], 2 * kDeg, 1e-15);
+  EXPECT_NEAR(gen.current().x1d[1], 2 * kDegToRad, 1e-15);
   EXPECT_NEAR(gen.current().x1d[2], 0.0, 1e-15);
   // NOTES.md schedule, as a superposition of analytic step responses (degrees).
   auto mu = [](double t) {
@@ -94,17 +93,17 @@ TEST(ReferenceGenerator, PaperProfile) {
   for (long k = 0; k < 20000; ++k) {
     const Reference& r = gen.Step(k * dt, dt);
     const double t = (k + 1) * dt;
-    worst = std::fmax(
-        worst, std::fmax(std::abs(r.x1d[0] / kDeg - mu(t)), std::abs(r.x1d[1] / kDeg - alpha(t))));
+    worst = std::fmax(worst, std::fmax(std::abs(r.x1d[0] / kDegToRad - mu(t)),
+                                       std::abs(r.x1d[1] / kDegToRad - alpha(t))));
     ASSERT_EQ(r.x1d[2], 0.0);
   }
   EXPECT_LT(worst, 1e-10);
   // Spot values by hand: one second after a step of h from rest, x = h (1 - 3 e^-2) = 0.594 h.
   EXPECT_NEAR(alpha(2.0), 2 + 4 * 0.5939942, 1e-6);
   EXPECT_NEAR(mu(3.0), 10 * 0.5939942, 1e-6);
-  EXPECT_NEAR(gen.current().x1d[0] / kDeg, 0.0, 0.1);  // 4 s after the last step to 0
+  EXPECT_NEAR(gen.current().x1d[0] / kDegToRad, 0.0, 0.1);  // 4 s after the last step to 0
   gen.Reset();
-  EXPECT_NEAR(gen.current().x1d[1], 2 * kDeg, 1e-15);
+  EXPECT_NEAR(gen.current().x1d[1], 2 * kDegToRad, 1e-15);
   EXPECT_EQ(gen.current().x1d_dot[1], 0.0);
 }
 

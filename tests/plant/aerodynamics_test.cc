@@ -10,13 +10,11 @@
 
 #include "hgv/plant/atmosphere.h"
 #include "hgv/plant/vehicle_params.h"
+#include "hgv/units.h"
 #include "winged_cone_reference.h"
 
 namespace hgv::plant {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kRad = kPi / 180.0;
 
 // NOTES.md check values at M = 9.94, alpha = 2 deg; tolerance half a unit of the last printed
 // digit.
@@ -68,11 +66,11 @@ TEST(WingedConeTerms, AgreeWithSecondImplementationOverTheValidityBox) {
 
 // Structure (5) with RE = de + da, LE = de - da and the damping terms.
 TEST(WingedConeCoefficients, AssembleStructure5) {
-  const double M = 8.0, a_deg = 5.0, beta = 1.5 * kRad, V = 2500.0, b = 0.8, c = 0.7;
+  const double M = 8.0, a_deg = 5.0, beta = 1.5 * kDegToRad, V = 2500.0, b = 0.8, c = 0.7;
   const Eigen::Vector3d pqr(0.3, -0.2, 0.15);
   const double da = 2.0, de = -4.0, dr = 3.0;  // deg
-  const AeroCoefficients lib = WingedConeCoefficients(M, a_deg * kRad, beta, pqr, V, b, c,
-                                                      Eigen::Vector3d(da, de, dr) * kRad);
+  const AeroCoefficients lib = WingedConeCoefficients(M, a_deg * kDegToRad, beta, pqr, V, b, c,
+                                                      Eigen::Vector3d(da, de, dr) * kDegToRad);
   const testing::RefCoefficients ref =
       testing::RefWingedCone(M, a_deg, beta, pqr[0], pqr[1], pqr[2], V, b, c, da, de, dr);
   EXPECT_NEAR(lib.CL, ref.CL, 1e-12);
@@ -88,8 +86,8 @@ TEST(WingedConeCoefficients, AssembleStructure5) {
 TEST(WingedConeCoefficients, ElevonSignConventions) {
   const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
   const auto at = [&](double de_deg) {
-    return WingedConeCoefficients(9.94, 2.0 * kRad, 0.0, zero, 3000.0, 0.8, 0.8,
-                                  Eigen::Vector3d(0.0, de_deg * kRad, 0.0));
+    return WingedConeCoefficients(9.94, 2.0 * kDegToRad, 0.0, zero, 3000.0, 0.8, 0.8,
+                                  Eigen::Vector3d(0.0, de_deg * kDegToRad, 0.0));
   };
   EXPECT_LT(at(5.0).CL, at(0.0).CL);
   EXPECT_GT(at(5.0).Cm, at(0.0).Cm);
@@ -98,8 +96,8 @@ TEST(WingedConeCoefficients, ElevonSignConventions) {
 double TrimElevatorDeg(double M, double alpha_deg) {
   const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
   const auto cm = [&](double de_deg) {
-    return WingedConeCoefficients(M, alpha_deg * kRad, 0.0, zero, 3000.0, 0.8, 0.8,
-                                  Eigen::Vector3d(0.0, de_deg * kRad, 0.0))
+    return WingedConeCoefficients(M, alpha_deg * kDegToRad, 0.0, zero, 3000.0, 0.8, 0.8,
+                                  Eigen::Vector3d(0.0, de_deg * kDegToRad, 0.0))
         .Cm;
   };
   double lo = -20.0, hi = 20.0;
@@ -115,15 +113,16 @@ TEST(WingedConeCoefficients, TrimAtTwoDegreesNeedsAboutMinus3point6Elevator) {
   EXPECT_NEAR(TrimElevatorDeg(9.94, 2.0), -3.6, 0.05);
   // At the printed trim, C_m is a small fraction of the untrimmed Cma = 0.00231.
   const AeroCoefficients c =
-      WingedConeCoefficients(9.94, 2.0 * kRad, 0.0, Eigen::Vector3d::Zero(), 3000.0, 0.8, 0.8,
-                             Eigen::Vector3d(0.0, -3.6 * kRad, 0.0));
+      WingedConeCoefficients(9.94, 2.0 * kDegToRad, 0.0, Eigen::Vector3d::Zero(), 3000.0, 0.8, 0.8,
+                             Eigen::Vector3d(0.0, -3.6 * kDegToRad, 0.0));
   EXPECT_LT(std::abs(c.Cm), 0.01 * 0.00231);
 }
 
 TEST(WingedConeCoefficients, ClampingIsReportedAndApplied) {
   const Eigen::Vector3d pqr(0.1, 0.1, 0.1);
   const auto coeff = [&](double M, double a_deg, const Eigen::Vector3d& d_deg) {
-    return WingedConeCoefficients(M, a_deg * kRad, 0.01, pqr, 3000.0, 0.8, 0.8, d_deg * kRad);
+    return WingedConeCoefficients(M, a_deg * kDegToRad, 0.01, pqr, 3000.0, 0.8, 0.8,
+                                  d_deg * kDegToRad);
   };
   const Eigen::Vector3d d(1.0, -2.0, 3.0);
   EXPECT_FALSE(coeff(9.94, 2.0, d).clamped);
@@ -169,7 +168,7 @@ ControlDerivatives FiniteDifferenceDerivatives(double M, double a_deg) {
   const auto ref = [&](double da, double de, double dr) {
     return testing::RefWingedCone(M, a_deg, 0.0, 0.0, 0.0, 0.0, 3000.0, 0.8, 0.8, da, de, dr);
   };
-  const double per_rad = 1.0 / (2.0 * h_deg * kRad);
+  const double per_rad = 1.0 / (2.0 * h_deg * kDegToRad);
   return ControlDerivatives{(ref(h_deg, 0, 0).Cl - ref(-h_deg, 0, 0).Cl) * per_rad,
                             (ref(0, h_deg, 0).Cm - ref(0, -h_deg, 0).Cm) * per_rad,
                             (ref(0, 0, h_deg).Cn - ref(0, 0, -h_deg).Cn) * per_rad};
@@ -179,7 +178,7 @@ TEST(WingedConeControlDerivatives, EqualFiniteDifferencesOfTheCoefficients) {
   for (double M : {5.0, 9.94, 20.0}) {
     for (double a : {-2.0, 2.0, 10.0}) {
       SCOPED_TRACE(::testing::Message() << "M=" << M << " a=" << a);
-      const ControlDerivatives lib = WingedConeControlDerivatives(M, a * kRad);
+      const ControlDerivatives lib = WingedConeControlDerivatives(M, a * kDegToRad);
       const ControlDerivatives fd = FiniteDifferenceDerivatives(M, a);
       EXPECT_NEAR(lib.Cl_da_per_rad, fd.Cl_da_per_rad, 1e-8);
       EXPECT_NEAR(lib.Cm_de_per_rad, fd.Cm_de_per_rad, 1e-8);
@@ -189,8 +188,8 @@ TEST(WingedConeControlDerivatives, EqualFiniteDifferencesOfTheCoefficients) {
 }
 
 TEST(WingedConeControlDerivatives, ClampMachAndAlpha) {
-  const ControlDerivatives c = WingedConeControlDerivatives(40.0, 30.0 * kRad);
-  const ControlDerivatives edge = WingedConeControlDerivatives(24.0, 12.0 * kRad);
+  const ControlDerivatives c = WingedConeControlDerivatives(40.0, 30.0 * kDegToRad);
+  const ControlDerivatives edge = WingedConeControlDerivatives(24.0, 12.0 * kDegToRad);
   EXPECT_DOUBLE_EQ(c.Cm_de_per_rad, edge.Cm_de_per_rad);
   EXPECT_DOUBLE_EQ(c.Cn_dr_per_rad, edge.Cn_dr_per_rad);
 }
@@ -216,7 +215,7 @@ TEST(WingedConeControlDerivatives, PaperVehicleG2AtTheInitialCondition) {
   EXPECT_NEAR(g2_q, 3.7, 0.05);
   EXPECT_NEAR(g2_r, -2.6, 0.05);
 
-  const ControlDerivatives lib = WingedConeControlDerivatives(M, 2.0 * kRad);
+  const ControlDerivatives lib = WingedConeControlDerivatives(M, 2.0 * kDegToRad);
   EXPECT_NEAR(Q * S * v.span_m * lib.Cl_da_per_rad / v.Ixx_kgm2, g2_p, 1e-6);
   EXPECT_NEAR(Q * S * v.chord_m * lib.Cm_de_per_rad / v.Iyy_kgm2, g2_q, 1e-6);
   EXPECT_NEAR(Q * S * v.span_m * lib.Cn_dr_per_rad / v.Izz_kgm2, g2_r, 1e-6);

@@ -9,17 +9,16 @@
 #include <stdexcept>
 
 #include "hgv/plant/atmosphere.h"
+#include "hgv/units.h"
 #include "winged_cone_reference.h"
 
 namespace hgv::plant {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kRad = kPi / 180.0;
-
 StateVector TestState() {
   StateVector x;
-  x << 100.0, -50.0, 30000.0, 3000.0, 0.05, 0.3, 0.2, 3.0 * kRad, 0.5 * kRad, 0.1, 0.05, -0.08;
+  x << 100.0, -50.0, 30000.0, 3000.0, 0.05, 0.3, 0.2, 3.0 * kDegToRad, 0.5 * kDegToRad, 0.1, 0.05,
+      -0.08;
   return x;
 }
 
@@ -54,8 +53,8 @@ StateVector HandDerivatives(const StateVector& s, const Eigen::Vector3d& defl_ra
   const double Q = 0.5 * atm.density_kgpm3 * V * V;
   const double M = V / atm.speed_of_sound_mps;
   const testing::RefCoefficients k =
-      testing::RefWingedCone(M, al / kRad, be, p, q, r, V, b, c, defl_rad[0] / kRad,
-                             defl_rad[1] / kRad, defl_rad[2] / kRad);
+      testing::RefWingedCone(M, al / kDegToRad, be, p, q, r, V, b, c, defl_rad[0] / kDegToRad,
+                             defl_rad[1] / kDegToRad, defl_rad[2] / kDegToRad);
   const double Cl = k.Cl * u.Cl_factor, Cm = k.Cm * u.Cm_factor, Cn = k.Cn * u.Cn_factor;
 
   StateVector d;
@@ -92,7 +91,7 @@ TEST(HgvModel, DerivativesMatchHandComputationWithDispersedInertia) {
   const ModelUncertainty u = Dispersed();
   const HgvModel model(ChordNotSpan(), u);
   const StateVector x = TestState();
-  const Eigen::Vector3d defl = Eigen::Vector3d(1.0, -3.0, 2.0) * kRad;
+  const Eigen::Vector3d defl = Eigen::Vector3d(1.0, -3.0, 2.0) * kDegToRad;
   const StateVector lib = model.Derivatives(x, defl);
   const StateVector hand = HandDerivatives(x, defl, u);
   const char* names[] = {"x", "y", "H", "V", "gamma", "chi", "mu", "alpha", "beta", "p", "q", "r"};
@@ -126,9 +125,9 @@ TEST(HgvModel, TrueDelta1IsAttitudeRateMinusG1TimesBodyRates) {
     for (double mu_deg : {-30.0, 0.0, 15.0}) {
       SCOPED_TRACE(::testing::Message() << "beta=" << beta_deg << " mu=" << mu_deg);
       StateVector x = TestState();
-      x[kBeta] = beta_deg * kRad;
-      x[kMu] = mu_deg * kRad;
-      const Eigen::Vector3d defl = Eigen::Vector3d(-1.0, -2.0, 1.5) * kRad;
+      x[kBeta] = beta_deg * kDegToRad;
+      x[kMu] = mu_deg * kDegToRad;
+      const Eigen::Vector3d defl = Eigen::Vector3d(-1.0, -2.0, 1.5) * kDegToRad;
       const StateVector dx = model.Derivatives(x, defl);
       const Eigen::Vector3d expected =
           dx.segment<3>(kMu) - G1(x[kAlpha], x[kBeta]) * x.segment<3>(kP);
@@ -142,7 +141,7 @@ TEST(HgvModel, TrueDelta1BetaHasNoCosBetaFactor) {
   // NOTES.md item 3: eq. (3), not eq. (7), for f_beta. At beta = 10 deg the two differ by 1.5 %.
   const HgvModel model(VehicleParams{}, ModelUncertainty{});
   StateVector x = TestState();
-  x[kBeta] = 10.0 * kRad;
+  x[kBeta] = 10.0 * kDegToRad;
   const Eigen::Vector3d defl = Eigen::Vector3d::Zero();
   const AirData air = model.ComputeAirData(x);
   const AeroCoefficients c = model.Coefficients(x, defl);
@@ -199,7 +198,7 @@ TEST(Perturbed, RejectsNonPositiveFactors) {
 TEST(HgvModel, UncertaintyFactorsScaleMomentsAndInertias) {
   StateVector x = TestState();
   x[kP] = 0.0;
-  const Eigen::Vector3d defl = Eigen::Vector3d(1.0, -3.0, 2.0) * kRad;
+  const Eigen::Vector3d defl = Eigen::Vector3d(1.0, -3.0, 2.0) * kDegToRad;
   const HgvModel nominal(VehicleParams{}, ModelUncertainty{});
   const StateVector d0 = nominal.Derivatives(x, defl);
   const auto with = [&](auto setter) {
@@ -235,7 +234,7 @@ TEST(HgvModel, CoefficientsReportClamping) {
   const HgvModel model(VehicleParams{}, ModelUncertainty{});
   StateVector x = TestState();
   EXPECT_FALSE(model.Coefficients(x, Eigen::Vector3d::Zero()).clamped);
-  EXPECT_TRUE(model.Coefficients(x, Eigen::Vector3d(0.0, 25.0 * kRad, 0.0)).clamped);
+  EXPECT_TRUE(model.Coefficients(x, Eigen::Vector3d(0.0, 25.0 * kDegToRad, 0.0)).clamped);
   x[kV] = 9000.0;  // Mach 29.8 at 30 km
   EXPECT_TRUE(model.Coefficients(x, Eigen::Vector3d::Zero()).clamped);
 }
@@ -250,9 +249,9 @@ TEST(HgvModel, FiniteOverReasonableStates) {
             StateVector x = TestState();
             x[kH] = H;
             x[kV] = V;
-            x[kAlpha] = alpha_deg * kRad;
-            x[kBeta] = beta_deg * kRad;
-            x[kMu] = mu_deg * kRad;
+            x[kAlpha] = alpha_deg * kDegToRad;
+            x[kBeta] = beta_deg * kDegToRad;
+            x[kMu] = mu_deg * kDegToRad;
             x[kGamma] = -0.3;
             const StateVector d = model.Derivatives(x, Eigen::Vector3d(0.4, -0.4, 0.4));
             ASSERT_TRUE(d.allFinite()) << H << " " << V << " " << alpha_deg << " " << beta_deg;

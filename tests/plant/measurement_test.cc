@@ -7,10 +7,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include "hgv/units.h"
 namespace hgv::plant {
 namespace {
-
-constexpr double kRad = 3.14159265358979323846 / 180.0;
 
 StateVector SomeState() {
   StateVector x = StateVector::Zero();
@@ -86,8 +85,16 @@ TEST(MeasurementNoise, ChannelsHaveTheConfiguredStd) {
       sum2[k] += e[k] * e[k];
     }
   }
-  const double expected[kChannels] = {0.1 * kRad, 0.1 * kRad, 0.1 * kRad, 0.1 * kRad, 0.1 * kRad,
-                                      0.1 * kRad, 250.0,      0.02,       1.5,        0.001};
+  const double expected[kChannels] = {0.1 * kDegToRad,
+                                      0.1 * kDegToRad,
+                                      0.1 * kDegToRad,
+                                      0.1 * kDegToRad,
+                                      0.1 * kDegToRad,
+                                      0.1 * kDegToRad,
+                                      250.0,
+                                      0.02,
+                                      1.5,
+                                      0.001};
   for (int k = 0; k < kChannels; ++k) {
     const double mean = sum[k] / kN;
     const double sd = std::sqrt(sum2[k] / kN - mean * mean);

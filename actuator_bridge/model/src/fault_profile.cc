@@ -2,23 +2,46 @@
 
 #include <cmath>
 
+#include "hgv/name_table.h"
+#include "hgv/units.h"
+
 namespace hgv::actuator {
 
 namespace {
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
-}
+
+// Surface indices as an enum only for the table; every array here is indexed by the int.
+enum class SurfaceIndex : int { kAileron = 0, kElevator = 1, kRudder = 2 };
+constexpr std::array<NamedValue<SurfaceIndex>, 3> kSurfaceNames{{
+    {SurfaceIndex::kAileron, "aileron"},
+    {SurfaceIndex::kElevator, "elevator"},
+    {SurfaceIndex::kRudder, "rudder"},
+}};
+
+constexpr std::array<NamedValue<FaultMode>, 4> kFaultModeNames{{
+    {FaultMode::kNone, "none"},
+    {FaultMode::kGainBias, "gain_bias"},
+    {FaultMode::kStuck, "stuck"},
+    {FaultMode::kFloating, "floating"},
+}};
+
+}  // namespace
 
 const char* SurfaceName(int surface) {
-  switch (surface) {
-    case 0:
-      return "aileron";
-    case 1:
-      return "elevator";
-    case 2:
-      return "rudder";
-    default:
-      return "unknown";
-  }
+  return NameIn(kSurfaceNames, static_cast<SurfaceIndex>(surface));
+}
+
+std::optional<int> ParseSurface(std::string_view name) {
+  const std::optional<SurfaceIndex> surface = ParseIn(kSurfaceNames, name);
+  if (!surface) return std::nullopt;
+  return static_cast<int>(*surface);
+}
+
+const char* FaultModeName(FaultMode mode) {
+  return NameIn(kFaultModeNames, mode, "invalid");
+}
+
+std::optional<FaultMode> ParseFaultMode(std::string_view name) {
+  return ParseIn(kFaultModeNames, name);
 }
 
 double PiecewiseRamp::At(double t_s) const {

@@ -3,11 +3,19 @@
 #include <cmath>
 
 #include "hgv/can/servo_message_map.h"
+#include "hgv/name_table.h"
+#include "hgv/units.h"
 
 namespace hgv::can {
 namespace {
 
-constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
+constexpr std::array<NamedValue<BridgeState>, 5> kBridgeStateNames{{
+    {BridgeState::kUnconfigured, "unconfigured"},
+    {BridgeState::kInactive, "inactive"},
+    {BridgeState::kWaitingForServos, "waiting_for_servos"},
+    {BridgeState::kOperational, "operational"},
+    {BridgeState::kFailSafe, "failsafe"},
+}};
 
 int64_t Ns(double seconds) {
   return static_cast<int64_t>(std::llround(seconds * 1e9));
@@ -16,19 +24,7 @@ int64_t Ns(double seconds) {
 }  // namespace
 
 const char* BridgeStateName(BridgeState state) {
-  switch (state) {
-    case BridgeState::kUnconfigured:
-      return "unconfigured";
-    case BridgeState::kInactive:
-      return "inactive";
-    case BridgeState::kWaitingForServos:
-      return "waiting_for_servos";
-    case BridgeState::kOperational:
-      return "operational";
-    case BridgeState::kFailSafe:
-      return "failsafe";
-  }
-  return "unknown";
+  return NameIn(kBridgeStateNames, state);
 }
 
 CanServoBridge::CanServoBridge(CanMappingConfig config, std::unique_ptr<CanBus> bus)
@@ -350,7 +346,7 @@ void CanServoBridge::ResetFailSafe() {
 
 double CanServoBridge::FailSafeValueRad(int surface) const {
   if (config_.failsafe.mode == FailSafeMode::kHoldLast) return hold_rad_[surface];
-  return config_.servos[surface].neutral_deg * kRadPerDeg;
+  return config_.servos[surface].neutral_deg * kDegToRad;
 }
 
 }  // namespace hgv::can

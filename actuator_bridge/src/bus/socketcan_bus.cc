@@ -26,13 +26,6 @@ std::string Errno(const char* what) {
 
 }  // namespace
 
-bool KernelHasSocketCan() {
-  const int fd = socket(PF_CAN, SOCK_RAW | SOCK_CLOEXEC, CAN_RAW);
-  if (fd < 0) return false;
-  close(fd);
-  return true;
-}
-
 SocketCanBus::SocketCanBus(std::string interface, SocketCanOptions options)
     : interface_(std::move(interface)), options_(options) {}
 

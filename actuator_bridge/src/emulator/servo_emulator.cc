@@ -4,11 +4,17 @@
 #include <cmath>
 
 #include "hgv/can/servo_message_map.h"
+#include "hgv/name_table.h"
+#include "hgv/units.h"
 
 namespace hgv::can {
 namespace {
 
-constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
+constexpr std::array<NamedValue<EmulatorClock>, 2> kEmulatorClockNames{{
+    {EmulatorClock::kLockstep, "lockstep"},
+    {EmulatorClock::kRealtime, "realtime"},
+}};
+
 constexpr double kMaxCatchUpS = 10.0;  // a longer gap in servo time is jumped, not integrated
 
 int64_t Ns(double seconds) {
@@ -30,6 +36,14 @@ ActiveFault ActiveFaultOf(const actuator::AppliedFault& a) {
 }
 
 }  // namespace
+
+const char* EmulatorClockName(EmulatorClock clock) {
+  return NameIn(kEmulatorClockNames, clock);
+}
+
+std::optional<EmulatorClock> ParseEmulatorClock(std::string_view name) {
+  return ParseIn(kEmulatorClockNames, name);
+}
 
 ServoEmulator::ServoEmulator(const CanMappingConfig& mapping, const EmulatorConfig& config,
                              CanBus& bus, unsigned surfaces)
@@ -67,12 +81,6 @@ void ServoEmulator::SetFault(int surface, const actuator::SurfaceFault& fault) {
   n.status.applied = actuator::Evaluate(fault, n.status.time_s);
 }
 
-bool ServoEmulator::ApplyProfile(int index) {
-  if (index < 0 || index >= static_cast<int>(config_.profiles.size())) return false;
-  for (int i = 0; i < kSurfaceCount; ++i) SetFault(i, config_.profiles[index].faults[i]);
-  return true;
-}
-
 void ServoEmulator::OnRead(const ReadResult& r) {
   if (r.status != ReadStatus::kFrame || r.frame.extended || r.frame.rtr) return;
   const auto ref = LookupServoMessage(mapping_, r.frame.id);
@@ -89,7 +97,7 @@ void ServoEmulator::Reject(Node& node, E2eStatus status) {
 
 double ServoEmulator::EffectiveCommandRad(const Node& node, int surface) const {
   if (node.status.state == ServoState::kFailSafeNeutral) {
-    return mapping_.servos[surface].neutral_deg * kRadPerDeg;
+    return mapping_.servos[surface].neutral_deg * kDegToRad;
   }
   return node.status.command_rad;  // operational, or holding the last command
 }

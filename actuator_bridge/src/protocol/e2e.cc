@@ -4,30 +4,6 @@
 
 namespace hgv::can {
 
-const char* E2eStatusName(E2eStatus status) {
-  switch (status) {
-    case E2eStatus::kOk:
-      return "ok";
-    case E2eStatus::kOkSomeLost:
-      return "ok_some_lost";
-    case E2eStatus::kInitial:
-      return "initial";
-    case E2eStatus::kWrongDlc:
-      return "dlc";
-    case E2eStatus::kWrongCrc:
-      return "crc";
-    case E2eStatus::kWrongDataId:
-      return "data_id";
-    case E2eStatus::kInvalidCounter:
-      return "counter_invalid";
-    case E2eStatus::kRepeatedCounter:
-      return "counter_repeated";
-    case E2eStatus::kSkippedCounter:
-      return "counter_skipped";
-  }
-  return "unknown";
-}
-
 int E2eCounterModulus(const E2eConfig& config) {
   return config.profile == E2eProfile::kP11 ? 15 : 16;
 }

@@ -3,10 +3,10 @@
 #include <cmath>
 #include <limits>
 
+#include "hgv/units.h"
+
 namespace hgv::can {
 namespace {
-
-constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 
 double Clamp(double v, double lo, double hi, bool* clamped) {
   if (v < lo) {
@@ -70,7 +70,7 @@ uint16_t GetU16(const uint8_t* p, ByteOrder order) {
 EncodeStatus ServoCodec::EncodeCommand(const CommandMessage& m, uint8_t* data) const {
   const ScalingConfig& s = c_.scaling;
   bool saturated = false;
-  double deg = m.deflection_rad * kDegPerRad;
+  double deg = m.deflection_rad * kRadToDeg;
   const bool finite = std::isfinite(deg);
   if (!finite) deg = c_.neutral_deg;
   deg = Clamp(deg, c_.command_min_deg, c_.command_max_deg, &saturated);
@@ -85,8 +85,8 @@ EncodeStatus ServoCodec::EncodeCommand(const CommandMessage& m, uint8_t* data) c
 EncodeStatus ServoCodec::EncodeFeedback(const FeedbackMessage& m, uint8_t* data) const {
   const ScalingConfig& s = c_.scaling;
   bool saturated = false;
-  const double deg = m.position_rad * kDegPerRad;
-  const double rate = m.rate_radps * kDegPerRad;
+  const double deg = m.position_rad * kRadToDeg;
+  const double rate = m.rate_radps * kRadToDeg;
   if (!std::isfinite(deg) || !std::isfinite(rate)) return EncodeStatus::kNotFinite;
   PutS16(data + 2, ScaleToInt16(deg, s.deflection_deg_per_bit, &saturated), s.byte_order);
   PutU16(data + 4, m.step, s.byte_order);
@@ -101,7 +101,7 @@ EncodeStatus ServoCodec::EncodeHeartbeat(const HeartbeatMessage& m, uint8_t* dat
   data[3] = static_cast<uint8_t>(m.fault);
   data[4] = m.error_flags;
   data[5] = ScaleToUint8(m.gain, s.gain_per_bit, &saturated);
-  PutS16(data + 6, ScaleToInt16(m.bias_rad * kDegPerRad, s.bias_deg_per_bit, &saturated),
+  PutS16(data + 6, ScaleToInt16(m.bias_rad * kRadToDeg, s.bias_deg_per_bit, &saturated),
          s.byte_order);
   return Status(saturated);
 }
@@ -112,7 +112,7 @@ EncodeStatus ServoCodec::EncodeFaultCommand(const FaultCommandMessage& m, uint8_
   data[2] = static_cast<uint8_t>(m.action);
   data[3] = m.profile_index;
   data[4] = ScaleToUint8(m.gain, s.gain_per_bit, &saturated);
-  PutS16(data + 5, ScaleToInt16(m.bias_rad * kDegPerRad, s.bias_deg_per_bit, &saturated),
+  PutS16(data + 5, ScaleToInt16(m.bias_rad * kRadToDeg, s.bias_deg_per_bit, &saturated),
          s.byte_order);
   data[7] = 0;
   return Status(saturated);
@@ -121,7 +121,7 @@ EncodeStatus ServoCodec::EncodeFaultCommand(const FaultCommandMessage& m, uint8_
 DecodeStatus ServoCodec::DecodeCommand(const uint8_t* data, CommandMessage* m) const {
   const ScalingConfig& s = c_.scaling;
   const double deg = GetS16(data + 2, s.byte_order) * s.deflection_deg_per_bit;
-  m->deflection_rad = deg / kDegPerRad;
+  m->deflection_rad = deg / kRadToDeg;
   m->step = GetU16(data + 4, s.byte_order);
   m->mode = static_cast<CommandMode>(data[6]);
   if (data[6] > static_cast<uint8_t>(CommandMode::kFailSafeNeutral))
@@ -136,9 +136,9 @@ DecodeStatus ServoCodec::DecodeFeedback(const uint8_t* data, FeedbackMessage* m)
   const ScalingConfig& s = c_.scaling;
   const double deg = GetS16(data + 2, s.byte_order) * s.deflection_deg_per_bit;
   const double rate = GetS16(data + 6, s.byte_order) * s.rate_degps_per_bit;
-  m->position_rad = deg / kDegPerRad;
+  m->position_rad = deg / kRadToDeg;
   m->step = GetU16(data + 4, s.byte_order);
-  m->rate_radps = rate / kDegPerRad;
+  m->rate_radps = rate / kRadToDeg;
   if (!InRange(deg, c_.feedback_min_deg, c_.feedback_max_deg, s.deflection_deg_per_bit) ||
       std::fabs(rate) > c_.feedback_rate_limit_degps + 0.5 * s.rate_degps_per_bit) {
     return DecodeStatus::kOutOfRange;
@@ -152,7 +152,7 @@ DecodeStatus ServoCodec::DecodeHeartbeat(const uint8_t* data, HeartbeatMessage* 
   m->fault = static_cast<ActiveFault>(data[3]);
   m->error_flags = data[4];
   m->gain = data[5] * s.gain_per_bit;
-  m->bias_rad = GetS16(data + 6, s.byte_order) * s.bias_deg_per_bit / kDegPerRad;
+  m->bias_rad = GetS16(data + 6, s.byte_order) * s.bias_deg_per_bit / kRadToDeg;
   if (data[2] > static_cast<uint8_t>(ServoState::kFailSafeNeutral) ||
       data[3] > static_cast<uint8_t>(ActiveFault::kFloating) || (data[4] & 0xF0) != 0) {
     return DecodeStatus::kOutOfRange;
@@ -165,7 +165,7 @@ DecodeStatus ServoCodec::DecodeFaultCommand(const uint8_t* data, FaultCommandMes
   m->action = static_cast<FaultAction>(data[2]);
   m->profile_index = data[3];
   m->gain = data[4] * s.gain_per_bit;
-  m->bias_rad = GetS16(data + 5, s.byte_order) * s.bias_deg_per_bit / kDegPerRad;
+  m->bias_rad = GetS16(data + 5, s.byte_order) * s.bias_deg_per_bit / kRadToDeg;
   if (data[2] > static_cast<uint8_t>(FaultAction::kFloating)) return DecodeStatus::kOutOfRange;
   return DecodeStatus::kOk;
 }

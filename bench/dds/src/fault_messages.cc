@@ -74,17 +74,7 @@ msg::FaultAck ApplyFaultCommand(const msg::FaultCommand& command,
 }
 
 const char* FaultModeName(actuator::FaultMode mode) {
-  switch (mode) {
-    case actuator::FaultMode::kNone:
-      return "none";
-    case actuator::FaultMode::kGainBias:
-      return "gain_bias";
-    case actuator::FaultMode::kStuck:
-      return "stuck";
-    case actuator::FaultMode::kFloating:
-      return "floating";
-  }
-  return "invalid";
+  return actuator::FaultModeName(mode);
 }
 
 }  // namespace hgv::dds

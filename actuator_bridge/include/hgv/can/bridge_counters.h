@@ -1,31 +1,15 @@
 #pragma once
-// What the bridge's CAN half counts: every rejected frame by reason, per surface, and the events
-// that lead to the fail-safe.
+// What the bridge's CAN half counts: every rejected frame by reason (reject_reason.h), per
+// surface, and the events that lead to the fail-safe.
 
 #include <array>
 #include <cstdint>
 #include <string>
 
 #include "hgv/can/can_mapping.h"
-#include "hgv/can/e2e.h"
+#include "hgv/can/reject_reason.h"
 
 namespace hgv::can {
-
-enum class RejectReason : int {
-  kDlc = 0,          // wrong data length
-  kDataId,           // data ID nibble of another message (P11 nibble mode)
-  kCrc,              // CRC mismatch
-  kCounterInvalid,   // P11 counter 15
-  kCounterRepeated,  // same alive counter as the last accepted frame
-  kCounterSkipped,   // alive counter jumped by more than max_delta_counter
-  kRange,            // a field outside its configured range or enumeration
-  kStep,             // feedback for a step not sent yet, or older than feedback already taken
-  kCount
-};
-constexpr int kRejectReasonCount = static_cast<int>(RejectReason::kCount);
-const char* RejectReasonName(RejectReason reason);  // "crc", "counter_repeated", ...
-// The reject reason of a failed E2E check (bridge and servo emulator count the same way).
-RejectReason RejectReasonOf(E2eStatus status);
 
 struct SurfaceCounters {
   std::array<uint64_t, kRejectReasonCount> rejected{};

@@ -24,7 +24,6 @@ enum class E2eStatus {
   kRepeatedCounter,  // same counter as the last accepted frame
   kSkippedCounter,   // counter jumped by more than max_delta_counter (receiver resyncs to it)
 };
-const char* E2eStatusName(E2eStatus status);
 inline bool E2eAccepted(E2eStatus s) {
   return s == E2eStatus::kOk || s == E2eStatus::kOkSomeLost || s == E2eStatus::kInitial;
 }

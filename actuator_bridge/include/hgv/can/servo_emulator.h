@@ -7,17 +7,24 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include "hgv/actuator/servo_model.h"
-#include "hgv/can/bridge_counters.h"
 #include "hgv/can/can_bus.h"
 #include "hgv/can/e2e.h"
 #include "hgv/can/e2e_tx_slot.h"
 #include "hgv/can/emulator_config.h"
+#include "hgv/can/reject_reason.h"
 #include "hgv/can/servo_codec.h"
 
 namespace hgv::can {
+
+// "lockstep", "realtime" (the config's and the command line's words); "unknown" for any other
+// value. ParseEmulatorClock is the inverse (std::nullopt for any other word).
+const char* EmulatorClockName(EmulatorClock clock);
+std::optional<EmulatorClock> ParseEmulatorClock(std::string_view name);
 
 struct EmulatedServoStatus {
   ServoState state = ServoState::kInit;
@@ -51,7 +58,6 @@ class ServoEmulator {
   // Runs what is due at the bus's time now; returns the bus time when something is next due.
   int64_t Service();
   void SetFault(int surface, const actuator::SurfaceFault& fault);
-  bool ApplyProfile(int index);  // all emulated surfaces; false if no such profile
 
   const EmulatedServoStatus& status(int surface) const { return nodes_[surface].status; }
   const EmulatorCounters& counters(int surface) const { return nodes_[surface].counters; }

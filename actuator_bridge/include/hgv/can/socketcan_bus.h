@@ -38,7 +38,4 @@ class SocketCanBus final : public CanBus {
   int fd_ = -1;
 };
 
-// True if this kernel can open a raw CAN socket at all (AF_CAN present).
-bool KernelHasSocketCan();
-
 }  // namespace hgv::can

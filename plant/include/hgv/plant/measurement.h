@@ -7,6 +7,7 @@
 #include <random>
 
 #include "hgv/plant/hgv_model.h"
+#include "hgv/units.h"
 
 namespace hgv::plant {
 
@@ -17,8 +18,8 @@ struct Measurement {
 };
 
 struct NoiseParams {
-  double attitude_std_rad = 0.1 * 3.14159265358979323846 / 180.0;
-  double rate_std_radps = 0.1 * 3.14159265358979323846 / 180.0;
+  double attitude_std_rad = 0.1 * kDegToRad;
+  double rate_std_radps = 0.1 * kDegToRad;
   double dynamic_pressure_std_Pa = 0.0;
   double mach_std = 0.0;
   double V_std_mps = 0.0;

@@ -28,7 +28,6 @@ using StateVector = Eigen::Matrix<double, kStateSize, 1>;
 struct PlantState {
   StateVector x = StateVector::Zero();
 
-  double mu_rad() const { return x[kMu]; }
   double alpha_rad() const { return x[kAlpha]; }
   double beta_rad() const { return x[kBeta]; }
   Eigen::Vector3d attitude_rad() const { return x.segment<3>(kMu); }     // x1 = [mu, alpha, beta]

@@ -1,14 +1,19 @@
 #pragma once
 // Actuator faults, eq. (14): u_F = Lambda u + rho, with time-varying profiles like (41)-(43), and
-// the stuck and floating failure modes. Fault injection is its own component, off unless configured.
+// the stuck and floating failure modes. Fault injection is its own component, off unless
+// configured.
 
 #include <array>
+#include <optional>
+#include <string_view>
 
 namespace hgv::actuator {
 
 // The surfaces in the order of every array here: 0 aileron, 1 elevator, 2 rudder (the config's and
-// the reports' names); "unknown" for any other index.
+// the reports' names); "unknown" for any other index. ParseSurface is the inverse (std::nullopt
+// for any other word).
 const char* SurfaceName(int surface);
+std::optional<int> ParseSurface(std::string_view name);
 
 // A scalar that holds `before` until t_start_s, jumps to `start_value` at t_start_s, ramps linearly
 // to `end_value` at t_end_s and holds it. t_end_s == t_start_s is a step. Eqs. (41)-(43) are each
@@ -29,6 +34,11 @@ enum class FaultMode {
   kFloating,  // from t_start_s the servo no longer drives the surface; it trails to 0 with the
               // floating time constant, whatever is commanded
 };
+
+// "none", "gain_bias", "stuck", "floating" (the config's words); "invalid" for any other value.
+// ParseFaultMode is the inverse (std::nullopt for any other word).
+const char* FaultModeName(FaultMode mode);
+std::optional<FaultMode> ParseFaultMode(std::string_view name);
 
 struct SurfaceFault {
   FaultMode mode = FaultMode::kNone;

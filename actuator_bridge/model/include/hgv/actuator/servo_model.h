@@ -1,19 +1,21 @@
 #pragma once
 // Hydraulic servo loop of each surface: first-order 40/(s+40) (section V.B(3)) with position and
-// rate limits (NOTES.md defaults +-30 deg, +-200 deg/s), driven by the faulty reference of eq. (14).
+// rate limits (NOTES.md defaults +-30 deg, +-200 deg/s), driven by the faulty reference of eq.
+// (14).
 
 #include <array>
 
 #include <Eigen/Core>
 
 #include "hgv/actuator/fault_profile.h"
+#include "hgv/units.h"
 
 namespace hgv::actuator {
 
 struct ServoParams {
-  double bandwidth_radps = 40.0;                       // pole of 40/(s+40)
-  double position_limit_rad = 30.0 * 3.14159265358979323846 / 180.0;
-  double rate_limit_radps = 200.0 * 3.14159265358979323846 / 180.0;
+  double bandwidth_radps = 40.0;  // pole of 40/(s+40)
+  double position_limit_rad = 30.0 * kDegToRad;
+  double rate_limit_radps = 200.0 * kDegToRad;
 };
 
 // Value type: one surface's servo state.

@@ -21,7 +21,8 @@ msg::FaultAck ApplyFaultCommand(const msg::FaultCommand& command,
                                 actuator::CommandFaultInjector& injector,
                                 const std::string& injector_name);
 
-// "none", "gain_bias", "stuck", "floating" (the config's words); "invalid" for any other value.
+// actuator::FaultModeName (the one table of fault-mode words): kept for the fault commander until
+// it calls that directly.
 const char* FaultModeName(actuator::FaultMode mode);
 
 }  // namespace hgv::dds

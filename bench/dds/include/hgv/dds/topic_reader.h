@@ -54,9 +54,7 @@ class TopicReader {
   }
 
   int matched() const { return matched_.load(); }
-  int alive_writers() const { return alive_.load(); }
   std::uint64_t deadlines_missed() const { return deadlines_missed_.load(); }
-  std::uint64_t samples_lost() const { return samples_lost_.load(); }
   std::string error() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return error_;
@@ -75,19 +73,13 @@ class TopicReader {
       Wake();
     }
     void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
-                               const eprosima::fastdds::dds::LivelinessChangedStatus& s) override {
-      owner_->alive_ = s.alive_count;
+                               const eprosima::fastdds::dds::LivelinessChangedStatus&) override {
       Wake();
     }
     void on_requested_deadline_missed(
         eprosima::fastdds::dds::DataReader*,
         const eprosima::fastdds::dds::RequestedDeadlineMissedStatus&) override {
       ++owner_->deadlines_missed_;
-    }
-    void on_sample_lost(eprosima::fastdds::dds::DataReader*,
-                        const eprosima::fastdds::dds::SampleLostStatus&) override {
-      ++owner_->samples_lost_;
-      Wake();
     }
     void on_requested_incompatible_qos(
         eprosima::fastdds::dds::DataReader*,
@@ -113,9 +105,7 @@ class TopicReader {
   Listener listener_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   std::atomic<int> matched_{0};
-  std::atomic<int> alive_{0};
   std::atomic<std::uint64_t> deadlines_missed_{0};
-  std::atomic<std::uint64_t> samples_lost_{0};
   mutable std::mutex mutex_;
   std::string error_;
 };

@@ -46,8 +46,6 @@ class TopicWriter {
   // Returns false if the middleware refused the sample (e.g. blocked longer than the profile's
   // max_blocking_time).
   bool Write(Sample& sample) { return writer_->write(&sample); }
-  // Asserts liveliness on a MANUAL_BY_TOPIC writer without writing.
-  void AssertLiveliness() { writer_->assert_liveliness(); }
 
   int matched() const { return matched_.load(); }
   // Non-empty once a reader with incompatible QoS showed up: names the topic and the policy.

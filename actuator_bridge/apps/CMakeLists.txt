@@ -1,0 +1,25 @@
+# The CAN-side programs: hgv_servo_emulator and hgv_can_bridge_probe. Each main is an options
+# struct and an app class (in their own files); what both print or need is in hgv_can_app_common.
+
+# Stop signals and the reject-reason counters as JSON, shared by both programs.
+add_library(hgv_can_app_common run_control.cc counters_json.cc)
+target_include_directories(hgv_can_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hgv_can_app_common PUBLIC hgv_can_protocol nlohmann_json::nlohmann_json
+                                         PRIVATE hgv_warnings)
+
+# hgv_realtime (bench/realtime, std only): process set-up and the servo hops of the latency log.
+add_executable(hgv_servo_emulator
+  servo_emulator_main.cc
+  servo_emulator_options.cc
+  servo_emulator_app.cc
+  emulator_latency.cc)
+target_link_libraries(hgv_servo_emulator PRIVATE hgv_servo_emulator_core hgv_can_bus_factory
+  hgv_can_app_common hgv_actuator_model hgv_realtime hgv_units CLI11::CLI11 hgv_warnings)
+
+add_executable(hgv_can_bridge_probe
+  bridge_probe_main.cc
+  bridge_probe_options.cc
+  bridge_probe.cc
+  bridge_probe_report.cc)
+target_link_libraries(hgv_can_bridge_probe PRIVATE hgv_can_bridge hgv_can_bus_factory
+  hgv_can_app_common hgv_actuator_model hgv_units CLI11::CLI11 hgv_warnings)

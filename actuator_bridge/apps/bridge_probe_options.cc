@@ -1,0 +1,107 @@
+#include "bridge_probe_options.h"
+
+#include <sstream>
+
+#include "hgv/actuator/fault_profile.h"
+#include "hgv/name_table.h"
+#include "hgv/units.h"
+
+namespace hgv::can {
+namespace {
+
+// The --fault actions; gain_bias and profile take arguments.
+constexpr std::array<NamedValue<FaultAction>, 5> kFaultActionNames{{
+    {FaultAction::kClear, "clear"},
+    {FaultAction::kGainBias, "gain_bias"},
+    {FaultAction::kProfile, "profile"},
+    {FaultAction::kStuck, "stuck"},
+    {FaultAction::kFloating, "floating"},
+}};
+
+std::vector<std::string> Split(const std::string& text, char separator) {
+  std::vector<std::string> parts;
+  std::stringstream ss(text);
+  std::string part;
+  while (std::getline(ss, part, separator)) parts.push_back(part);
+  return parts;
+}
+
+// The arguments an action takes after STEP:SURFACE:ACTION.
+size_t ArgumentCount(FaultAction action) {
+  if (action == FaultAction::kGainBias) return 2;
+  if (action == FaultAction::kProfile) return 1;
+  return 0;
+}
+
+}  // namespace
+
+void AddProbeOptions(CLI::App& app, ProbeOptions& o) {
+  app.add_option("-c,--config", o.config_file, "CAN mapping YAML")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("-i,--interface", o.interface, "CAN interface, overrides bus.interface");
+  app.add_option("--steps", o.steps, "number of command steps");
+  app.add_option("--start-step", o.start_step, "first step number");
+  app.add_option("--command-deg", o.command_text, "constant command a,e,r in degrees");
+  app.add_option("--sine-amp-deg", o.sine_amp_deg, "add a sine of this amplitude to every surface");
+  app.add_option("--sine-freq-hz", o.sine_freq_hz,
+                 "its frequency (time = step x command_period_s)");
+  app.add_flag("--lockstep", o.lockstep, "wait for the feedback of each step before the next");
+  app.add_option("--step-timeout-ms", o.step_timeout_ms, "lockstep: longest wait for one step");
+  app.add_option("--pace-s", o.pace_s,
+                 "time between steps (free-running default: command_period_s)");
+  app.add_option("--wait-servos-s", o.wait_servos_s, "wait this long for every heartbeat first");
+  app.add_option("--fault", o.fault_specs,
+                 "STEP:SURFACE|all:clear|gain_bias:G:BIAS_DEG|profile:N|stuck|floating");
+  app.add_option("--stop-after-step", o.stop_after, "send no commands after this step ...");
+  app.add_option("--pause-at-step", o.pause_at, "before this step, poll without sending ...");
+  app.add_option("--pause-s", o.pause_s, "... for this long, then go on");
+  app.add_option("--linger-s", o.linger_s, "keep polling this long after the last step");
+  app.add_flag("--listen-only", o.listen_only, "send nothing; poll for --linger-s");
+  app.add_flag("--trace", o.trace, "include every step's feedback");
+  app.add_option("--ready-file", o.ready_file, "touch this file when the steps begin");
+  app.add_option("--pause-file", o.pause_file, "touch this file when the pause begins");
+  app.add_option("--resume-file", o.resume_file, "end the pause early when this file appears");
+  app.add_option("--json", o.json_file, "write the report here (default: stdout)");
+}
+
+FaultAt ParseFault(const std::string& spec) {
+  const std::vector<std::string> parts = Split(spec, ':');
+  auto bad = [&spec](const std::string& why) {
+    return CLI::ValidationError("--fault", "'" + spec + "': " + why);
+  };
+  if (parts.size() < 3) throw bad("expected STEP:SURFACE:ACTION[:ARGS]");
+  FaultAt f{std::stoll(parts[0]), 0, {}};
+  if (parts[1] == "all") {
+    f.surfaces = (1u << kSurfaceCount) - 1;
+  } else if (const std::optional<int> surface = actuator::ParseSurface(parts[1])) {
+    f.surfaces = 1u << *surface;
+  } else {
+    throw bad("unknown surface '" + parts[1] + "'");
+  }
+  const std::optional<FaultAction> action = ParseIn(kFaultActionNames, parts[2]);
+  if (!action || parts.size() != 3 + ArgumentCount(*action)) {
+    throw bad("unknown action or wrong number of arguments (actions: " +
+              WordsOf(kFaultActionNames) + ")");
+  }
+  f.message.action = *action;
+  if (*action == FaultAction::kGainBias) {
+    f.message.gain = std::stod(parts[3]);
+    f.message.bias_rad = std::stod(parts[4]) / kRadToDeg;
+  } else if (*action == FaultAction::kProfile) {
+    f.message.profile_index = static_cast<uint8_t>(std::stoi(parts[3]));
+  }
+  return f;
+}
+
+std::array<double, kSurfaceCount> ParseTriple(const std::string& text, const char* option) {
+  const std::vector<std::string> parts = Split(text, ',');
+  if (parts.size() != kSurfaceCount) {
+    throw CLI::ValidationError(option, "expected three comma-separated numbers");
+  }
+  std::array<double, kSurfaceCount> v{};
+  for (int i = 0; i < kSurfaceCount; ++i) v[i] = std::stod(parts[i]);
+  return v;
+}
+
+}  // namespace hgv::can

@@ -1,0 +1,44 @@
+#pragma once
+// hgv_servo_emulator's command line: the mapping file, which surfaces to emulate, the overrides of
+// the config (interface, fault profile, clock, bit rate, peer end of the link), what to write
+// (stats, ready file, candump log, latency log) and the real-time process set-up.
+
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <string>
+
+#include "hgv/realtime/process_setup.h"
+
+namespace hgv::can {
+
+struct EmulatorOptions {
+  std::string config_file;  // CAN mapping YAML with an emulator: section
+  std::string interface;    // overrides bus.interface when set
+  std::string surfaces = "aileron,elevator,rudder";
+  std::string fault_profile;  // overrides emulator.initial_profile when set
+  std::string clock;          // "lockstep" or "realtime": overrides emulator.clock when set
+  int64_t bitrate = -1;       // bit-rate emulation in bit/s; -1: as configured
+  double duration_s = 0.0;    // 0: until SIGINT/SIGTERM
+  std::string stats_file, ready_file;
+  bool peer = false;  // the other end of the mapping's link
+  std::string candump_log, candump_name = "can0";
+  std::string latency_log;
+  bool realtime = false;  // lock memory
+  realtime::RealtimeOptions rt = NoMemoryLock();
+
+ private:
+  static realtime::RealtimeOptions NoMemoryLock() {
+    realtime::RealtimeOptions rt;
+    rt.lock_memory = false;
+    return rt;
+  }
+};
+
+void AddEmulatorOptions(CLI::App& app, EmulatorOptions& options);
+
+// The surfaces named in a comma-separated list ("aileron,rudder") as a bit mask (bit i: surface
+// i). Throws CLI::ValidationError naming --surfaces and the unknown name.
+unsigned ParseSurfaceList(const std::string& list);
+
+}  // namespace hgv::can
