@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "hgv/actuator/fault_profile.h"
 #include "hgv/units.h"
@@ -56,6 +57,35 @@ TEST(Faults, HealthyIsIdentity) {
   const SurfaceFault none;
   EXPECT_EQ(FaultyReference(none, 0.123, 5.0), 0.123);
   EXPECT_FALSE(Evaluate(none, 5.0).active);
+}
+
+// The words are the config's and the reports' (paper.yaml, summary.json): written out here, not
+// taken from the table under test.
+TEST(Names, SurfacesBothWays) {
+  const char* words[] = {"aileron", "elevator", "rudder"};
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_STREQ(SurfaceName(i), words[i]);
+    EXPECT_EQ(ParseSurface(words[i]), i);
+  }
+  EXPECT_STREQ(SurfaceName(3), "unknown");
+  EXPECT_STREQ(SurfaceName(-1), "unknown");
+  EXPECT_FALSE(ParseSurface("flap").has_value());
+  EXPECT_FALSE(ParseSurface("Rudder").has_value());  // words are exact
+  EXPECT_FALSE(ParseSurface("unknown").has_value());
+}
+
+TEST(Names, FaultModesBothWays) {
+  const std::pair<FaultMode, const char*> modes[] = {{FaultMode::kNone, "none"},
+                                                     {FaultMode::kGainBias, "gain_bias"},
+                                                     {FaultMode::kStuck, "stuck"},
+                                                     {FaultMode::kFloating, "floating"}};
+  for (const auto& [mode, word] : modes) {
+    EXPECT_STREQ(FaultModeName(mode), word);
+    EXPECT_EQ(ParseFaultMode(word), mode);
+  }
+  EXPECT_STREQ(FaultModeName(static_cast<FaultMode>(7)), "invalid");
+  EXPECT_FALSE(ParseFaultMode("invalid").has_value());
+  EXPECT_FALSE(ParseFaultMode("").has_value());
 }
 
 }  // namespace

@@ -328,5 +328,23 @@ TEST(Bridge, NothingIsSentBeforeActivation) {
   EXPECT_TRUE(bridge.SendCommand(0, {0, 0, 0}));
 }
 
+// The words of the probe's JSON that tests/can/vcan reads, written out here independently.
+TEST(BridgeNames, StatesAndRejectReasons) {
+  EXPECT_STREQ(BridgeStateName(BridgeState::kUnconfigured), "unconfigured");
+  EXPECT_STREQ(BridgeStateName(BridgeState::kInactive), "inactive");
+  EXPECT_STREQ(BridgeStateName(BridgeState::kWaitingForServos), "waiting_for_servos");
+  EXPECT_STREQ(BridgeStateName(BridgeState::kOperational), "operational");
+  EXPECT_STREQ(BridgeStateName(BridgeState::kFailSafe), "failsafe");
+  EXPECT_STREQ(BridgeStateName(static_cast<BridgeState>(42)), "unknown");
+  const char* reasons[] = {
+      "dlc",   "data_id", "crc", "counter_invalid", "counter_repeated", "counter_skipped",
+      "range", "step"};
+  ASSERT_EQ(std::size(reasons), static_cast<size_t>(kRejectReasonCount));
+  for (int r = 0; r < kRejectReasonCount; ++r) {
+    EXPECT_STREQ(RejectReasonName(static_cast<RejectReason>(r)), reasons[r]);
+  }
+  EXPECT_STREQ(RejectReasonName(RejectReason::kCount), "unknown");
+}
+
 }  // namespace
 }  // namespace hgv::can

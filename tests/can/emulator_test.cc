@@ -167,5 +167,14 @@ TEST(Emulator, RejectsCorruptedCommandFramesAndSaysSoInItsHeartbeat) {
   EXPECT_FALSE(rig.bridge->Feedback()[1].heartbeat.error_flags & error_flags::kCommandRejected);
 }
 
+TEST(EmulatorNames, ClockBothWays) {
+  EXPECT_STREQ(EmulatorClockName(EmulatorClock::kLockstep), "lockstep");
+  EXPECT_STREQ(EmulatorClockName(EmulatorClock::kRealtime), "realtime");
+  EXPECT_EQ(ParseEmulatorClock("lockstep"), EmulatorClock::kLockstep);
+  EXPECT_EQ(ParseEmulatorClock("realtime"), EmulatorClock::kRealtime);
+  EXPECT_FALSE(ParseEmulatorClock("real-time").has_value());
+  EXPECT_STREQ(EmulatorClockName(static_cast<EmulatorClock>(9)), "unknown");
+}
+
 }  // namespace
 }  // namespace hgv::can
