@@ -15,10 +15,12 @@
 #include "hgv/launcher/fault_commander.h"
 #include "hgv/report/report.h"
 #include "hgv/can/bus_factory.h"
+#include "hgv/can/can_mapping_loader.h"
 #include "hgv/node/bench_node.h"
 #include "hgv/launcher/recorder.h"
 #include "hgv/report/run_latency.h"
 #include "hgv/launcher/summary_extras.h"
+#include "hgv/units.h"
 
 namespace hgv::launcher {
 
@@ -416,7 +418,10 @@ int RunSession(const bench::ScenarioConfig& config, const bench::BenchConfig& be
   }
   const int domain = bench.dds.domain_id >= 0 ? bench.dds.domain_id : AutoDomain();
   const std::string mapping = can ? PrepareCanMapping(config, bench, options.out_dir) : "";
-  Recorder recorder(config, bench, domain);
+  // The saturation is measured from positions that crossed CAN at the mapping's resolution.
+  const double position_resolution_rad =
+      can ? can::LoadCanMappingFile(mapping).scaling.deflection_deg_per_bit * kDegToRad : 0.0;
+  Recorder recorder(config, bench, domain, position_resolution_rad);
   std::unique_ptr<FaultCommander> faults;
   if (can && bench.faults.injection == bench::FaultInjection::kBridge) {
     faults = std::make_unique<FaultCommander>(recorder.participant(), &recorder.wakeup());

@@ -5,11 +5,9 @@
 #include <limits>
 #include <numeric>
 
-namespace hgv::bench {
+#include "hgv/units.h"
 
-namespace {
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
-}
+namespace hgv::bench {
 
 void SigmaAccumulator::Add(const Eigen::Vector3d& e) {
   sum_sq_ += e.cwiseProduct(e);

@@ -53,7 +53,8 @@ MonteCarloSummary RunMonteCarlo(const ScenarioConfig& config, int runs, std::uin
         o.noise_seed = run.noise_seed;
         o.uncertainty = run.uncertainty;
         o.record_history = false;
-        (kind == ControllerKind::kProposed ? run.proposed : run.baseline) = RunClosedLoop(config, o);
+        (kind == ControllerKind::kProposed ? run.proposed : run.baseline) =
+            RunClosedLoop(config, o);
       }
     }
   };
@@ -70,7 +71,8 @@ MonteCarloSummary RunMonteCarlo(const ScenarioConfig& config, int runs, std::uin
       imp.push_back(ImprovementPct(run.proposed.sigma_deg, run.baseline.sigma_deg)[ch]);
       // A diverged run is a loss for whoever diverged, whatever its truncated sigma says.
       const bool proposed_ok = !run.proposed.diverged;
-      if (proposed_ok && (run.baseline.diverged || run.proposed.sigma_deg[ch] < run.baseline.sigma_deg[ch])) {
+      if (proposed_ok &&
+          (run.baseline.diverged || run.proposed.sigma_deg[ch] < run.baseline.sigma_deg[ch])) {
         ++wins;
       }
     }

@@ -1,5 +1,8 @@
 #include "controller_node.h"
 
+#include "hgv/loop/controller_stepper.h"
+#include "hgv/mil/loop_params.h"
+
 namespace hgv::participants {
 
 ControllerNode::ControllerNode(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
@@ -70,10 +73,7 @@ int ControllerNode::Run() {
 }
 
 void ControllerNode::RunSteps(std::uint64_t steps, bench::ControllerKind kind) {
-  control::ControllerGains gains = config_.gains;
-  gains.use_observer = kind == bench::ControllerKind::kProposed;
-  control::FtcController controller(gains, config_.vehicle, config_.aero_validity);
-  control::ReferenceGenerator reference(config_.reference);
+  loop::ControllerStepper controller(bench::ControllerParamsOf(config_), kind);
   const double dt = config_.steps.control_period_s;
   const std::uint32_t run = node_.options().run_id;
 
@@ -105,13 +105,11 @@ void ControllerNode::RunSteps(std::uint64_t steps, bench::ControllerKind kind) {
     if (rt_.enabled()) k = m_msg_.stamp().step();
     const int64_t t_in = rt_.MarkNow(k, realtime::LatencyEvent::kControllerReceivesMeasurements);
     const double t = k * dt;
-    const control::Reference& r = reference.current();
-    const control::ControllerInput input{dds::ToVector(m_msg_.attitude_rad()),
-                                         dds::ToVector(m_msg_.body_rates_radps()),
-                                         plant::AirData{m_msg_.dynamic_pressure_Pa(), m_msg_.mach(),
-                                                        m_msg_.V_mps(), m_msg_.gamma_rad()},
-                                         r};
-    const control::ControllerOutput& out = controller.Step(input, dt);
+    const plant::Measurement m{dds::ToVector(m_msg_.attitude_rad()),
+                               dds::ToVector(m_msg_.body_rates_radps()),
+                               plant::AirData{m_msg_.dynamic_pressure_Pa(), m_msg_.mach(),
+                                              m_msg_.V_mps(), m_msg_.gamma_rad()}};
+    const control::ControllerOutput& out = controller.Step(k, m);
 
     dds::FillStamp(u_msg_.stamp(), k, t, run, command_seq_);
     dds::ToArray(out.command_rad, u_msg_.command_rad());
@@ -125,12 +123,11 @@ void ControllerNode::RunSteps(std::uint64_t steps, bench::ControllerKind kind) {
     dds::ToArray(out.delta1_hat, e_msg_.delta1_hat());
     dds::ToArray(out.delta3_hat, e_msg_.delta3_hat());
     dds::ToArray(out.sliding_S, e_msg_.sliding_S());
-    dds::ToArray(r.x1d, e_msg_.x1d_rad());
+    dds::ToArray(controller.x1d(), e_msg_.x1d_rad());
     dds::ToArray(out.y1, e_msg_.y1_rad());
     e_msg_.non_finite_replaced(out.non_finite_replaced);
     batch_.samples().push_back(e_msg_);  // within the reserved capacity: no allocation
     if (batch_.samples().size() >= batch_steps_) FlushRecord();
-    reference.Step(t, dt);
     node_.Beat(dds::NodeState::kRunning, k + 1);
   }
   FlushRecord();

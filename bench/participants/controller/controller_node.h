@@ -1,11 +1,10 @@
 #pragma once
 // The controller participant: for every measurement m_k it takes the reference r_k, runs one step
 // of the fault-tolerant controller (or the baseline) and publishes u_k and the observer estimates.
-// It has no clock of its own: the plant's measurements pace it.
+// It has no clock of its own: the plant's measurements pace it. The step itself is bench/loop's
+// ControllerStepper, the model-in-the-loop runner's code.
 
 #include "hgv/config/scenario_config.h"
-#include "hgv/controller/ftc_controller.h"
-#include "hgv/controller/reference_generator.h"
 #include "hgv/node/bench_node.h"
 
 #include "hgv/config/bench_config.h"

@@ -1,33 +1,14 @@
 #include "plant_node.h"
 
-#include <cmath>
-#include <iostream>
-
-#include "hgv/plant/aerodynamics.h"
-#include "hgv/plant/rk4.h"
+#include "hgv/mil/loop_params.h"
 
 namespace hgv::participants {
-
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-// The model-in-the-loop runner's envelope (bench/src/mil/closed_loop.cc): outside it the model
-// means nothing and the run stops, marked diverged.
-bool Diverged(const plant::StateVector& x) {
-  if (!x.allFinite()) return true;
-  return std::abs(x[plant::kAlpha]) > 0.5 * kPi || std::abs(x[plant::kBeta]) > 0.5 * kPi ||
-         std::abs(x[plant::kMu]) > kPi || x[plant::kH] < 0.0 || x[plant::kV] < 100.0;
-}
-
-}  // namespace
 
 PlantNode::PlantNode(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
                      const dds::NodeOptions& options)
     : config_(config),
       bench_(bench),
-      truth_(config.vehicle, config.uncertainty, config.aero_validity),
-      noise_(config.noise, config.seed),
+      stepper_(bench::PlantParamsOf(config)),
       actuators_(config.servo, config.faults),
       x_(config.initial_state.x),
       dt_s_(config.steps.control_period_s),
@@ -116,19 +97,14 @@ Eigen::Vector3d PlantNode::AwaitPositions(std::uint64_t k, double t_s) {
   return actuators_.Step(dds::ToVector(cmd_msg_.command_rad()), t_s, dt_s_);
 }
 
-void PlantNode::RecordTrueState(std::uint64_t k, double t_s, const plant::Measurement& m) {
+void PlantNode::RecordTrueState(std::uint64_t k, double t_s, const plant::Measurement& m,
+                                const plant::AirData& air) {
   dds::FillStamp(x_msg_.stamp(), k, t_s, node_.options().run_id, true_state_seq_);
   for (int i = 0; i < plant::kStateSize; ++i) x_msg_.x()[i] = x_[i];
   dds::ToArray(deflection_rad_, x_msg_.deflection_rad());
   dds::ToArray(m.attitude_rad, x_msg_.attitude_measured_rad());
-  dds::ToArray(truth_.TrueDelta1(x_, deflection_rad_), x_msg_.delta1_true());
-  // As the model-in-the-loop runner counts it: the nominal geometry, the positions acting now.
-  const plant::AirData air = truth_.ComputeAirData(x_);
-  x_msg_.aero_clamped(plant::WingedConeCoefficients(air.mach, x_[plant::kAlpha], x_[plant::kBeta],
-                                                    x_.segment<3>(plant::kP), x_[plant::kV],
-                                                    config_.vehicle.span_m, config_.vehicle.chord_m,
-                                                    deflection_rad_, config_.aero_validity)
-                          .clamped);
+  dds::ToArray(stepper_.truth().TrueDelta1(x_, deflection_rad_), x_msg_.delta1_true());
+  x_msg_.aero_clamped(stepper_.AeroClamped(x_, air, deflection_rad_));
   batch_.samples().push_back(x_msg_);  // within the reserved capacity: no allocation
   if (batch_.samples().size() >= batch_steps_) FlushRecord(false, false, 0);
 }
@@ -146,9 +122,9 @@ void PlantNode::FlushRecord(bool end_of_run, bool diverged, std::uint64_t end_st
   if (!ok) throw dds::NodeError("true_state write refused at step " + std::to_string(first));
 }
 
-void PlantNode::PublishMeasurement(std::uint64_t k, double t, plant::Measurement& m) {
-  const plant::AirData air = truth_.ComputeAirData(x_);
-  m = noise_.Measure(x_, air);
+plant::Measurement PlantNode::PublishMeasurement(std::uint64_t k, double t,
+                                                 const plant::AirData& air) {
+  const plant::Measurement m = stepper_.Measure(x_, air);
   dds::FillStamp(m_msg_.stamp(), k, t, node_.options().run_id, measurement_seq_);
   dds::ToArray(m.attitude_rad, m_msg_.attitude_rad());
   dds::ToArray(m.body_rates_radps, m_msg_.body_rates_radps());
@@ -159,21 +135,21 @@ void PlantNode::PublishMeasurement(std::uint64_t k, double t, plant::Measurement
   if (!measurement_.Write(m_msg_)) {
     throw dds::NodeError("measurement write refused at step " + std::to_string(k));
   }
+  return m;
 }
 
 void PlantNode::RunSteps(std::uint64_t steps) {
-  const double h = config_.steps.plant_step_s;
   bool diverged = false;
   std::uint64_t k = 0;
-  plant::Measurement m;
   for (; k < steps; ++k) {
     if (node_.stop_requested()) {
       FlushRecord(false, false, 0);  // what was recorded reaches the launcher
       throw dds::NodeError("stopped at step " + std::to_string(k));
     }
     const double t = k * dt_s_;
-    PublishMeasurement(k, t, m);
-    RecordTrueState(k, t, m);
+    const plant::AirData air = stepper_.AirData(x_);
+    const plant::Measurement m = PublishMeasurement(k, t, air);
+    RecordTrueState(k, t, m, air);
 
     try {
       deflection_rad_ = AwaitPositions(k, t);
@@ -181,15 +157,12 @@ void PlantNode::RunSteps(std::uint64_t steps) {
       FlushRecord(false, false, 0);
       throw;
     }
-    const auto f = [this](double, const plant::StateVector& s) {
-      return truth_.Derivatives(s, deflection_rad_);
-    };
-    x_ = plant::Rk4Step(f, t, x_, h);
+    const bool inside = stepper_.AdvanceHeld(t, x_, deflection_rad_);
     if (node_.BeatDue(dds::NodeState::kRunning)) {
       node_.Beat(dds::NodeState::kRunning, k + 1,
                  node_.resends() ? "resent " + std::to_string(node_.resends()) : "");
     }
-    if (Diverged(x_)) {
+    if (!inside) {
       diverged = true;
       ++k;
       break;

@@ -1,16 +1,16 @@
 #pragma once
 // The plant participant: integrates the HGV model, publishes the measurement m_k (and the true
-// state for the record), and advances one step when that step's actuator positions arrive. In
-// lockstep this is exactly the model-in-the-loop order (bench/include/hgv/bench/closed_loop.h).
+// state for the record), and advances one step when that step's actuator positions arrive. The
+// step itself is bench/loop's PlantStepper, the model-in-the-loop runner's code: in lockstep the
+// run is the MIL run (hgv/mil/closed_loop.h).
 
 #include <memory>
 
-#include "hgv/config/bench_config.h"
 #include "hgv/actuator/servo_model.h"
+#include "hgv/config/bench_config.h"
 #include "hgv/config/scenario_config.h"
+#include "hgv/loop/plant_stepper.h"
 #include "hgv/node/bench_node.h"
-#include "hgv/plant/hgv_model.h"
-#include "hgv/plant/measurement.h"
 #include "hgv/node/participant_rt.h"
 
 namespace hgv::participants {
@@ -29,13 +29,14 @@ class PlantNode {
   // bench.realtime.plant.rate_hz; the cycle waits for step k's feedback at most
   // realtime.feedback_timeout_s, so a loop slower than a period overruns the cycle and is counted.
   void RunStepsRealtime(std::uint64_t steps);
-  // m_k: measured from x_ and published.
-  void PublishMeasurement(std::uint64_t k, double t_s, plant::Measurement& m);
+  // m_k: measured from x_ (with its air data) and published.
+  plant::Measurement PublishMeasurement(std::uint64_t k, double t_s, const plant::AirData& air);
   // The positions that act over step k: from the bridge's feedback (CAN path) or from the
   // actuator model run here on the controller's command (plant path).
   Eigen::Vector3d AwaitPositions(std::uint64_t k, double t_s);
   // Adds step k to the record batch; writes the batch when full.
-  void RecordTrueState(std::uint64_t k, double t_s, const plant::Measurement& m);
+  void RecordTrueState(std::uint64_t k, double t_s, const plant::Measurement& m,
+                       const plant::AirData& air);
   // Writes the batch so far (with the end-of-run mark when the run is over).
   void FlushRecord(bool end_of_run, bool diverged, std::uint64_t end_step);
   bool Matched() const;
@@ -44,8 +45,7 @@ class PlantNode {
 
   const bench::ScenarioConfig& config_;
   const bench::BenchConfig& bench_;
-  plant::HgvModel truth_;
-  plant::MeasurementNoise noise_;
+  loop::PlantStepper stepper_;
   actuator::ActuatorSet actuators_;  // plant path only
   plant::StateVector x_;
   Eigen::Vector3d deflection_rad_ = Eigen::Vector3d::Zero();

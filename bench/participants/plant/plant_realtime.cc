@@ -9,28 +9,14 @@
 
 #include <cmath>
 
-#include "hgv/plant/rk4.h"
 #include "hgv/realtime/clock.h"
 #include "hgv/realtime/periodic_scheduler.h"
 #include "plant_node.h"
 
 namespace hgv::participants {
 
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-bool Diverged(const plant::StateVector& x) {  // as in plant_node.cc (the MIL runner's envelope)
-  if (!x.allFinite()) return true;
-  return std::abs(x[plant::kAlpha]) > 0.5 * kPi || std::abs(x[plant::kBeta]) > 0.5 * kPi ||
-         std::abs(x[plant::kMu]) > kPi || x[plant::kH] < 0.0 || x[plant::kV] < 100.0;
-}
-
-}  // namespace
-
 void PlantNode::RunStepsRealtime(std::uint64_t steps) {
   using realtime::LatencyEvent;
-  const double h = config_.steps.plant_step_s;
   const auto& rc = bench_.realtime;
   realtime::MonotonicClock clock;
   realtime::PeriodicScheduler scheduler(
@@ -39,7 +25,6 @@ void PlantNode::RunStepsRealtime(std::uint64_t steps) {
   std::uint64_t feedback_lost = 0, stale_feedback = 0;
   bool diverged = false;
   std::uint64_t k = 0;
-  plant::Measurement m;
   scheduler.Start();
   for (; k < steps; ++k) {
     if (node_.stop_requested()) {
@@ -49,9 +34,10 @@ void PlantNode::RunStepsRealtime(std::uint64_t steps) {
     const realtime::Cycle c = scheduler.WaitNextCycle();
     rt_.Mark(k, LatencyEvent::kPlantCycleRelease, c.release_ns);
     const double t = k * dt_s_;
-    PublishMeasurement(k, t, m);
+    const plant::AirData air = stepper_.AirData(x_);
+    const plant::Measurement m = PublishMeasurement(k, t, air);
     rt_.MarkNow(k, LatencyEvent::kPlantPublishesMeasurements);
-    RecordTrueState(k, t, m);
+    RecordTrueState(k, t, m, air);
 
     bool have = false;
     int64_t t_rx = 0;
@@ -72,20 +58,18 @@ void PlantNode::RunStepsRealtime(std::uint64_t steps) {
     };
     if (node_.wakeup().WaitFor(wait, ready)) {
       rt_.Mark(k, LatencyEvent::kPlantReceivesFeedback, t_rx);
-      deflection_rad_ = feedback_ ? dds::ToVector(fb_msg_.position_rad())
-                                  : actuators_.Step(dds::ToVector(cmd_msg_.command_rad()), t, dt_s_);
+      deflection_rad_ = feedback_
+                            ? dds::ToVector(fb_msg_.position_rad())
+                            : actuators_.Step(dds::ToVector(cmd_msg_.command_rad()), t, dt_s_);
     } else {
       ++feedback_lost;  // hold the positions of the last step
     }
-    const auto f = [this](double, const plant::StateVector& s) {
-      return truth_.Derivatives(s, deflection_rad_);
-    };
-    x_ = plant::Rk4Step(f, t, x_, h);
+    const bool inside = stepper_.AdvanceHeld(t, x_, deflection_rad_);
     if (node_.BeatDue(dds::NodeState::kRunning)) {
       node_.Beat(dds::NodeState::kRunning, k + 1,
                  "deadline misses " + std::to_string(scheduler.stats().deadline_misses()));
     }
-    if (Diverged(x_)) {
+    if (!inside) {
       diverged = true;
       ++k;
       break;

@@ -15,6 +15,7 @@
 #include "hgv/actuator/servo_model.h"
 #include "hgv/controller/gains.h"
 #include "hgv/controller/reference_generator.h"
+#include "hgv/loop/controller_kind.h"
 #include "hgv/plant/aerodynamics.h"
 #include "hgv/plant/measurement.h"
 #include "hgv/plant/state.h"
@@ -41,7 +42,6 @@ struct MonteCarloConfig {
   DispersionRange Cl, Cm, Cn, Ixx, Iyy, Izz, mass;
 };
 
-enum class ControllerKind { kProposed, kBaseline };
 const char* ToString(ControllerKind kind);  // "proposed" / "baseline"
 
 struct ScenarioConfig {

@@ -1,22 +1,23 @@
 #pragma once
 // The launcher's own DDS participant: it commands the runs (bench_control), hears every
 // participant's heartbeat, and records the true state and the controller's estimates step by step
-// into the model-in-the-loop runner's RunResult (sigma of eq. (44) on x1 - x1d, histories).
-// What arrived is kept whatever happens to the participants.
+// into the model-in-the-loop runner's RunResult (sigma of eq. (44) on x1 - x1d, histories) with
+// the same record builder (bench/loop's RunRecorder). What arrived is kept whatever happens to
+// the participants.
 
 #include <map>
 #include <memory>
 #include <string>
 
+#include <optional>
+
 #include "hgv/config/bench_config.h"
-#include "hgv/mil/closed_loop.h"
-#include "hgv/loop/run_metrics.h"
-#include "hgv/controller/ftc_controller.h"
 #include "hgv/dds/participant.h"
 #include "hgv/dds/topic_reader.h"
 #include "hgv/dds/topic_writer.h"
 #include "hgv/dds/topics.h"
 #include "hgv/dds/wakeup.h"
+#include "hgv/loop/run_record.h"
 #include "hgv/plant/hgv_model.h"
 
 namespace hgv::launcher {
@@ -31,7 +32,10 @@ struct ParticipantStatus {
 
 class Recorder {
  public:
-  Recorder(const bench::ScenarioConfig& config, const bench::BenchConfig& bench, int domain_id);
+  // position_resolution_rad: the resolution of the fed-back positions the saturation is measured
+  // from (the CAN scaling's deflection per bit; 0 when the plant runs the actuator model).
+  Recorder(const bench::ScenarioConfig& config, const bench::BenchConfig& bench, int domain_id,
+           double position_resolution_rad);
 
   // Starts recording run `run_id` with `kind` (clears the previous run's record).
   void BeginRun(std::uint32_t run_id, bench::ControllerKind kind);
@@ -63,10 +67,9 @@ class Recorder {
   const bench::ScenarioConfig& config_;
   const bench::BenchConfig& bench_;
   plant::HgvModel truth_;
-  plant::HgvModel nominal_;
-  control::FtcController g2_source_;  // only for G2 (nominal model) in Delta_3 "true"
+  loop::Delta3Truth delta3_;
   double dt_s_;
-  long record_every_;
+  double position_resolution_rad_;
 
   dds::Wakeup wakeup_;
   dds::DdsParticipant participant_;
@@ -85,10 +88,10 @@ class Recorder {
   bool end_seen_ = false;
   std::uint64_t end_step_ = 0;
   bool diverged_ = false;
-  bench::SigmaAccumulator sigma_;
-  bench::RunResult result_;
-  // Measured saturation from the fed-back positions (the servos are on the other side of CAN).
-  Eigen::Vector3d previous_deflection_ = Eigen::Vector3d::Zero();
+  // The run's record and its saturation measured from the fed-back positions (the servos are on
+  // the other side of CAN); set by BeginRun.
+  std::optional<loop::RunRecorder> record_;
+  std::optional<loop::MeasuredSaturation> saturation_;
 };
 
 }  // namespace hgv::launcher

@@ -1,14 +1,14 @@
 #pragma once
-// N paired runs: run i draws its own noise seed and plant dispersions from (seed, i); both controllers
-// fly that same draw, so each run is a paired comparison. Runs are spread over worker threads; the
-// result does not depend on the thread count.
+// N paired runs: run i draws its own noise seed and plant dispersions from (seed, i); both
+// controllers fly that same draw, so each run is a paired comparison. Runs are spread over worker
+// threads; the result does not depend on the thread count.
 
 #include <array>
 #include <cstdint>
 #include <vector>
 
-#include "hgv/mil/closed_loop.h"
 #include "hgv/loop/run_metrics.h"
+#include "hgv/mil/closed_loop.h"
 
 namespace hgv::bench {
 

@@ -1,0 +1,29 @@
+#include "hgv/loop/plant_stepper.h"
+
+#include <cmath>
+
+#include "hgv/units.h"
+
+namespace hgv::loop {
+
+bool Diverged(const plant::StateVector& x) {
+  if (!x.allFinite()) return true;
+  return std::abs(x[plant::kAlpha]) > 0.5 * kPi || std::abs(x[plant::kBeta]) > 0.5 * kPi ||
+         std::abs(x[plant::kMu]) > kPi || x[plant::kH] < 0.0 || x[plant::kV] < 100.0;
+}
+
+PlantStepper::PlantStepper(const PlantParams& params)
+    : params_(params),
+      truth_(params.vehicle, params.uncertainty, params.aero_validity),
+      noise_(params.noise, params.noise_seed),
+      substeps_(static_cast<int>(std::lround(params.control_period_s / params.plant_step_s))) {}
+
+bool PlantStepper::AeroClamped(const plant::StateVector& x, const plant::AirData& air,
+                               const Eigen::Vector3d& deflection_rad) const {
+  return plant::WingedConeCoefficients(
+             air.mach, x[plant::kAlpha], x[plant::kBeta], x.segment<3>(plant::kP), x[plant::kV],
+             params_.vehicle.span_m, params_.vehicle.chord_m, deflection_rad, params_.aero_validity)
+      .clamped;
+}
+
+}  // namespace hgv::loop

@@ -1,0 +1,104 @@
+#include "hgv/loop/run_record.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "hgv/controller/ftc_controller.h"
+
+namespace hgv::loop {
+
+Delta3Truth::Delta3Truth(const plant::HgvModel& truth, const plant::VehicleParams& nominal,
+                         const plant::AeroValidity& validity)
+    : truth_(truth),
+      nominal_plant_(nominal, plant::ModelUncertainty{}, validity),
+      nominal_controller_(nominal, validity) {}
+
+Eigen::Vector3d Delta3Truth::Evaluate(const plant::StateVector& x,
+                                      const Eigen::Vector3d& deflection_rad,
+                                      const Eigen::Vector3d& command_rad) const {
+  const Eigen::Vector3d x2_dot_true = truth_.Derivatives(x, deflection_rad).segment<3>(plant::kP);
+  const Eigen::Vector3d x2_dot_nominal =
+      nominal_plant_.Derivatives(x, Eigen::Vector3d::Zero()).segment<3>(plant::kP);
+  const plant::AirData air = truth_.ComputeAirData(x);
+  const Eigen::Matrix3d g2 = nominal_controller_.G2(air, x[plant::kAlpha]);
+  const Eigen::Matrix3d g1 = control::NominalModel::G1(x[plant::kAlpha], x[plant::kBeta]);
+  return g1 * (x2_dot_true - x2_dot_nominal - g2 * command_rad);
+}
+
+MeasuredSaturation::MeasuredSaturation(const actuator::ServoParams& servo, double control_period_s,
+                                       double position_resolution_rad)
+    : servo_(servo), dt_s_(control_period_s), half_step_rad_(0.5 * position_resolution_rad) {}
+
+void MeasuredSaturation::Add(std::uint64_t k, const Eigen::Vector3d& deflection_rad) {
+  if (k > 0) {  // deflection of step k acted over step k-1: that is the servo's output then
+    const double t = k * dt_s_;
+    for (int i = 0; i < 3; ++i) {
+      const bool pos = std::abs(deflection_rad[i]) >= servo_.position_limit_rad - half_step_rad_;
+      const bool rate = std::abs(deflection_rad[i] - previous_rad_[i]) / dt_s_ >=
+                        servo_.rate_limit_radps - 2.0 * half_step_rad_ / dt_s_;
+      actuator::SaturationRecord& sat = record_[i];
+      if (pos) sat.position_limited_s += dt_s_;
+      if (rate) sat.rate_limited_s += dt_s_;
+      if ((pos || rate) && sat.first_saturation_s < 0) sat.first_saturation_s = t - dt_s_;
+    }
+  }
+  previous_rad_ = deflection_rad;
+}
+
+RunRecorder::RunRecorder(bench::ControllerKind kind, const RecordParams& params,
+                         std::uint64_t planned_steps)
+    : params_(params),
+      record_every_(std::max(1L, std::lround(params.history_period_s / params.control_period_s))) {
+  result_.controller = kind;
+  if (params.record_history && planned_steps > 0) {
+    result_.history.reserve(planned_steps / record_every_ + 2);
+  }
+}
+
+void RunRecorder::AddStep(const Eigen::Vector3d& x1_true_rad, const Eigen::Vector3d& x1d_rad,
+                          bool aero_clamped, std::uint32_t non_finite_replaced) {
+  sigma_.Add(x1_true_rad - x1d_rad);
+  if (aero_clamped) ++result_.aero_clamped_steps;
+  result_.non_finite_replaced = non_finite_replaced;
+  ++result_.control_steps;
+}
+
+void RunRecorder::AddHistory(const StepSignals& in, const plant::HgvModel& truth,
+                             const Delta3Truth& delta3) {
+  bench::HistorySample s;
+  s.t_s = in.t_s;
+  s.x1_true = in.x.segment<3>(plant::kMu);
+  s.x1_ref = in.x1d_rad;
+  s.x1_measured = in.x1_measured_rad;
+  s.body_rates_radps = in.x.segment<3>(plant::kP);
+  s.command_rad = in.command_rad;
+  s.deflection_rad = in.deflection_rad;
+  s.delta1_hat = in.delta1_hat;
+  s.delta1_true = in.delta1_true;
+  s.delta3_hat = in.delta3_hat;
+  s.delta3_true = delta3.Evaluate(in.x, in.deflection_rad, in.command_rad);
+  s.sliding_S = in.sliding_S;
+  for (int i = 0; i < 3; ++i) {
+    s.fault_gain[i] = in.fault[i].gain;
+    s.fault_bias_rad[i] = in.fault[i].bias_rad;
+  }
+  const plant::AirData air = truth.ComputeAirData(in.x);
+  s.altitude_m = in.x[plant::kH];
+  s.V_mps = in.x[plant::kV];
+  s.mach = air.mach;
+  s.dynamic_pressure_Pa = air.dynamic_pressure_Pa;
+  result_.history.push_back(s);
+}
+
+bench::RunResult RunRecorder::Result(const std::array<actuator::SaturationRecord, 3>& saturation,
+                                     bool diverged, double diverged_at_s) const {
+  bench::RunResult r = result_;
+  r.sigma_deg = sigma_.SigmaDeg();
+  r.saturation = saturation;
+  r.simulated_s = r.control_steps * params_.control_period_s;
+  r.diverged = diverged;
+  r.diverged_at_s = diverged_at_s;
+  return r;
+}
+
+}  // namespace hgv::loop
