@@ -13,7 +13,7 @@ function(hgv_add_test name)
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(area plant controller actuator can cannelloni config loop realtime mil report dds launcher tools)
+foreach(area plant controller actuator can cannelloni config loop realtime mil report dds node launcher tools)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -36,6 +36,11 @@ BridgeNode::BridgeNode(can::CanMappingConfig mapping, const bench::BenchConfig& 
                                rt_.MarkNow(can_step_, realtime::LatencyEvent::kCanCommandSent);
                              }
                            })) {
+  dds::NodeEndpoints& endpoints = node_.endpoints();
+  endpoints.Require(command_, "no writer of surface_command (controller)");
+  endpoints.Require(feedback_, "no reader of actuator_feedback (plant)");
+  endpoints.Watch(fault_command_);
+  endpoints.Watch(fault_ack_);
   bridge_.Configure();
   bridge_.Activate();
 }
@@ -44,59 +49,37 @@ BridgeNode::~BridgeNode() {
   bridge_.Deactivate();
 }
 
-// DDS matched and every servo heard (heartbeats) on the bus.
-bool BridgeNode::Ready() {
+// Every servo heard (heartbeats) on the bus; serves the bus and the fault commands meanwhile.
+bool BridgeNode::CanReady() {
   bridge_.Poll(std::chrono::nanoseconds(0));
   ServeFaultCommands(0);
-  return command_.matched() > 0 && feedback_.matched() > 0 &&
-         bridge_.state() == can::BridgeState::kOperational;
+  return bridge_.state() == can::BridgeState::kOperational;
 }
 
-std::string BridgeNode::Missing() const {
-  std::string s;
-  if (command_.matched() == 0) s += "no writer of surface_command (controller); ";
-  if (feedback_.matched() == 0) s += "no reader of actuator_feedback (plant); ";
-  if (bridge_.state() != can::BridgeState::kOperational) {
-    s += std::string("CAN bridge ") + can::BridgeStateName(bridge_.state()) + " on " +
-         bridge_.config().bus.interface + " (servo heartbeats:";
-    for (int i = 0; i < can::kSurfaceCount; ++i) {
-      s += std::string(" ") + can::SurfaceName(i) +
-           (bridge_.Feedback()[i].heartbeat_seen ? " seen" : " missing");
-    }
-    s += "); ";
+std::string BridgeNode::CanMissing() const {
+  if (bridge_.state() == can::BridgeState::kOperational) return "";
+  std::string s = std::string("CAN bridge ") + can::BridgeStateName(bridge_.state()) + " on " +
+                  bridge_.config().bus.interface + " (servo heartbeats:";
+  for (int i = 0; i < can::kSurfaceCount; ++i) {
+    s += std::string(" ") + can::SurfaceName(i) +
+         (bridge_.Feedback()[i].heartbeat_seen ? " seen" : " missing");
   }
-  return s + QosErrors();
-}
-
-std::string BridgeNode::QosErrors() const {
-  std::string s;
-  for (const std::string& e :
-       {command_.error(), feedback_.error(), fault_command_.error(), fault_ack_.error()}) {
-    if (!e.empty()) s += e + "; ";
-  }
-  return s;
+  return s + "); ";
 }
 
 int BridgeNode::Run() {
-  std::uint64_t step = 0;
-  try {
-    const msg::BenchControl start = node_.WaitForStart(
-        [this] { return Ready(); }, [this] { return Missing(); }, [this] { return QosErrors(); });
-    RunSteps(start.steps());
-    step = start.steps();
-    // Keep serving the bus (heartbeats) until the launcher stops the run.
-    node_.WaitUntil(
-        [this, &step] {
-          bridge_.Poll(std::chrono::nanoseconds(0));
-          ServeFaultCommands(step);
-          return false;
-        },
-        3600.0, dds::NodeState::kDone, step, "stop");
-    return 0;
-  } catch (const std::exception& e) {
-    node_.Fail(e.what(), step);
-    return 1;
-  }
+  return node_.Run({[this] { return CanReady(); }, [this] { return CanMissing(); },
+                    [this](const msg::BenchControl& start) { RunSteps(start.steps()); },
+                    [this](std::uint64_t step) {
+                      // Keep serving the bus (heartbeats) until the launcher stops the run.
+                      node_.WaitUntil(
+                          [this, step] {
+                            bridge_.Poll(std::chrono::nanoseconds(0));
+                            ServeFaultCommands(step);
+                            return false;
+                          },
+                          3600.0, dds::NodeState::kDone, step, "stop");
+                    }});
 }
 
 void BridgeNode::ServeFaultCommands(std::uint64_t step) {

@@ -7,9 +7,9 @@
 
 #include <memory>
 
-#include "hgv/config/bench_config.h"
 #include "hgv/actuator/command_fault_injector.h"
 #include "hgv/can/servo_bridge.h"
+#include "hgv/config/bench_config.h"
 #include "hgv/node/bench_node.h"
 #include "hgv/node/participant_rt.h"
 
@@ -24,9 +24,8 @@ class BridgeNode {
 
  private:
   void RunSteps(std::uint64_t steps);
-  bool Ready();
-  std::string Missing() const;
-  std::string QosErrors() const;  // incompatible QoS seen by this node's readers and writers
+  bool CanReady();
+  std::string CanMissing() const;
   // Applies and acknowledges every fault command that arrived (rare: not per step).
   void ServeFaultCommands(std::uint64_t step);
 

@@ -11,5 +11,6 @@ hgv_add_test(controller_unit_test LABEL unit
 
 # Its own executable: it replaces the global operator new to count allocations.
 hgv_add_test(controller_alloc_test LABEL unit
-  SOURCES step_allocation_test.cc
+  SOURCES step_allocation_test.cc ../support/allocation_counter.cc
   LIBS hgv_controller)
+target_include_directories(controller_alloc_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -1,64 +1,18 @@
 // The control-loop step allocates nothing: FtcController::Step and ReferenceGenerator::Step are
-// run with the global operator new replaced by a counting one (this executable only).
-#include <atomic>
-#include <cstdlib>
+// run with the global operator new replaced by a counting one (tests/support/allocation_counter,
+// this executable only).
 #include <limits>
-#include <new>
 
 #include <gtest/gtest.h>
 
 #include "hgv/controller/ftc_controller.h"
 #include "hgv/controller/reference_generator.h"
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-
-void* CountedAlloc(std::size_t size) {
-  if (g_counting.load()) g_allocations.fetch_add(1);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-}  // namespace
-
-void* operator new(std::size_t size) {
-  return CountedAlloc(size);
-}
-void* operator new[](std::size_t size) {
-  return CountedAlloc(size);
-}
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  if (g_counting.load()) g_allocations.fetch_add(1);
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t& t) noexcept {
-  return operator new(size, t);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
+#include "support/allocation_counter.h"
 
 namespace hgv::control {
 namespace {
 
-class CountAllocations {
- public:
-  CountAllocations() {
-    g_allocations = 0;
-    g_counting = true;
-  }
-  ~CountAllocations() { g_counting = false; }
-  long count() const { return g_allocations.load(); }
-};
+using test::CountAllocations;
 
 TEST(StepAllocation, CounterSeesAnAllocation) {
   // The harness itself must be able to fail.

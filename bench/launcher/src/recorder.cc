@@ -7,7 +7,7 @@
 namespace hgv::launcher {
 
 Recorder::Recorder(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
-                   int domain_id, double position_resolution_rad)
+                   int domain_id, const std::array<double, 3>& position_resolution_rad)
     : config_(config),
       bench_(bench),
       truth_(config.vehicle, config.uncertainty, config.aero_validity),

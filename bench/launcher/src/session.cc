@@ -395,6 +395,18 @@ int AutoDomain() {
   return 1 + static_cast<int>(getpid() % 200);
 }
 
+// Per surface, the resolution of the positions the recorder measures the saturation from: they
+// crossed CAN at the mapping's scaling, or come unquantized from the plant's actuator model.
+std::array<double, 3> FedBackResolution(bool over_can, const std::string& mapping_path) {
+  std::array<double, 3> resolution_rad{};
+  if (!over_can) return resolution_rad;
+  const can::CanMappingConfig mapping = can::LoadCanMappingFile(mapping_path);
+  for (int i = 0; i < 3; ++i) {
+    resolution_rad[i] = mapping.servos[i].scaling.deflection_deg_per_bit * kDegToRad;
+  }
+  return resolution_rad;
+}
+
 }  // namespace
 
 int RunSession(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
@@ -418,10 +430,7 @@ int RunSession(const bench::ScenarioConfig& config, const bench::BenchConfig& be
   }
   const int domain = bench.dds.domain_id >= 0 ? bench.dds.domain_id : AutoDomain();
   const std::string mapping = can ? PrepareCanMapping(config, bench, options.out_dir) : "";
-  // The saturation is measured from positions that crossed CAN at the mapping's resolution.
-  const double position_resolution_rad =
-      can ? can::LoadCanMappingFile(mapping).scaling.deflection_deg_per_bit * kDegToRad : 0.0;
-  Recorder recorder(config, bench, domain, position_resolution_rad);
+  Recorder recorder(config, bench, domain, FedBackResolution(can, mapping));
   std::unique_ptr<FaultCommander> faults;
   if (can && bench.faults.injection == bench::FaultInjection::kBridge) {
     faults = std::make_unique<FaultCommander>(recorder.participant(), &recorder.wakeup());

@@ -26,16 +26,18 @@ Eigen::Vector3d Delta3Truth::Evaluate(const plant::StateVector& x,
 }
 
 MeasuredSaturation::MeasuredSaturation(const actuator::ServoParams& servo, double control_period_s,
-                                       double position_resolution_rad)
-    : servo_(servo), dt_s_(control_period_s), half_step_rad_(0.5 * position_resolution_rad) {}
+                                       const std::array<double, 3>& position_resolution_rad)
+    : servo_(servo), dt_s_(control_period_s) {
+  for (int i = 0; i < 3; ++i) half_step_rad_[i] = 0.5 * position_resolution_rad[i];
+}
 
 void MeasuredSaturation::Add(std::uint64_t k, const Eigen::Vector3d& deflection_rad) {
   if (k > 0) {  // deflection of step k acted over step k-1: that is the servo's output then
     const double t = k * dt_s_;
     for (int i = 0; i < 3; ++i) {
-      const bool pos = std::abs(deflection_rad[i]) >= servo_.position_limit_rad - half_step_rad_;
+      const bool pos = std::abs(deflection_rad[i]) >= servo_.position_limit_rad - half_step_rad_[i];
       const bool rate = std::abs(deflection_rad[i] - previous_rad_[i]) / dt_s_ >=
-                        servo_.rate_limit_radps - 2.0 * half_step_rad_ / dt_s_;
+                        servo_.rate_limit_radps - 2.0 * half_step_rad_[i] / dt_s_;
       actuator::SaturationRecord& sat = record_[i];
       if (pos) sat.position_limited_s += dt_s_;
       if (rate) sat.rate_limited_s += dt_s_;

@@ -91,26 +91,48 @@ void BenchNode::Beat(NodeState state, std::uint64_t step, const std::string& det
   heartbeat_->Write(hb);
 }
 
-msg::BenchControl BenchNode::WaitForStart(const std::function<bool()>& matched,
-                                          const std::function<std::string()>& describe_missing,
-                                          const std::function<std::string()>& qos_errors) {
+std::string BenchNode::Missing(const NodeLifecycle& lifecycle) const {
+  return endpoints_.Missing() + (lifecycle.missing ? lifecycle.missing() : "") +
+         endpoints_.QosErrors();
+}
+
+msg::BenchControl BenchNode::WaitForStart(const NodeLifecycle& lifecycle) {
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::duration<double>(options_.start_timeout_s);
   while (true) {
     if (stop_requested()) throw NodeError("stopped before the start");
-    const std::string qos = qos_errors();
+    const std::string qos = endpoints_.QosErrors();
     if (!qos.empty()) throw NodeError("QoS cannot match: " + qos);
-    const bool ok = matched();
+    const bool ready = !lifecycle.ready || lifecycle.ready();  // first: it may serve the bus
+    const bool ok = ready && endpoints_.Matched();
     if (ok && started_) return start_;
-    Beat(ok ? NodeState::kReady : NodeState::kStarting, 0, ok ? "" : describe_missing());
+    Beat(ok ? NodeState::kReady : NodeState::kStarting, 0, ok ? "" : Missing(lifecycle));
     if (std::chrono::steady_clock::now() > deadline) {
       throw NodeError(ok ? "no start command from the launcher within " +
                                std::to_string(options_.start_timeout_s) + " s"
                          : "discovery/matching not complete within " +
                                std::to_string(options_.start_timeout_s) +
-                               " s: " + describe_missing());
+                               " s: " + Missing(lifecycle));
     }
     wakeup_.WaitFor(kPollSlice, [&] { return false; });
+  }
+}
+
+int BenchNode::Run(const NodeLifecycle& lifecycle) {
+  std::uint64_t step = 0;
+  try {
+    const msg::BenchControl start = WaitForStart(lifecycle);
+    lifecycle.run_steps(start);
+    step = start.steps();
+    if (lifecycle.after_run) {
+      lifecycle.after_run(step);
+    } else {
+      WaitForStop(step, 3600.0);
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    Fail(e.what(), step);
+    return 1;
   }
 }
 

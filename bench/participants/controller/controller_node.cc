@@ -5,6 +5,20 @@
 
 namespace hgv::participants {
 
+namespace {
+
+// The controller the launcher's start command names.
+bench::ControllerKind StartedController(const msg::BenchControl& start) {
+  for (bench::ControllerKind kind :
+       {bench::ControllerKind::kProposed, bench::ControllerKind::kBaseline}) {
+    if (start.controller() == bench::ToString(kind)) return kind;
+  }
+  throw dds::NodeError("start command names an unknown controller '" +
+                       start.controller().to_string() + "'");
+}
+
+}  // namespace
+
 ControllerNode::ControllerNode(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
                                const dds::NodeOptions& options)
     : config_(config),
@@ -16,6 +30,10 @@ ControllerNode::ControllerNode(const bench::ScenarioConfig& config, const bench:
       estimate_(node_.participant(), dds::kObserverEstimateTopic, &node_.wakeup()),
       batch_steps_(static_cast<std::size_t>(bench.record.batch_steps)) {
   batch_.samples().reserve(batch_steps_);
+  dds::NodeEndpoints& endpoints = node_.endpoints();
+  endpoints.Require(measurement_, "no writer of measurement (plant)");
+  endpoints.Require(command_, "no reader of surface_command (bridge)");
+  endpoints.Require(estimate_, "no reader of observer_estimate (launcher's recorder)");
 }
 
 void ControllerNode::FlushRecord() {
@@ -28,48 +46,12 @@ void ControllerNode::FlushRecord() {
   if (!ok) throw dds::NodeError("observer_estimate write refused at step " + std::to_string(first));
 }
 
-bool ControllerNode::Matched() const {
-  return measurement_.matched() > 0 && command_.matched() > 0 && estimate_.matched() > 0;
-}
-
-std::string ControllerNode::Missing() const {
-  std::string s;
-  if (measurement_.matched() == 0) s += "no writer of measurement (plant); ";
-  if (command_.matched() == 0) s += "no reader of surface_command (bridge); ";
-  if (estimate_.matched() == 0) s += "no reader of observer_estimate (launcher's recorder); ";
-  return s + QosErrors();
-}
-
-std::string ControllerNode::QosErrors() const {
-  std::string s;
-  for (const std::string& e : {measurement_.error(), command_.error(), estimate_.error()}) {
-    if (!e.empty()) s += e + "; ";
-  }
-  return s;
-}
-
 int ControllerNode::Run() {
-  std::uint64_t step = 0;
-  try {
-    const msg::BenchControl start = node_.WaitForStart(
-        [this] { return Matched(); }, [this] { return Missing(); }, [this] { return QosErrors(); });
-    bench::ControllerKind kind;
-    if (start.controller() == bench::ToString(bench::ControllerKind::kProposed)) {
-      kind = bench::ControllerKind::kProposed;
-    } else if (start.controller() == bench::ToString(bench::ControllerKind::kBaseline)) {
-      kind = bench::ControllerKind::kBaseline;
-    } else {
-      throw dds::NodeError("start command names an unknown controller '" +
-                           start.controller().to_string() + "'");
-    }
-    RunSteps(start.steps(), kind);
-    step = start.steps();
-    node_.WaitForStop(step, 3600.0);
-    return 0;
-  } catch (const std::exception& e) {
-    node_.Fail(e.what(), step);
-    return 1;
-  }
+  return node_.Run({nullptr, nullptr,
+                    [this](const msg::BenchControl& start) {
+                      RunSteps(start.steps(), StartedController(start));
+                    },
+                    nullptr});
 }
 
 void ControllerNode::RunSteps(std::uint64_t steps, bench::ControllerKind kind) {

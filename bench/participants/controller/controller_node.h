@@ -21,9 +21,6 @@ class ControllerNode {
  private:
   void RunSteps(std::uint64_t steps, bench::ControllerKind kind);
   void FlushRecord();
-  bool Matched() const;
-  std::string Missing() const;
-  std::string QosErrors() const;  // incompatible QoS seen by this node's readers and writers
 
   const bench::ScenarioConfig& config_;
   // Real-time mode: set-up before node_ (its threads inherit it), hops, slow knob, figures.

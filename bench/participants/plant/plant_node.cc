@@ -20,55 +20,30 @@ PlantNode::PlantNode(const bench::ScenarioConfig& config, const bench::BenchConf
       batch_steps_(static_cast<std::size_t>(bench.record.batch_steps)) {
   actuators_.Reset(Eigen::Vector3d::Zero());
   batch_.samples().reserve(batch_steps_);
+  dds::NodeEndpoints& endpoints = node_.endpoints();
+  endpoints.Require(measurement_, "no reader of measurement (controller)");
+  endpoints.Require(true_state_, "no reader of true_state (launcher's recorder)");
   if (bench.actuator_path == bench::ActuatorPath::kCan) {
     feedback_ = std::make_unique<dds::TopicReader<msg::ActuatorFeedbackPubSubType>>(
         node_.participant(), dds::kActuatorFeedbackTopic, &node_.wakeup());
+    endpoints.Require(*feedback_, "no writer of actuator_feedback (bridge)");
   } else {
     command_ = std::make_unique<dds::TopicReader<msg::SurfaceCommandPubSubType>>(
         node_.participant(), dds::kSurfaceCommandTopic, &node_.wakeup());
+    endpoints.Require(*command_, "no writer of surface_command (controller)");
   }
-}
-
-bool PlantNode::Matched() const {
-  const bool input = feedback_ ? feedback_->matched() > 0 : command_->matched() > 0;
-  return measurement_.matched() > 0 && true_state_.matched() > 0 && input;
-}
-
-std::string PlantNode::Missing() const {
-  std::string s;
-  if (measurement_.matched() == 0) s += "no reader of measurement (controller); ";
-  if (true_state_.matched() == 0) s += "no reader of true_state (launcher's recorder); ";
-  if (feedback_ && feedback_->matched() == 0) s += "no writer of actuator_feedback (bridge); ";
-  if (command_ && command_->matched() == 0) s += "no writer of surface_command (controller); ";
-  return s + QosErrors();
-}
-
-std::string PlantNode::QosErrors() const {
-  std::string s;
-  for (const std::string& e : {measurement_.error(), true_state_.error(),
-                               feedback_ ? feedback_->error() : command_->error()}) {
-    if (!e.empty()) s += e + "; ";
-  }
-  return s;
 }
 
 int PlantNode::Run() {
-  std::uint64_t step = 0;
-  try {
-    const msg::BenchControl start = node_.WaitForStart(
-        [this] { return Matched(); }, [this] { return Missing(); }, [this] { return QosErrors(); });
-    if (rt_.enabled()) {
-      RunStepsRealtime(start.steps());
-    } else {
-      RunSteps(start.steps());
-    }
-    step = start.steps();
-    node_.WaitForStop(step, 3600.0);
-    return 0;
-  } catch (const std::exception& e) {
-    node_.Fail(e.what(), step);
-    return 1;
-  }
+  return node_.Run({nullptr, nullptr,
+                    [this](const msg::BenchControl& start) {
+                      if (rt_.enabled()) {
+                        RunStepsRealtime(start.steps());
+                      } else {
+                        RunSteps(start.steps());
+                      }
+                    },
+                    nullptr});
 }
 
 Eigen::Vector3d PlantNode::AwaitPositions(std::uint64_t k, double t_s) {

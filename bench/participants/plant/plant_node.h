@@ -39,9 +39,6 @@ class PlantNode {
                        const plant::AirData& air);
   // Writes the batch so far (with the end-of-run mark when the run is over).
   void FlushRecord(bool end_of_run, bool diverged, std::uint64_t end_step);
-  bool Matched() const;
-  std::string Missing() const;
-  std::string QosErrors() const;  // incompatible QoS seen by this node's readers and writers
 
   const bench::ScenarioConfig& config_;
   const bench::BenchConfig& bench_;

@@ -32,10 +32,11 @@ struct ParticipantStatus {
 
 class Recorder {
  public:
-  // position_resolution_rad: the resolution of the fed-back positions the saturation is measured
-  // from (the CAN scaling's deflection per bit; 0 when the plant runs the actuator model).
+  // position_resolution_rad: per surface, the resolution of the fed-back positions the
+  // saturation is measured from (the CAN scaling's deflection per bit; 0 when the plant runs the
+  // actuator model).
   Recorder(const bench::ScenarioConfig& config, const bench::BenchConfig& bench, int domain_id,
-           double position_resolution_rad);
+           const std::array<double, 3>& position_resolution_rad);
 
   // Starts recording run `run_id` with `kind` (clears the previous run's record).
   void BeginRun(std::uint32_t run_id, bench::ControllerKind kind);
@@ -69,7 +70,7 @@ class Recorder {
   plant::HgvModel truth_;
   loop::Delta3Truth delta3_;
   double dt_s_;
-  double position_resolution_rad_;
+  std::array<double, 3> position_resolution_rad_;
 
   dds::Wakeup wakeup_;
   dds::DdsParticipant participant_;

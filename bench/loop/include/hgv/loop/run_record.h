@@ -79,18 +79,18 @@ struct StepSignals {
 // The saturation record measured from the positions alone (the servos are on the other side of
 // CAN): step k's positions acted over step k-1, so |d| at the limit is position-limited and
 // |d_k - d_{k-1}| / dt at the limit is rate-limited, each within half of the positions'
-// resolution (the CAN scaling's deflection per bit; 0 when they are not quantized).
+// resolution per surface (the CAN scaling's deflection per bit; 0 when they are not quantized).
 class MeasuredSaturation {
  public:
   MeasuredSaturation(const actuator::ServoParams& servo, double control_period_s,
-                     double position_resolution_rad);
+                     const std::array<double, 3>& position_resolution_rad);
   void Add(std::uint64_t k, const Eigen::Vector3d& deflection_rad);
   const std::array<actuator::SaturationRecord, 3>& record() const { return record_; }
 
  private:
   actuator::ServoParams servo_;
   double dt_s_;
-  double half_step_rad_;
+  std::array<double, 3> half_step_rad_;
   Eigen::Vector3d previous_rad_ = Eigen::Vector3d::Zero();
   std::array<actuator::SaturationRecord, 3> record_{};
 };

@@ -1,7 +1,9 @@
 #pragma once
 // What every bench participant process shares: its DDS participant, the heartbeat it publishes,
-// the launcher's bench_control it obeys, Ctrl-C/SIGTERM handling and the common command line.
-// The plant, controller and bridge nodes add their own topics on top.
+// the launcher's bench_control it obeys, Ctrl-C/SIGTERM handling, the common command line and
+// the lifecycle (Run): configured (the node's constructor, which registers its endpoints), wait
+// until matched with a report of what is missing, run the steps, wait for the stop. The plant,
+// controller and bridge nodes add their own topics and steps on top.
 
 #include <chrono>
 #include <cstdint>
@@ -16,6 +18,7 @@
 #include "hgv/dds/topic_writer.h"
 #include "hgv/dds/topics.h"
 #include "hgv/dds/wakeup.h"
+#include "hgv/node/node_endpoints.h"
 
 namespace hgv::dds {
 
@@ -47,6 +50,19 @@ class NodeError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A node's own parts of the lifecycle.
+struct NodeLifecycle {
+  // Besides the registered endpoints: whether the node is ready to start (the bridge: its CAN bus
+  // operational; called on every poll, so it may serve the bus) and what is missing if not.
+  // Null: nothing more.
+  std::function<bool()> ready;
+  std::function<std::string()> missing;
+  // Runs the steps the launcher's start command asks for.
+  std::function<void(const msg::BenchControl& start)> run_steps;
+  // From the end of the steps until the launcher's stop. Null: WaitForStop(steps, 3600 s).
+  std::function<void(std::uint64_t steps)> after_run;
+};
+
 class BenchNode {
  public:
   BenchNode(const std::string& name, const NodeOptions& options);
@@ -65,12 +81,12 @@ class BenchNode {
   // Whether Beat(state, ...) would publish now: lets the step loop build a detail text only then.
   bool BeatDue(NodeState state) const;
 
-  // Reports `starting` until matched() holds, then `ready` until the launcher's start command for
-  // this run arrives; returns it. Throws NodeError on timeout (naming describe_missing()) or stop,
-  // and at once when qos_errors() is not empty: QoS that cannot match never will by waiting.
-  msg::BenchControl WaitForStart(const std::function<bool()>& matched,
-                                 const std::function<std::string()>& describe_missing,
-                                 const std::function<std::string()>& qos_errors);
+  // The endpoints that must be matched before the start (register them in the constructor).
+  NodeEndpoints& endpoints() { return endpoints_; }
+
+  // The lifecycle: WaitForStart, run_steps, after_run. Returns the process exit code: 0, or 1
+  // with the failure reported on the heartbeat and stderr (Fail).
+  int Run(const NodeLifecycle& lifecycle);
 
   // Waits until ready() holds, beating with (state, step). Returns false on stop; throws NodeError
   // after timeout_s naming `what`. on_idle runs after every resend period (--resend-period)
@@ -92,10 +108,17 @@ class BenchNode {
 
  private:
   void PollControl();
+  // Reports `starting` until every endpoint is matched and the node is ready, then `ready` until
+  // the launcher's start command for this run arrives; returns it. Throws NodeError on timeout
+  // (naming what is missing) or stop, and at once on a QoS error: QoS that cannot match never
+  // will by waiting.
+  msg::BenchControl WaitForStart(const NodeLifecycle& lifecycle);
+  std::string Missing(const NodeLifecycle& lifecycle) const;
 
   std::string name_;
   NodeOptions options_;
   Wakeup wakeup_;
+  NodeEndpoints endpoints_;
   std::unique_ptr<DdsParticipant> participant_;
   std::unique_ptr<TopicWriter<msg::HeartbeatPubSubType>> heartbeat_;
   std::unique_ptr<TopicReader<msg::BenchControlPubSubType>> control_;

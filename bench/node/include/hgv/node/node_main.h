@@ -1,7 +1,8 @@
 #pragma once
-// The main() of a bench participant whose node is built from (scenario, bench section, options):
-// the common options, the stop signals, the config loaded and checked, the node run, and every
-// error reported with the participant's name and exit code 1. The launcher reads that code.
+// The main() of every bench participant (plant, controller, bridge): the common options, the stop
+// signals, the config loaded and checked, the node built and run, and every error reported with
+// the participant's name and exit code 1. The launcher reads that code. A node's own options and
+// construction go through its hooks: AddOptions(CLI::App&) and Run(config, bench, options).
 
 #include <iostream>
 
@@ -13,22 +14,38 @@
 
 namespace hgv::dds {
 
+// The hooks of a node built from (scenario, bench section, options) alone.
 template <typename Node>
-int NodeMain(const char* name, const char* description, int argc, char** argv) {
+struct PlainNodeHooks {
+  void AddOptions(CLI::App&) {}
+  int Run(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
+          const NodeOptions& options) {
+    Node node(config, bench, options);
+    return node.Run();
+  }
+};
+
+template <typename Hooks>
+int NodeMain(const char* name, const char* description, int argc, char** argv, Hooks hooks) {
   CLI::App app{description};
   NodeOptions options;
   AddNodeOptions(app, options);
+  hooks.AddOptions(app);
   CLI11_PARSE(app, argc, argv);
   InstallStopSignals();
   try {
     const bench::ScenarioConfig config = bench::LoadScenarioConfig(options.config_path);
     const bench::BenchConfig bench = bench::ParseBenchConfig(config);
-    Node node(config, bench, options);
-    return node.Run();
+    return hooks.Run(config, bench, options);
   } catch (const std::exception& e) {
     std::cerr << name << ": " << e.what() << "\n";
     return 1;
   }
+}
+
+template <typename Node>
+int NodeMain(const char* name, const char* description, int argc, char** argv) {
+  return NodeMain(name, description, argc, argv, PlainNodeHooks<Node>{});
 }
 
 }  // namespace hgv::dds

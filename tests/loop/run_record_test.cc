@@ -1,0 +1,112 @@
+// The run record against hand computation: sigma of eq. (44) on a short series, the history's
+// decimation, the measured saturation at its tolerance edges, and Delta_3 "true" on the nominal
+// vehicle at rest (nothing the nominal model does not explain: zero).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hgv/loop/run_record.h"
+#include "hgv/units.h"
+#include "loop_test_state.h"
+
+namespace hgv::loop {
+namespace {
+
+TEST(RunRecorder, SigmaOfAHandSeries) {
+  RunRecorder record(bench::ControllerKind::kBaseline, {0.001, 0.01, false}, 3);
+  const Eigen::Vector3d x1d(0.1, 0.2, 0.0);
+  record.AddStep(x1d + Eigen::Vector3d(0.01, 0.02, 0.0), x1d, false, 0);
+  record.AddStep(x1d + Eigen::Vector3d(-0.03, 0.0, 0.0), x1d, true, 2);
+  const bench::RunResult r = record.Result({}, false, -1.0);
+  // sigma_i = sqrt(mean e_i^2) in degrees.
+  EXPECT_NEAR(r.sigma_deg[0], std::sqrt((1e-4 + 9e-4) / 2.0) * kRadToDeg, 1e-12);
+  EXPECT_NEAR(r.sigma_deg[1], std::sqrt(4e-4 / 2.0) * kRadToDeg, 1e-12);
+  EXPECT_EQ(r.sigma_deg[2], 0.0);
+  EXPECT_EQ(r.controller, bench::ControllerKind::kBaseline);
+  EXPECT_EQ(r.control_steps, 2u);
+  EXPECT_DOUBLE_EQ(r.simulated_s, 0.002);
+  EXPECT_EQ(r.aero_clamped_steps, 1u);
+  EXPECT_EQ(r.non_finite_replaced, 2u);
+  EXPECT_FALSE(r.diverged);
+  EXPECT_TRUE(r.history.empty());
+}
+
+TEST(RunRecorder, HistoryEveryHistoryPeriod) {
+  const RunRecorder on(bench::ControllerKind::kProposed, {0.001, 0.01, true}, 100);
+  const RunRecorder off(bench::ControllerKind::kProposed, {0.001, 0.01, false}, 100);
+  for (std::uint64_t k = 0; k < 30; ++k) {
+    EXPECT_EQ(on.HistoryDue(k), k % 10 == 0) << k;
+    EXPECT_FALSE(off.HistoryDue(k));
+  }
+}
+
+TEST(MeasuredSaturation, LimitsWithinHalfTheResolution) {
+  actuator::ServoParams servo;  // +-30 deg, +-200 deg/s
+  const double dt = 0.001;
+  const double bit = 0.01 * kDegToRad;
+  MeasuredSaturation sat(servo, dt, {bit, bit, bit});
+  sat.Add(0, Eigen::Vector3d::Zero());  // step 0's positions acted over no step: not counted
+  // Step 1: aileron at the position limit less 0.4 bit (counts), elevator less 0.6 bit (does not);
+  // rudder moved by the rate limit's step less 0.9 bit (counts: the rate tolerance is one bit).
+  const double rate_step = servo.rate_limit_radps * dt;
+  sat.Add(1, Eigen::Vector3d(servo.position_limit_rad - 0.4 * bit,
+                             servo.position_limit_rad - 0.6 * bit, rate_step - 0.9 * bit));
+  const auto& r = sat.record();
+  EXPECT_DOUBLE_EQ(r[0].position_limited_s, dt);
+  EXPECT_DOUBLE_EQ(r[0].first_saturation_s, 0.0);  // over step 0
+  EXPECT_DOUBLE_EQ(r[1].position_limited_s, 0.0);
+  EXPECT_DOUBLE_EQ(r[2].rate_limited_s, dt);
+  EXPECT_DOUBLE_EQ(r[2].position_limited_s, 0.0);
+  // Aileron and elevator jumped by ~30 deg in one step: far beyond the rate limit.
+  EXPECT_DOUBLE_EQ(r[0].rate_limited_s, dt);
+  EXPECT_DOUBLE_EQ(r[1].rate_limited_s, dt);
+  EXPECT_DOUBLE_EQ(r[1].first_saturation_s, 0.0);
+}
+
+TEST(MeasuredSaturation, UnquantizedPositionsHaveNoTolerance) {
+  actuator::ServoParams servo;
+  const double dt = 0.001;
+  MeasuredSaturation sat(servo, dt, {0.0, 0.0, 0.0});
+  // Reach the limit at the rate limit, then stay just below it, then at it.
+  const double limit = servo.position_limit_rad;
+  sat.Add(0, Eigen::Vector3d(limit - 1e-9, 0.0, 0.0));
+  sat.Add(1, Eigen::Vector3d(limit - 1e-9, 0.0, 0.0));  // no move, 1e-9 rad below: nothing
+  EXPECT_EQ(sat.record()[0].position_limited_s, 0.0);
+  EXPECT_EQ(sat.record()[0].rate_limited_s, 0.0);
+  EXPECT_LT(sat.record()[0].first_saturation_s, 0.0);
+  sat.Add(2, Eigen::Vector3d(limit, 0.0, 0.0));  // at the limit: position-limited over step 1
+  EXPECT_DOUBLE_EQ(sat.record()[0].position_limited_s, dt);
+  EXPECT_DOUBLE_EQ(sat.record()[0].first_saturation_s, dt);
+  EXPECT_EQ(sat.record()[0].rate_limited_s, 0.0);
+}
+
+TEST(Delta3Truth, ZeroOnTheNominalVehicleWithNoDeflection) {
+  const plant::HgvModel truth(plant::VehicleParams{}, plant::ModelUncertainty{});
+  const Delta3Truth delta3(truth, plant::VehicleParams{}, plant::AeroValidity{});
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  EXPECT_EQ(delta3.Evaluate(PaperInitialState(), zero, zero), zero);
+}
+
+TEST(Delta3Truth, AScaledRollMomentIsSeenThroughG1) {
+  // Only C_l perturbed: x2_dot differs in p only, so Delta_3 = g1 [dp_dot, 0, 0]^T.
+  plant::ModelUncertainty u;
+  u.Cl_factor = 1.2;
+  const plant::HgvModel truth(plant::VehicleParams{}, u);
+  const plant::HgvModel nominal(plant::VehicleParams{}, plant::ModelUncertainty{});
+  const Delta3Truth delta3(truth, plant::VehicleParams{}, plant::AeroValidity{});
+  plant::StateVector x = PaperInitialState();
+  x[plant::kBeta] = 1.0 * kDegToRad;  // a sideslip gives a roll moment C_l(beta)
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  const double dp = truth.Derivatives(x, zero)[plant::kP] - nominal.Derivatives(x, zero)[plant::kP];
+  ASSERT_NE(dp, 0.0);
+  // g1 of eq. (9), first column: [cos(alpha)/cos(beta), -cos(alpha) tan(beta), sin(alpha)]...
+  // taken from the nominal model rather than retyped: its own test checks it against (9).
+  const Eigen::Vector3d expected =
+      control::NominalModel::G1(x[plant::kAlpha], x[plant::kBeta]).col(0) * dp;
+  const Eigen::Vector3d got = delta3.Evaluate(x, zero, zero);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(got[i], expected[i], 1e-12 * (1.0 + std::abs(expected[i])));
+}
+
+}  // namespace
+}  // namespace hgv::loop
