@@ -65,9 +65,8 @@ void ParticipantRealtime::WriteStats(const nlohmann::json& more) {
                           {"skipped_inputs", skipped_},
                           {"period_ns", period_ns_},
                           {"max_step_us", static_cast<double>(max_step_ns_) / 1e3}};
-  if (log_)
-    j["latency_log"] = {{"records", log_->records_written()},
-                        {"write_errors", log_->write_errors()}};
+  if (log_) j["latency_log"] = {{"records", log_->records_written()},
+                                {"write_errors", log_->write_errors()}};
   realtime::WriteJsonFile(stats_path_, j);
 }
 

@@ -10,11 +10,11 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "hgv/config/realtime_config.h"
 #include "hgv/realtime/clock.h"
 #include "hgv/realtime/latency_events.h"
 #include "hgv/realtime/latency_log.h"
 #include "hgv/realtime/process_setup.h"
+#include "hgv/config/realtime_config.h"
 #include "hgv/realtime/rt_stats.h"
 
 namespace hgv::latency {
