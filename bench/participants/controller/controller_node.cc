@@ -1,6 +1,23 @@
 #include "controller_node.h"
 
+#include "hgv/loop/controller_stepper.h"
+#include "hgv/mil/loop_params.h"
+
 namespace hgv::participants {
+
+namespace {
+
+// The controller the launcher's start command names.
+bench::ControllerKind StartedController(const msg::BenchControl& start) {
+  for (bench::ControllerKind kind :
+       {bench::ControllerKind::kProposed, bench::ControllerKind::kBaseline}) {
+    if (start.controller() == bench::ToString(kind)) return kind;
+  }
+  throw dds::NodeError("start command names an unknown controller '" +
+                       start.controller().to_string() + "'");
+}
+
+}  // namespace
 
 ControllerNode::ControllerNode(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
                                const dds::NodeOptions& options)
@@ -13,6 +30,10 @@ ControllerNode::ControllerNode(const bench::ScenarioConfig& config, const bench:
       estimate_(node_.participant(), dds::kObserverEstimateTopic, &node_.wakeup()),
       batch_steps_(static_cast<std::size_t>(bench.record.batch_steps)) {
   batch_.samples().reserve(batch_steps_);
+  dds::NodeEndpoints& endpoints = node_.endpoints();
+  endpoints.Require(measurement_, "no writer of measurement (plant)");
+  endpoints.Require(command_, "no reader of surface_command (bridge)");
+  endpoints.Require(estimate_, "no reader of observer_estimate (launcher's recorder)");
 }
 
 void ControllerNode::FlushRecord() {
@@ -25,55 +46,16 @@ void ControllerNode::FlushRecord() {
   if (!ok) throw dds::NodeError("observer_estimate write refused at step " + std::to_string(first));
 }
 
-bool ControllerNode::Matched() const {
-  return measurement_.matched() > 0 && command_.matched() > 0 && estimate_.matched() > 0;
-}
-
-std::string ControllerNode::Missing() const {
-  std::string s;
-  if (measurement_.matched() == 0) s += "no writer of measurement (plant); ";
-  if (command_.matched() == 0) s += "no reader of surface_command (bridge); ";
-  if (estimate_.matched() == 0) s += "no reader of observer_estimate (launcher's recorder); ";
-  return s + QosErrors();
-}
-
-std::string ControllerNode::QosErrors() const {
-  std::string s;
-  for (const std::string& e : {measurement_.error(), command_.error(), estimate_.error()}) {
-    if (!e.empty()) s += e + "; ";
-  }
-  return s;
-}
-
 int ControllerNode::Run() {
-  std::uint64_t step = 0;
-  try {
-    const msg::BenchControl start = node_.WaitForStart(
-        [this] { return Matched(); }, [this] { return Missing(); }, [this] { return QosErrors(); });
-    bench::ControllerKind kind;
-    if (start.controller() == bench::ToString(bench::ControllerKind::kProposed)) {
-      kind = bench::ControllerKind::kProposed;
-    } else if (start.controller() == bench::ToString(bench::ControllerKind::kBaseline)) {
-      kind = bench::ControllerKind::kBaseline;
-    } else {
-      throw dds::NodeError("start command names an unknown controller '" +
-                           start.controller().to_string() + "'");
-    }
-    RunSteps(start.steps(), kind);
-    step = start.steps();
-    node_.WaitForStop(step, 3600.0);
-    return 0;
-  } catch (const std::exception& e) {
-    node_.Fail(e.what(), step);
-    return 1;
-  }
+  return node_.Run({nullptr, nullptr,
+                    [this](const msg::BenchControl& start) {
+                      RunSteps(start.steps(), StartedController(start));
+                    },
+                    nullptr});
 }
 
 void ControllerNode::RunSteps(std::uint64_t steps, bench::ControllerKind kind) {
-  control::ControllerGains gains = config_.gains;
-  gains.use_observer = kind == bench::ControllerKind::kProposed;
-  control::FtcController controller(gains, config_.vehicle, config_.aero_validity);
-  control::ReferenceGenerator reference(config_.reference);
+  loop::ControllerStepper controller(bench::ControllerParamsOf(config_), kind);
   const double dt = config_.steps.control_period_s;
   const std::uint32_t run = node_.options().run_id;
 
@@ -105,13 +87,11 @@ void ControllerNode::RunSteps(std::uint64_t steps, bench::ControllerKind kind) {
     if (rt_.enabled()) k = m_msg_.stamp().step();
     const int64_t t_in = rt_.MarkNow(k, realtime::LatencyEvent::kControllerReceivesMeasurements);
     const double t = k * dt;
-    const control::Reference& r = reference.current();
-    const control::ControllerInput input{dds::ToVector(m_msg_.attitude_rad()),
-                                         dds::ToVector(m_msg_.body_rates_radps()),
-                                         plant::AirData{m_msg_.dynamic_pressure_Pa(), m_msg_.mach(),
-                                                        m_msg_.V_mps(), m_msg_.gamma_rad()},
-                                         r};
-    const control::ControllerOutput& out = controller.Step(input, dt);
+    const plant::Measurement m{dds::ToVector(m_msg_.attitude_rad()),
+                               dds::ToVector(m_msg_.body_rates_radps()),
+                               plant::AirData{m_msg_.dynamic_pressure_Pa(), m_msg_.mach(),
+                                              m_msg_.V_mps(), m_msg_.gamma_rad()}};
+    const control::ControllerOutput& out = controller.Step(k, m);
 
     dds::FillStamp(u_msg_.stamp(), k, t, run, command_seq_);
     dds::ToArray(out.command_rad, u_msg_.command_rad());
@@ -125,12 +105,11 @@ void ControllerNode::RunSteps(std::uint64_t steps, bench::ControllerKind kind) {
     dds::ToArray(out.delta1_hat, e_msg_.delta1_hat());
     dds::ToArray(out.delta3_hat, e_msg_.delta3_hat());
     dds::ToArray(out.sliding_S, e_msg_.sliding_S());
-    dds::ToArray(r.x1d, e_msg_.x1d_rad());
+    dds::ToArray(controller.x1d(), e_msg_.x1d_rad());
     dds::ToArray(out.y1, e_msg_.y1_rad());
     e_msg_.non_finite_replaced(out.non_finite_replaced);
     batch_.samples().push_back(e_msg_);  // within the reserved capacity: no allocation
     if (batch_.samples().size() >= batch_steps_) FlushRecord();
-    reference.Step(t, dt);
     node_.Beat(dds::NodeState::kRunning, k + 1);
   }
   FlushRecord();

@@ -1,11 +1,10 @@
 #pragma once
 // The controller participant: for every measurement m_k it takes the reference r_k, runs one step
 // of the fault-tolerant controller (or the baseline) and publishes u_k and the observer estimates.
-// It has no clock of its own: the plant's measurements pace it.
+// It has no clock of its own: the plant's measurements pace it. The step itself is bench/loop's
+// ControllerStepper, the model-in-the-loop runner's code.
 
 #include "hgv/config/scenario_config.h"
-#include "hgv/controller/ftc_controller.h"
-#include "hgv/controller/reference_generator.h"
 #include "hgv/node/bench_node.h"
 
 #include "hgv/config/bench_config.h"
@@ -22,9 +21,6 @@ class ControllerNode {
  private:
   void RunSteps(std::uint64_t steps, bench::ControllerKind kind);
   void FlushRecord();
-  bool Matched() const;
-  std::string Missing() const;
-  std::string QosErrors() const;  // incompatible QoS seen by this node's readers and writers
 
   const bench::ScenarioConfig& config_;
   // Real-time mode: set-up before node_ (its threads inherit it), hops, slow knob, figures.

@@ -1,33 +1,14 @@
 #include "plant_node.h"
 
-#include <cmath>
-#include <iostream>
-
-#include "hgv/plant/aerodynamics.h"
-#include "hgv/plant/rk4.h"
+#include "hgv/mil/loop_params.h"
 
 namespace hgv::participants {
-
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-// The model-in-the-loop runner's envelope (bench/src/mil/closed_loop.cc): outside it the model
-// means nothing and the run stops, marked diverged.
-bool Diverged(const plant::StateVector& x) {
-  if (!x.allFinite()) return true;
-  return std::abs(x[plant::kAlpha]) > 0.5 * kPi || std::abs(x[plant::kBeta]) > 0.5 * kPi ||
-         std::abs(x[plant::kMu]) > kPi || x[plant::kH] < 0.0 || x[plant::kV] < 100.0;
-}
-
-}  // namespace
 
 PlantNode::PlantNode(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
                      const dds::NodeOptions& options)
     : config_(config),
       bench_(bench),
-      truth_(config.vehicle, config.uncertainty, config.aero_validity),
-      noise_(config.noise, config.seed),
+      stepper_(bench::PlantParamsOf(config)),
       actuators_(config.servo, config.faults),
       x_(config.initial_state.x),
       dt_s_(config.steps.control_period_s),
@@ -39,55 +20,30 @@ PlantNode::PlantNode(const bench::ScenarioConfig& config, const bench::BenchConf
       batch_steps_(static_cast<std::size_t>(bench.record.batch_steps)) {
   actuators_.Reset(Eigen::Vector3d::Zero());
   batch_.samples().reserve(batch_steps_);
+  dds::NodeEndpoints& endpoints = node_.endpoints();
+  endpoints.Require(measurement_, "no reader of measurement (controller)");
+  endpoints.Require(true_state_, "no reader of true_state (launcher's recorder)");
   if (bench.actuator_path == bench::ActuatorPath::kCan) {
     feedback_ = std::make_unique<dds::TopicReader<msg::ActuatorFeedbackPubSubType>>(
         node_.participant(), dds::kActuatorFeedbackTopic, &node_.wakeup());
+    endpoints.Require(*feedback_, "no writer of actuator_feedback (bridge)");
   } else {
     command_ = std::make_unique<dds::TopicReader<msg::SurfaceCommandPubSubType>>(
         node_.participant(), dds::kSurfaceCommandTopic, &node_.wakeup());
+    endpoints.Require(*command_, "no writer of surface_command (controller)");
   }
-}
-
-bool PlantNode::Matched() const {
-  const bool input = feedback_ ? feedback_->matched() > 0 : command_->matched() > 0;
-  return measurement_.matched() > 0 && true_state_.matched() > 0 && input;
-}
-
-std::string PlantNode::Missing() const {
-  std::string s;
-  if (measurement_.matched() == 0) s += "no reader of measurement (controller); ";
-  if (true_state_.matched() == 0) s += "no reader of true_state (launcher's recorder); ";
-  if (feedback_ && feedback_->matched() == 0) s += "no writer of actuator_feedback (bridge); ";
-  if (command_ && command_->matched() == 0) s += "no writer of surface_command (controller); ";
-  return s + QosErrors();
-}
-
-std::string PlantNode::QosErrors() const {
-  std::string s;
-  for (const std::string& e : {measurement_.error(), true_state_.error(),
-                               feedback_ ? feedback_->error() : command_->error()}) {
-    if (!e.empty()) s += e + "; ";
-  }
-  return s;
 }
 
 int PlantNode::Run() {
-  std::uint64_t step = 0;
-  try {
-    const msg::BenchControl start = node_.WaitForStart(
-        [this] { return Matched(); }, [this] { return Missing(); }, [this] { return QosErrors(); });
-    if (rt_.enabled()) {
-      RunStepsRealtime(start.steps());
-    } else {
-      RunSteps(start.steps());
-    }
-    step = start.steps();
-    node_.WaitForStop(step, 3600.0);
-    return 0;
-  } catch (const std::exception& e) {
-    node_.Fail(e.what(), step);
-    return 1;
-  }
+  return node_.Run({nullptr, nullptr,
+                    [this](const msg::BenchControl& start) {
+                      if (rt_.enabled()) {
+                        RunStepsRealtime(start.steps());
+                      } else {
+                        RunSteps(start.steps());
+                      }
+                    },
+                    nullptr});
 }
 
 Eigen::Vector3d PlantNode::AwaitPositions(std::uint64_t k, double t_s) {
@@ -116,19 +72,14 @@ Eigen::Vector3d PlantNode::AwaitPositions(std::uint64_t k, double t_s) {
   return actuators_.Step(dds::ToVector(cmd_msg_.command_rad()), t_s, dt_s_);
 }
 
-void PlantNode::RecordTrueState(std::uint64_t k, double t_s, const plant::Measurement& m) {
+void PlantNode::RecordTrueState(std::uint64_t k, double t_s, const plant::Measurement& m,
+                                const plant::AirData& air) {
   dds::FillStamp(x_msg_.stamp(), k, t_s, node_.options().run_id, true_state_seq_);
   for (int i = 0; i < plant::kStateSize; ++i) x_msg_.x()[i] = x_[i];
   dds::ToArray(deflection_rad_, x_msg_.deflection_rad());
   dds::ToArray(m.attitude_rad, x_msg_.attitude_measured_rad());
-  dds::ToArray(truth_.TrueDelta1(x_, deflection_rad_), x_msg_.delta1_true());
-  // As the model-in-the-loop runner counts it: the nominal geometry, the positions acting now.
-  const plant::AirData air = truth_.ComputeAirData(x_);
-  x_msg_.aero_clamped(plant::WingedConeCoefficients(air.mach, x_[plant::kAlpha], x_[plant::kBeta],
-                                                    x_.segment<3>(plant::kP), x_[plant::kV],
-                                                    config_.vehicle.span_m, config_.vehicle.chord_m,
-                                                    deflection_rad_, config_.aero_validity)
-                          .clamped);
+  dds::ToArray(stepper_.truth().TrueDelta1(x_, deflection_rad_), x_msg_.delta1_true());
+  x_msg_.aero_clamped(stepper_.AeroClamped(x_, air, deflection_rad_));
   batch_.samples().push_back(x_msg_);  // within the reserved capacity: no allocation
   if (batch_.samples().size() >= batch_steps_) FlushRecord(false, false, 0);
 }
@@ -146,9 +97,9 @@ void PlantNode::FlushRecord(bool end_of_run, bool diverged, std::uint64_t end_st
   if (!ok) throw dds::NodeError("true_state write refused at step " + std::to_string(first));
 }
 
-void PlantNode::PublishMeasurement(std::uint64_t k, double t, plant::Measurement& m) {
-  const plant::AirData air = truth_.ComputeAirData(x_);
-  m = noise_.Measure(x_, air);
+plant::Measurement PlantNode::PublishMeasurement(std::uint64_t k, double t,
+                                                 const plant::AirData& air) {
+  const plant::Measurement m = stepper_.Measure(x_, air);
   dds::FillStamp(m_msg_.stamp(), k, t, node_.options().run_id, measurement_seq_);
   dds::ToArray(m.attitude_rad, m_msg_.attitude_rad());
   dds::ToArray(m.body_rates_radps, m_msg_.body_rates_radps());
@@ -159,21 +110,21 @@ void PlantNode::PublishMeasurement(std::uint64_t k, double t, plant::Measurement
   if (!measurement_.Write(m_msg_)) {
     throw dds::NodeError("measurement write refused at step " + std::to_string(k));
   }
+  return m;
 }
 
 void PlantNode::RunSteps(std::uint64_t steps) {
-  const double h = config_.steps.plant_step_s;
   bool diverged = false;
   std::uint64_t k = 0;
-  plant::Measurement m;
   for (; k < steps; ++k) {
     if (node_.stop_requested()) {
       FlushRecord(false, false, 0);  // what was recorded reaches the launcher
       throw dds::NodeError("stopped at step " + std::to_string(k));
     }
     const double t = k * dt_s_;
-    PublishMeasurement(k, t, m);
-    RecordTrueState(k, t, m);
+    const plant::AirData air = stepper_.AirData(x_);
+    const plant::Measurement m = PublishMeasurement(k, t, air);
+    RecordTrueState(k, t, m, air);
 
     try {
       deflection_rad_ = AwaitPositions(k, t);
@@ -181,15 +132,12 @@ void PlantNode::RunSteps(std::uint64_t steps) {
       FlushRecord(false, false, 0);
       throw;
     }
-    const auto f = [this](double, const plant::StateVector& s) {
-      return truth_.Derivatives(s, deflection_rad_);
-    };
-    x_ = plant::Rk4Step(f, t, x_, h);
+    const bool inside = stepper_.AdvanceHeld(t, x_, deflection_rad_);
     if (node_.BeatDue(dds::NodeState::kRunning)) {
       node_.Beat(dds::NodeState::kRunning, k + 1,
                  node_.resends() ? "resent " + std::to_string(node_.resends()) : "");
     }
-    if (Diverged(x_)) {
+    if (!inside) {
       diverged = true;
       ++k;
       break;
