@@ -2,6 +2,7 @@
 # commander, CAN set-up, user-mode-Linux guest) and a thin main.
 add_library(hgv_launcher
   src/session.cc
+  src/participant_commands.cc
   src/recorder.cc
   src/fault_commander.cc
   src/child_process.cc

@@ -1,0 +1,111 @@
+// How each participant of a run is started: its command line (Run::NodeArgs) and the process
+// set of one run (Run::Start: candump, servo emulator, bridge, controller, plant; external ones
+// get the command to start them by hand).
+#include <filesystem>
+#include <iostream>
+
+#include "executables.h"
+#include "hgv/can/bus_factory.h"
+#include "hgv/launcher/can_setup.h"
+#include "run.h"
+
+namespace hgv::launcher {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> Run::NodeArgs(const char* exe, std::uint32_t run_id) const {
+  const auto& s = bench_.supervision;
+  // clang-format off
+  return {exe,
+          "--config", config_.source_path,
+          "--qos", bench_.dds.qos_profiles,
+          "--participant-profile", bench_.dds.participant_profile,
+          "--domain", std::to_string(domain_id_),
+          "--run-id", std::to_string(run_id),
+          "--heartbeat-period", std::to_string(s.heartbeat_period_s),
+          "--start-timeout", std::to_string(s.start_timeout_s),
+          "--step-timeout", std::to_string(s.step_timeout_s),
+          "--resend-period", std::to_string(s.resend_period_s)};
+  // clang-format on
+}
+
+// Real-time mode: where participant `name` of run `tag` leaves its latency hops and figures.
+std::string LatencyLogPath(const std::string& out_dir, const std::string& name,
+                           const std::string& tag) {
+  return out_dir + "/latency/latency_" + name + "_" + tag + ".lat";
+}
+std::string RtStatsPath(const std::string& out_dir, const std::string& name,
+                        const std::string& tag) {
+  return out_dir + "/latency/rt_" + name + "_" + tag + ".json";
+}
+
+void Run::Start(std::uint32_t run_id, const std::string& tag) {
+  const std::string logs = options_.out_dir + "/logs/";
+  fs::create_directories(logs);
+  const bool can = bench_.actuator_path == bench::ActuatorPath::kCan;
+  const bool rt = bench_.realtime_mode();
+  if (rt) fs::create_directories(options_.out_dir + "/latency");
+  const auto rt_args = [&](const std::string& name, std::vector<std::string> argv) {
+    if (!rt) return argv;
+    argv.insert(argv.end(), {"--latency-log", LatencyLogPath(options_.out_dir, name, tag),
+                             "--rt-stats", RtStatsPath(options_.out_dir, name, tag)});
+    return argv;
+  };
+  const auto add = [&](const std::string& name, bool dds, bench::Launch launch,
+                       std::vector<std::string> argv, std::string out = "") {
+    Participant p{name, dds, nullptr};
+    if (launch == bench::Launch::kLaunch) {
+      const std::string log = logs + name + "_" + tag + ".log";
+      p.process =
+          std::make_unique<ChildProcess>(name, std::move(argv), out.empty() ? log : out, log);
+    } else {
+      // Started by hand, or replaced by something that speaks the same topics (or CAN frames).
+      std::string line;
+      for (const std::string& a : argv) line += (line.empty() ? "'" : " '") + a + "'";
+      std::cout << tag << ": participant '" << name << "' is external; waiting for it"
+                << (dds ? " (its heartbeat)" : "") << ". Start it with: " << line << "\n"
+                << std::flush;
+    }
+    parts_.push_back(std::move(p));
+  };
+  if (can) {
+    const can::BusConfig bus = BridgeBus(bench_);
+    const bool watchable = can::CandumpCanWatch(bus);
+    const std::string candump_log = options_.out_dir + "/candump_" + tag + ".log";
+    if (bench_.can.candump && watchable) {
+      add("candump", false, bench::Launch::kLaunch, {"/usr/bin/candump", "-L", bus.interface},
+          candump_log);
+    }
+    // The servo emulator takes the other end of the link (cannelloni: local and remote swapped,
+    // from the mapping) and, where candump cannot watch the bus, records it itself.
+    std::vector<std::string> emu{
+        kServoEmulatorExe, "--config",        mapping_path_,        "--clock",
+        "lockstep",        "--fault-profile", kScenarioFaultProfile};
+    if (watchable) {
+      emu.insert(emu.end(), {"--interface", bus.interface});
+    } else {
+      emu.push_back("--peer");
+      if (bench_.can.candump) emu.insert(emu.end(), {"--candump-log", candump_log});
+    }
+    if (rt) {
+      const auto& s = bench_.realtime.servo_emulator;
+      emu.insert(emu.end(), {"--latency-log", LatencyLogPath(options_.out_dir, "servo", tag)});
+      if (bench_.realtime.lock_memory) emu.push_back("--realtime");
+      if (s.fifo_priority > 0)
+        emu.insert(emu.end(), {"--rt-fifo", std::to_string(s.fifo_priority)});
+      if (!s.cpus.empty()) {
+        emu.push_back("--rt-cpus");
+        for (int c : s.cpus) emu.push_back(std::to_string(c));
+      }
+    }
+    add("servo_emulator", false, bench_.participants.servo_emulator, emu);
+    std::vector<std::string> bridge = rt_args("bridge", NodeArgs(kDdsBridgeExe, run_id));
+    bridge.insert(bridge.end(), {"--interface", bus.interface, "--mapping", mapping_path_});
+    add("bridge", true, bench_.participants.bridge, bridge);
+  }
+  add("controller", true, bench_.participants.controller,
+      rt_args("controller", NodeArgs(kControllerNodeExe, run_id)));
+  add("plant", true, bench_.participants.plant, rt_args("plant", NodeArgs(kPlantNodeExe, run_id)));
+}
+
+}  // namespace hgv::launcher

@@ -1,0 +1,75 @@
+#pragma once
+// One controller's run of a launcher session: the participants it started (or waits for), and
+// the supervision from start to stop. Private to the launcher library.
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hgv/config/bench_config.h"
+#include "hgv/config/scenario_config.h"
+#include "hgv/launcher/child_process.h"
+#include "hgv/launcher/fault_commander.h"
+#include "hgv/launcher/recorder.h"
+#include "hgv/launcher/session.h"
+#include "hgv/launcher/summary_extras.h"
+
+namespace hgv::launcher {
+
+using Clock = std::chrono::steady_clock;
+
+inline double Seconds(Clock::duration d) {
+  return std::chrono::duration<double>(d).count();
+}
+
+struct Participant {
+  std::string name;
+  bool dds = false;                       // publishes a heartbeat
+  std::unique_ptr<ChildProcess> process;  // null when external
+};
+
+class Run {
+ public:
+  Run(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
+      const SessionOptions& options, Recorder& recorder, FaultCommander* faults, int domain_id,
+      std::string mapping_path)
+      : config_(config),
+        bench_(bench),
+        options_(options),
+        recorder_(recorder),
+        faults_(faults),
+        domain_id_(domain_id),
+        mapping_path_(std::move(mapping_path)) {}
+
+  // Returns "" on success, else what went wrong (naming the participant).
+  std::string Execute(std::uint32_t run_id, bench::ControllerKind kind, RunStats& stats);
+  bool interrupted() const { return interrupted_; }
+
+ private:
+  std::vector<std::string> NodeArgs(const char* exe, std::uint32_t run_id) const;
+  void Start(std::uint32_t run_id, const std::string& tag);
+  std::string CheckHealth(bool running);
+  bool StopRequested();
+  void StopAll();
+  std::string InjectFaults(std::uint32_t run_id, RunStats& stats);
+
+  const bench::ScenarioConfig& config_;
+  const bench::BenchConfig& bench_;
+  const SessionOptions& options_;
+  Recorder& recorder_;
+  FaultCommander* faults_;  // null: the faults are not injected over DDS
+  int domain_id_;
+  std::string mapping_path_;
+  std::vector<Participant> parts_;
+  bool interrupted_ = false;
+};
+
+// Real-time mode: where participant `name` of run `tag` leaves its latency hops and figures.
+std::string LatencyLogPath(const std::string& out_dir, const std::string& name,
+                           const std::string& tag);
+std::string RtStatsPath(const std::string& out_dir, const std::string& name,
+                        const std::string& tag);
+
+}  // namespace hgv::launcher
