@@ -9,6 +9,7 @@ add_library(hgv_realtime
   src/latency_log.cc
   src/latency_recorder.cc
   src/latency_report.cc
-  src/rt_stats.cc)
+  src/rt_stats.cc
+  src/stop_signal.cc)
 target_include_directories(hgv_realtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hgv_realtime PUBLIC nlohmann_json::nlohmann_json PRIVATE hgv_warnings)

@@ -1,29 +1,12 @@
 #include "hgv/node/bench_node.h"
 
-#include <atomic>
-#include <csignal>
 #include <iostream>
 
 namespace hgv::dds {
 
 namespace {
-std::atomic<bool> g_stop{false};
-void OnStopSignal(int) {
-  g_stop = true;
-}
 constexpr auto kPollSlice = std::chrono::milliseconds(50);
 }  // namespace
-
-void InstallStopSignals() {
-  struct sigaction sa {};
-  sa.sa_handler = OnStopSignal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-}
-bool StopSignalled() {
-  return g_stop.load();
-}
 
 void AddNodeOptions(CLI::App& app, NodeOptions& o) {
   app.add_option("--config", o.config_path, "scenario YAML")->required()->check(CLI::ExistingFile);

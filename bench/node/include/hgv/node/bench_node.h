@@ -16,6 +16,7 @@
 #include "hgv/dds/topic_writer.h"
 #include "hgv/dds/topics.h"
 #include "hgv/dds/wakeup.h"
+#include "hgv/realtime/stop_signal.h"
 
 namespace hgv::dds {
 
@@ -37,9 +38,9 @@ struct NodeOptions {
 // --step-timeout.
 void AddNodeOptions(CLI::App& app, NodeOptions& options);
 
-// Installs SIGINT/SIGTERM handlers that set the process-wide stop flag.
-void InstallStopSignals();
-bool StopSignalled();
+// The process-wide stop flag (hgv/realtime/stop_signal.h), named here for the nodes' mains.
+using realtime::InstallStopSignals;
+using realtime::StopSignalled;
 
 // A setup or run failure of a node; the message names what is wrong.
 class NodeError : public std::runtime_error {
