@@ -4,11 +4,16 @@ add_library(hgv_launcher
   src/session.cc
   src/participant_commands.cc
   src/recorder.cc
+  src/supervisor.cc
+  src/fault_injection.cc
+  src/session_report.cc
   src/fault_commander.cc
   src/child_process.cc
-  src/summary_extras.cc
+  src/bench_summary.cc
   src/can_setup.cc
-  src/uml_guest.cc)
+  src/uml_guest.cc
+  src/host_can.cc
+  src/launcher_app.cc)
 target_include_directories(hgv_launcher PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(hgv_launcher PUBLIC hgv_config hgv_report hgv_dds hgv_node hgv_can_protocol

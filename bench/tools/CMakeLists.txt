@@ -1,9 +1,8 @@
 # The programs on top of the libraries: nothing below bench/tools uses anything in it.
 
 # hil_cli: model-in-the-loop comparison (./bench/hil sim).
-add_executable(hil_cli cli/main.cc cli/sim_command.cc cli/run_folder.cc)
+add_executable(hil_cli cli/main.cc cli/sim_command.cc)
 target_link_libraries(hil_cli PRIVATE hgv_report CLI11::CLI11 hgv_warnings)
-target_compile_definitions(hil_cli PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Real-time probes and the latency report tool (no DDS, no CAN).
 add_executable(hgv_latency_report realtime/latency_report_main.cc)
@@ -31,7 +30,7 @@ if(HGV_BUILD_DDS)
   target_link_libraries(hgv_dds_ping PUBLIC hgv_dds hgv_realtime PRIVATE hgv_warnings)
 
   # ./bench/hil bench latency: bare DDS, bare CAN and the bench's loop in one run.
-  add_executable(hil_latency_bench latency/latency_bench_main.cc)
+  add_executable(hil_latency_bench latency/latency_bench_main.cc latency/latency_bench.cc)
   target_link_libraries(hil_latency_bench PRIVATE hgv_dds_ping hgv_latency_figures hgv_launcher
                                                   hgv_can_bridge hgv_can_ping CLI11::CLI11
                                                   hgv_warnings)

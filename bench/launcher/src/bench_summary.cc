@@ -1,11 +1,7 @@
-#include "hgv/launcher/summary_extras.h"
-
-#include <cmath>
-#include <cstdlib>
-#include <iostream>
+#include "hgv/launcher/bench_summary.h"
 
 #include "hgv/launcher/can_setup.h"
-#include "executables.h"
+#include "hgv/report/mil_comparison.h"
 #include "hgv/report/report.h"
 
 namespace hgv::launcher {
@@ -48,50 +44,9 @@ nlohmann::json WriteSummary(const bench::ScenarioConfig& config, const bench::Be
   }
 
   // The same scenario, same seed, by the model-in-the-loop runner: what lockstep must reproduce.
-  nlohmann::json mil;
-  for (const auto& r : results) {
-    if (r.control_steps == 0) continue;
-    // A run that ended early is compared over the steps it ran.
-    bench::ScenarioConfig same_steps = config;
-    same_steps.duration_s = r.control_steps * config.steps.control_period_s;
-    bench::RunOptions o = bench::DefaultRunOptions(same_steps, r.controller);
-    o.record_history = false;
-    const bench::RunResult m = bench::RunClosedLoop(same_steps, o);
-    nlohmann::json c;
-    c["sigma_deg"] = m.sigma_deg;
-    c["compared_steps"] = r.control_steps;
-    std::array<double, 3> diff{};
-    for (int i = 0; i < 3; ++i)
-      diff[i] = 100.0 * (r.sigma_deg[i] - m.sigma_deg[i]) / m.sigma_deg[i];
-    c["lockstep_minus_mil_pct"] = diff;
-    mil[bench::ToString(r.controller)] = c;
-  }
-  j["model_in_the_loop"] = mil;
+  j["model_in_the_loop"] = report::CompareWithMil(config, results);
   bench::WriteJson(j, options.out_dir + "/summary.json");
   return j;
-}
-
-void PrintMilComparison(std::ostream& out, const nlohmann::json& summary) {
-  if (!summary.contains("model_in_the_loop")) return;
-  out << "lockstep vs model-in-the-loop (same seed): sigma difference in %\n";
-  for (const auto& [name, c] : summary["model_in_the_loop"].items()) {
-    char line[160];
-    const auto& d = c["lockstep_minus_mil_pct"];
-    std::snprintf(line, sizeof line, "  %-9s  mu %+8.4f %%   alpha %+8.4f %%   beta %+8.4f %%\n",
-                  name.c_str(), d[0].get<double>(), d[1].get<double>(), d[2].get<double>());
-    out << line;
-  }
-}
-
-bool RunPlots(const std::string& out_dir) {
-  const std::string cmd = std::string("/usr/bin/python3 ") + kSourceDir +
-                          "/bench/report/scripts/plot_run.py '" + out_dir + "' >'" + out_dir +
-                          "/logs/plots.log' 2>&1";
-  if (std::system(cmd.c_str()) != 0) {
-    std::cerr << "warning: the figures failed, see " << out_dir << "/logs/plots.log\n";
-    return false;
-  }
-  return true;
 }
 
 }  // namespace hgv::launcher

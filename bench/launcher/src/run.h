@@ -10,11 +10,11 @@
 
 #include "hgv/config/bench_config.h"
 #include "hgv/config/scenario_config.h"
+#include "hgv/launcher/bench_summary.h"
 #include "hgv/launcher/child_process.h"
 #include "hgv/launcher/fault_commander.h"
 #include "hgv/launcher/recorder.h"
 #include "hgv/launcher/session.h"
-#include "hgv/launcher/summary_extras.h"
 
 namespace hgv::launcher {
 
@@ -54,6 +54,14 @@ class Run {
   bool StopRequested();
   void StopAll();
   std::string InjectFaults(std::uint32_t run_id, RunStats& stats);
+  // Supervision (supervisor.cc): each returns "" when all is well, else what went wrong.
+  std::string WaitReady(Clock::time_point t0);
+  bool AllReady() const;
+  std::string StartFailure();
+  std::string DiedBeforeStart(const Participant& p);
+  std::string NotReadyReport() const;
+  std::string Supervise(const std::string& tag, std::uint64_t steps);
+  std::string StallReport(std::uint64_t step) const;
 
   const bench::ScenarioConfig& config_;
   const bench::BenchConfig& bench_;
@@ -65,6 +73,9 @@ class Run {
   std::vector<Participant> parts_;
   bool interrupted_ = false;
 };
+
+// The control steps of the scenario: what a run is asked for, and what an incomplete one missed.
+std::uint64_t PlannedSteps(const bench::ScenarioConfig& config);
 
 // Real-time mode: where participant `name` of run `tag` leaves its latency hops and figures.
 std::string LatencyLogPath(const std::string& out_dir, const std::string& name,

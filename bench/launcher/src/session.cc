@@ -4,116 +4,25 @@
 
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <vector>
 
-#include "hgv/launcher/can_setup.h"
-#include "hgv/launcher/child_process.h"
 #include "executables.h"
+#include "hgv/launcher/bench_summary.h"
+#include "hgv/launcher/can_setup.h"
 #include "hgv/launcher/fault_commander.h"
-#include "hgv/report/report.h"
-#include "hgv/can/bus_factory.h"
-#include "hgv/node/bench_node.h"
+#include "hgv/launcher/host_can.h"
 #include "hgv/launcher/recorder.h"
-#include "hgv/report/run_latency.h"
-#include "hgv/launcher/summary_extras.h"
+#include "hgv/report/mil_comparison.h"
+#include "hgv/report/report.h"
 #include "run.h"
+#include "session_report.h"
 
 namespace hgv::launcher {
 
-namespace fs = std::filesystem;
-
-namespace {
-
-// The control steps of the scenario: what a run is asked for, and what an incomplete one missed.
 std::uint64_t PlannedSteps(const bench::ScenarioConfig& config) {
   return static_cast<std::uint64_t>(std::lround(config.duration_s / config.steps.control_period_s));
-}
-
-}  // namespace
-
-bool Run::StopRequested() {
-  if (dds::StopSignalled()) interrupted_ = true;
-  if (!options_.stop_file.empty() && fs::exists(options_.stop_file)) interrupted_ = true;
-  return interrupted_;
-}
-
-// A participant that died, failed or fell silent, or "" if all are well.
-std::string Run::CheckHealth(bool running) {
-  for (auto& p : parts_) {
-    if (p.process && !p.process->Running()) {
-      return "participant '" + p.name + "' (pid " + std::to_string(p.process->pid()) + ") " +
-             p.process->ExitDescription() + (running ? " during the run" : " before the start") +
-             "; its log: " + p.process->log_path();
-    }
-  }
-  const auto now = Clock::now();
-  for (const auto& p : parts_) {
-    if (!p.dds) continue;
-    auto it = recorder_.participants().find(p.name);
-    if (it == recorder_.participants().end()) continue;
-    const ParticipantStatus& s = it->second;
-    if (s.state == dds::NodeState::kFailed) {
-      return "participant '" + p.name + "' failed at step " + std::to_string(s.step) + ": " +
-             s.detail;
-    }
-    if (Seconds(now - s.last_heard) > bench_.supervision.silence_timeout_s) {
-      return "participant '" + p.name + "' fell silent: no heartbeat for " +
-             std::to_string(Seconds(now - s.last_heard)) + " s (last at step " +
-             std::to_string(s.step) + ", " + dds::ToString(s.state) + ")";
-    }
-  }
-  const std::string dds_errors = recorder_.DdsErrors();
-  if (!dds_errors.empty()) return "launcher: " + dds_errors;
-  return "";
-}
-
-void Run::StopAll() {
-  recorder_.SendStop();
-  // DDS nodes leave on the stop command; the rest (servo emulator, candump) on SIGTERM.
-  for (auto& p : parts_) {
-    if (p.process && p.dds) p.process->WaitExit(std::chrono::milliseconds(10000));
-  }
-  for (auto& p : parts_) {
-    if (p.process) p.process->Terminate(std::chrono::milliseconds(3000));
-  }
-}
-
-// bench.faults.injection: bridge. Sends each surface's fault and waits, supervising, until the
-// bridge has acknowledged all three: a refusal, a dead participant or no answer within
-// start_timeout_s stops the start. Returns "" when every fault is in place.
-std::string Run::InjectFaults(std::uint32_t run_id, RunStats& stats) {
-  faults_->Send(run_id, config_.faults);
-  const auto deadline =
-      Clock::now() + std::chrono::duration<double>(bench_.supervision.start_timeout_s);
-  std::string error;
-  while (error.empty()) {
-    recorder_.Poll();
-    faults_->Poll();
-    if (faults_->complete()) break;
-    if (StopRequested()) error = "interrupted before the start";
-    if (error.empty()) error = CheckHealth(false);
-    if (error.empty() && !faults_->error().empty()) error = "launcher: " + faults_->error();
-    if (error.empty() && Clock::now() > deadline) {
-      error = "the bridge did not acknowledge the fault commands within " +
-              std::to_string(bench_.supervision.start_timeout_s) + " s: " + faults_->Missing();
-    }
-    recorder_.wakeup().WaitFor(std::chrono::milliseconds(20), [] { return false; });
-  }
-  stats.fault_injection = faults_->Summary();
-  if (error.empty() && !faults_->Rejections().empty()) {
-    error = "the bridge refused the scenario's fault: " + faults_->Rejections();
-  }
-  if (error.empty()) {
-    std::cout << "faults acknowledged by the bridge (command path):";
-    for (const auto& [surface, s] : stats.fault_injection["surfaces"].items()) {
-      std::cout << " " << surface << " " << s["applied"]["mode"].get<std::string>();
-    }
-    std::cout << "\n" << std::flush;
-  }
-  return error;
 }
 
 std::string Run::Execute(std::uint32_t run_id, bench::ControllerKind kind, RunStats& stats) {
@@ -126,72 +35,7 @@ std::string Run::Execute(std::uint32_t run_id, bench::ControllerKind kind, RunSt
   } catch (const std::exception& e) {
     error = e.what();
   }
-
-  // Discovery and matching: every DDS participant says it is ready (all its readers and writers
-  // matched), and the launcher's own readers are matched. No fixed sleeps.
-  const auto ready = [&] {
-    if (!recorder_.recorder_matched()) return false;
-    for (const auto& p : parts_) {
-      if (!p.dds) continue;
-      auto it = recorder_.participants().find(p.name);
-      if (it == recorder_.participants().end() || it->second.state != dds::NodeState::kReady) {
-        return false;
-      }
-    }
-    return true;
-  };
-  const auto start_deadline =
-      t0 + std::chrono::duration<double>(bench_.supervision.start_timeout_s);
-  while (error.empty()) {
-    recorder_.Poll();
-    if (ready()) break;
-    if (StopRequested()) {
-      error = "interrupted before the start";
-      break;
-    }
-    // Before the start a participant is not silent yet, only not ready. One that failed (QoS that
-    // cannot match, a CAN interface missing) says why in its last heartbeat.
-    for (const auto& [name, s] : recorder_.participants()) {
-      if (error.empty() && s.state == dds::NodeState::kFailed) {
-        error = "participant '" + name + "' failed before the start: " + s.detail;
-      }
-    }
-    if (error.empty() && !recorder_.DdsErrors().empty()) {
-      error = "launcher: QoS cannot match: " + recorder_.DdsErrors();
-    }
-    for (auto& p : parts_) {
-      if (error.empty() && p.process && !p.process->Running()) {
-        error = "participant '" + p.name + "' " + p.process->ExitDescription() +
-                " before the start; its log: " + p.process->log_path();
-        // Its failure heartbeat may still be on its way: wait briefly for the reason.
-        recorder_.wakeup().WaitFor(std::chrono::milliseconds(500), [&] {
-          recorder_.Poll();
-          auto it = recorder_.participants().find(p.name);
-          return it != recorder_.participants().end() &&
-                 it->second.state == dds::NodeState::kFailed;
-        });
-        auto it = recorder_.participants().find(p.name);
-        if (it != recorder_.participants().end() && it->second.state == dds::NodeState::kFailed) {
-          error += " (it said: " + it->second.detail + ")";
-        }
-      }
-    }
-    if (error.empty() && Clock::now() > start_deadline) {
-      error = "not ready within " + std::to_string(bench_.supervision.start_timeout_s) + " s:";
-      for (const auto& p : parts_) {
-        if (!p.dds) continue;
-        auto it = recorder_.participants().find(p.name);
-        if (it == recorder_.participants().end()) {
-          error += " '" + p.name + "' never heard;";
-        } else if (it->second.state != dds::NodeState::kReady) {
-          error += " '" + p.name + "' " + dds::ToString(it->second.state) + " (" +
-                   it->second.detail + ");";
-        }
-      }
-      if (!recorder_.recorder_matched()) error += " the recorder has no plant/controller match;";
-    }
-    recorder_.wakeup().WaitFor(std::chrono::milliseconds(50), [] { return false; });
-  }
+  if (error.empty()) error = WaitReady(t0);
   if (error.empty() && faults_ != nullptr) error = InjectFaults(run_id, stats);
   stats.ready_s = Seconds(Clock::now() - t0);
 
@@ -205,40 +49,7 @@ std::string Run::Execute(std::uint32_t run_id, bench::ControllerKind kind, RunSt
                                          : std::string())
               << "\n"
               << std::flush;
-    std::uint64_t last_progress = 0;
-    auto last_progress_time = Clock::now();
-    auto last_print = Clock::now();
-    while (true) {
-      recorder_.Poll();
-      if (recorder_.complete()) break;
-      if (StopRequested()) {
-        error = "interrupted at step " + std::to_string(recorder_.steps_recorded());
-        break;
-      }
-      error = CheckHealth(true);
-      if (!error.empty()) break;
-      const auto now = Clock::now();
-      if (recorder_.steps_recorded() != last_progress) {
-        last_progress = recorder_.steps_recorded();
-        last_progress_time = now;
-      } else if (Seconds(now - last_progress_time) > bench_.supervision.step_timeout_s) {
-        error = "lockstep stalled at step " + std::to_string(last_progress) + " for " +
-                std::to_string(bench_.supervision.step_timeout_s) + " s; last steps:";
-        for (const auto& [name, s] : recorder_.participants()) {
-          error += " " + name + " " + std::to_string(s.step);
-        }
-        break;
-      }
-      if (Seconds(now - last_print) > 5.0) {
-        last_print = now;
-        std::cout << tag << ": step " << last_progress << "/" << steps << " ("
-                  << static_cast<int>(100.0 * last_progress / steps) << " %), "
-                  << static_cast<int>(Seconds(now - t_start)) << " s\n"
-                  << std::flush;
-      }
-      recorder_.wakeup().WaitFor(std::chrono::milliseconds(50),
-                                 [&] { return recorder_.complete(); });
-    }
+    error = Supervise(tag, steps);
   }
   stats.run_s = Seconds(Clock::now() - t_start);
   StopAll();
@@ -261,8 +72,7 @@ int AutoDomain() {
 int RunSession(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
                const SessionOptions& options) {
   const bool can = bench.actuator_path == bench::ActuatorPath::kCan;
-  if (can && bench.can.backend == "socketcan" &&
-      !fs::exists("/sys/class/net/" + bench.can.interface)) {
+  if (can && bench.can.backend == "socketcan" && !CanInterfaceExists(bench.can.interface)) {
     std::cerr << "error: CAN interface " << bench.can.interface << " does not exist here\n";
     return 1;
   }
@@ -312,60 +122,14 @@ int RunSession(const bench::ScenarioConfig& config, const bench::BenchConfig& be
   const nlohmann::json summary =
       WriteSummary(config, bench, options, results, stats, domain, wall_s);
   const can::BusConfig bus = BridgeBus(bench);
-  std::cout << "scenario " << config.name << " (" << config.source_path << "), "
-            << config.duration_s << " s, noise seed " << config.seed << ", " << bench.mode
-            << " over DDS"
-            << (can ? " and CAN (" + can::DescribeBus(bus) + ")"
-                    : std::string(" (actuators in the plant)"))
-            << ", " << options.environment << ", " << wall_s << " s wall\n";
-  // A run that recorded nothing has no sigma; one that ended early has one over what it ran.
-  std::vector<bench::RunResult> recorded;
-  for (const bench::RunResult& r : results) {
-    if (r.control_steps > 0) recorded.push_back(r);
-  }
-  if (recorded.empty()) {
-    std::cout << "no step was recorded: no sigma table\n";
-  } else {
-    bench::PrintSigmaTable(std::cout, recorded);
-  }
-  const std::uint64_t planned = PlannedSteps(config);
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    if (!stats[i].error.empty() && results[i].control_steps > 0) {
-      std::cout << "WARNING: the " << bench::ToString(results[i].controller)
-                << " run is incomplete: its sigma covers " << results[i].control_steps << " of "
-                << planned << " steps\n";
-    }
-  }
+  PrintSessionLine(config, bench, options, bus, wall_s);
+  PrintSigmas(config, results, stats);
   if (bench.realtime_mode()) {
-    // Every hop of every run, merged: latency.json, the histogram dump and PNG, the table.
-    std::vector<latency::RunLatencyFiles> files;
-    for (const RunStats& s : stats) {
-      const std::string tag = bench::ToString(s.controller);
-      latency::RunLatencyFiles f{tag, {}, RtStatsPath(options.out_dir, "plant", tag), {}};
-      for (const char* name : {"plant", "controller", "bridge", "servo"}) {
-        f.logs.push_back(LatencyLogPath(options.out_dir, name, tag));
-      }
-      for (const char* name : {"controller", "bridge"}) {
-        f.other_stats.push_back(RtStatsPath(options.out_dir, name, tag));
-      }
-      files.push_back(f);
-    }
-    latency::RunLatencyOptions lo;
-    lo.out_dir = options.out_dir;
-    lo.plot_script = std::string(kSourceDir) + "/bench/report/scripts/latency_log.py";
-    lo.extra = {{"can_backend", can ? can::DescribeBus(bus) : std::string("none")},
-                {"environment", options.environment},
-                {"mode", bench.mode},
-                {"rate_hz", bench.realtime.plant.rate_hz}};
-    try {
-      latency::WriteRunLatency(files, lo, std::cout);
-    } catch (const std::exception& e) {
-      std::cerr << "error: latency report: " << e.what() << "\n";
-      if (error.empty()) error = e.what();
-    }
+    const std::string latency_error = MergeRunLatency(bench, options, bus, stats);
+    if (error.empty()) error = latency_error;
   }
-  PrintMilComparison(std::cout, summary);
-  if (error.empty()) RunPlots(options.out_dir);
+  report::PrintMilComparison(std::cout, summary);
+  if (error.empty()) DrawRunFigures(options.out_dir);
   std::cout << "results in " << options.out_dir << "/\n";
   if (interrupted) return 130;
   return error.empty() ? 0 : 1;

@@ -1,50 +1,20 @@
 #include "hgv/launcher/uml_guest.h"
 
-#include <sys/socket.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 
-#include "hgv/launcher/child_process.h"
 #include "executables.h"
-#include "hgv/node/bench_node.h"
+#include "hgv/launcher/child_process.h"
+#include "hgv/realtime/stop_signal.h"
+#include "hgv/report/repo_script.h"
 
 namespace hgv::launcher {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-#ifndef AF_CAN
-#define AF_CAN 29
-#endif
-
-bool KernelHasCan() {
-  const int fd = socket(AF_CAN, SOCK_RAW, 1 /* CAN_RAW */);
-  if (fd < 0) return false;
-  close(fd);
-  return true;
-}
-
-std::string Quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-}  // namespace
-
-bool HostHasCanInterface(const std::string& interface) {
-  if (fs::exists("/sys/class/net/" + interface)) return true;
-  if (geteuid() != 0 || !KernelHasCan()) return false;
-  // Root on a kernel with CAN: try to make a vcan (fails harmlessly without the module).
-  const std::string cmd = "(modprobe vcan || true) >/dev/null 2>&1; ip link add dev " + interface +
-                          " type vcan >/dev/null 2>&1 && ip link set up " + interface;
-  return std::system(cmd.c_str()) == 0 && fs::exists("/sys/class/net/" + interface);
-}
+using report::ShellQuote;
 
 int RunInsideUml(const bench::BenchConfig& bench, const std::string& config_path,
                  const std::string& out_dir) {
@@ -71,12 +41,13 @@ int RunInsideUml(const bench::BenchConfig& bench, const std::string& config_path
       << iface << " type vcan && ip link set up " << iface
       << "\n"
          "cd "
-      << Quote(fs::current_path().string()) << "\n"
-      << Quote(kSelfExe) << " " << Quote(fs::absolute(config_path).string()) << " --out "
-      << Quote(fs::absolute(out_dir).string()) << " --inside-uml --stop-file " << Quote(stop)
+      << ShellQuote(fs::current_path().string()) << "\n"
+      << ShellQuote(kSelfExe) << " " << ShellQuote(fs::absolute(config_path).string()) << " --out "
+      << ShellQuote(fs::absolute(out_dir).string()) << " --inside-uml --stop-file "
+      << ShellQuote(stop)
       << "\n"
          "echo $? > "
-      << Quote(status)
+      << ShellQuote(status)
       << "\n"
          "sync\n"
          "poweroff -f\n";
@@ -94,7 +65,7 @@ int RunInsideUml(const bench::BenchConfig& bench, const std::string& config_path
       "", uml_dir + "/console_err.log");
   bool asked_to_stop = false;
   while (uml.Running()) {
-    if (dds::StopSignalled() && !asked_to_stop) {
+    if (realtime::StopSignalled() && !asked_to_stop) {
       asked_to_stop = true;
       std::ofstream(stop) << "stop\n";
       std::cout << "stopping the bench inside user-mode Linux...\n" << std::flush;

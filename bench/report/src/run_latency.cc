@@ -1,8 +1,5 @@
 #include "hgv/report/run_latency.h"
 
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -11,6 +8,7 @@
 #include "hgv/realtime/latency_recorder.h"
 #include "hgv/realtime/latency_report.h"
 #include "hgv/realtime/rt_stats.h"
+#include "hgv/report/repo_script.h"
 
 namespace hgv::latency {
 
@@ -102,13 +100,12 @@ nlohmann::json WriteRunLatency(const std::vector<RunLatencyFiles>& runs,
   summary << "latency (" << runs.size() << " run" << (runs.size() == 1 ? "" : "s")
           << ", CLOCK_MONOTONIC on this host):\n";
   realtime::PrintLatencySummary(summary, all, timing);
-  if (!options.plot_script.empty() && all.loop().count() > 0) {
+  if (options.plot && all.loop().count() > 0) {
     const std::string png = options.out_dir + "/latency_hist.png";
-    const std::string cmd = "/usr/bin/python3 '" + options.plot_script + "' plot --hist '" + hist +
-                            "' --out '" + png + "' >/dev/null 2>&1";
-    const int rc = std::system(cmd.c_str());
-    if (rc != 0 || !fs::exists(png)) {
-      summary << "warning: the latency histogram PNG was not drawn (" << cmd << ")\n";
+    const report::ScriptRun plot = report::RunRepoScript(
+        "bench/report/scripts/latency_log.py", {"plot", "--hist", hist, "--out", png}, "/dev/null");
+    if (!plot.ok() || !fs::exists(png)) {
+      summary << "warning: the latency histogram PNG was not drawn (" << plot.command << ")\n";
     }
   }
   return latency;

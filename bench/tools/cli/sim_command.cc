@@ -5,11 +5,12 @@
 #include <memory>
 #include <thread>
 
-#include "run_folder.h"
+#include "hgv/config/scenario_config.h"
 #include "hgv/mil/closed_loop.h"
 #include "hgv/mil/monte_carlo.h"
+#include "hgv/report/repo_script.h"
 #include "hgv/report/report.h"
-#include "hgv/config/scenario_config.h"
+#include "hgv/report/run_folder.h"
 
 namespace hgv::bench::cli {
 
@@ -24,10 +25,19 @@ struct SimArgs {
   bool plots = true;
 };
 
+// bench/report/scripts/plot_run.py on the folder; a failure is a warning (the numbers stand).
+void DrawFigures(const std::string& dir) {
+  const report::ScriptRun plot = report::RunRepoScript("bench/report/scripts/plot_run.py", {dir});
+  if (!plot.ok()) {
+    std::cerr << "warning: figures not made: '" << plot.command << "' exited with " << plot.status
+              << " (is python3-matplotlib installed?)\n";
+  }
+}
+
 int RunSim(const SimArgs& args) {
   const ScenarioConfig config = LoadScenarioConfig(args.config);
-  const std::string dir = MakeRunFolder(args.out, config.name);
-  CopyFile(args.config, dir + "/config.yaml");
+  const std::string dir = report::MakeRunFolder(args.out, config.name);
+  report::CopyFile(args.config, dir + "/config.yaml");
 
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<RunResult> results;
@@ -44,9 +54,8 @@ int RunSim(const SimArgs& args) {
   PrintSigmaTable(std::cout, results);
 
   if (args.monte_carlo > 0) {
-    const int threads = args.threads > 0
-                            ? args.threads
-                            : std::max(1u, std::thread::hardware_concurrency());
+    const int threads =
+        args.threads > 0 ? args.threads : std::max(1u, std::thread::hardware_concurrency());
     const auto t1 = std::chrono::steady_clock::now();
     const MonteCarloSummary mc = RunMonteCarlo(config, args.monte_carlo, args.seed, threads);
     const double mc_s =
@@ -60,9 +69,7 @@ int RunSim(const SimArgs& args) {
   }
   summary["wall_time_single_runs_s"] = single_s;
   WriteJson(summary, dir + "/summary.json");
-  if (args.plots) {
-    RunPlotScript("plot_run.py", dir);
-  }
+  if (args.plots) DrawFigures(dir);
   std::cout << "results in " << dir << "/ (summary.json, history_*.csv"
             << (args.monte_carlo > 0 ? ", monte_carlo.csv" : "") << (args.plots ? ", *.png" : "")
             << ")\n";

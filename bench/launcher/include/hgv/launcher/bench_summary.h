@@ -1,18 +1,17 @@
 #pragma once
-// What the distributed bench adds to the model-in-the-loop runner's summary.json: mode,
-// environment and CAN interface, per-run timing and errors, and the same scenario re-run by the
-// model-in-the-loop runner for comparison (the difference is the CAN quantization).
+// The distributed bench's summary.json: the model-in-the-loop runner's summary of what was
+// recorded, plus mode, environment and CAN interface, per-run timing and errors, and the same
+// scenario re-run by the model-in-the-loop runner for comparison (hgv/report/mil_comparison.h).
 
 #include <map>
-#include <ostream>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "hgv/config/bench_config.h"
-#include "hgv/mil/closed_loop.h"
 #include "hgv/launcher/session.h"
+#include "hgv/mil/closed_loop.h"
 
 namespace hgv::launcher {
 
@@ -32,11 +31,5 @@ nlohmann::json WriteSummary(const bench::ScenarioConfig& config, const bench::Be
                             const SessionOptions& options,
                             const std::vector<bench::RunResult>& results,
                             const std::vector<RunStats>& stats, int domain_id, double wall_s);
-
-// The lockstep-vs-model-in-the-loop table.
-void PrintMilComparison(std::ostream& out, const nlohmann::json& summary);
-
-// bench/report/scripts/plot_run.py on the folder (the model-in-the-loop runner's figures).
-bool RunPlots(const std::string& out_dir);
 
 }  // namespace hgv::launcher

@@ -11,9 +11,6 @@
 
 namespace hgv::launcher {
 
-// True if `interface` exists on this machine or could be created here (root and a vcan module).
-bool HostHasCanInterface(const std::string& interface);
-
 // Boots the guest and runs `hil_launcher <config> --out <out_dir> --inside-uml` in it. Ctrl-C on
 // the host asks the guest to stop through a stop file. Returns the inner launcher's exit code.
 int RunInsideUml(const bench::BenchConfig& bench, const std::string& config_path,

@@ -16,15 +16,15 @@
 namespace hgv::latency {
 
 struct RunLatencyFiles {
-  std::string tag;                        // e.g. "proposed"
-  std::vector<std::string> logs;          // latency logs of the run (missing files are skipped)
-  std::string plant_stats;                // rt_plant_<tag>.json with "scheduler" (may be absent)
-  std::vector<std::string> other_stats;   // rt_<participant>_<tag>.json, copied under "participants"
+  std::string tag;                       // e.g. "proposed"
+  std::vector<std::string> logs;         // latency logs of the run (missing files are skipped)
+  std::string plant_stats;               // rt_plant_<tag>.json with "scheduler" (may be absent)
+  std::vector<std::string> other_stats;  // rt_<participant>_<tag>.json, copied under "participants"
 };
 
 struct RunLatencyOptions {
   std::string out_dir;
-  std::string plot_script;  // latency_log.py; empty: no PNG
+  bool plot = false;  // draw latency_hist.png (bench/report/scripts/latency_log.py)
   nlohmann::json extra = nlohmann::json::object();
 };
 

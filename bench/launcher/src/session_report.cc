@@ -1,0 +1,85 @@
+#include "session_report.h"
+
+#include <iostream>
+
+#include "hgv/can/bus_factory.h"
+#include "hgv/report/repo_script.h"
+#include "hgv/report/report.h"
+#include "hgv/report/run_latency.h"
+#include "run.h"
+
+namespace hgv::launcher {
+
+void PrintSessionLine(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
+                      const SessionOptions& options, const can::BusConfig& bus, double wall_s) {
+  const bool can = bench.actuator_path == bench::ActuatorPath::kCan;
+  std::cout << "scenario " << config.name << " (" << config.source_path << "), "
+            << config.duration_s << " s, noise seed " << config.seed << ", " << bench.mode
+            << " over DDS"
+            << (can ? " and CAN (" + can::DescribeBus(bus) + ")"
+                    : std::string(" (actuators in the plant)"))
+            << ", " << options.environment << ", " << wall_s << " s wall\n";
+}
+
+void PrintSigmas(const bench::ScenarioConfig& config, const std::vector<bench::RunResult>& results,
+                 const std::vector<RunStats>& stats) {
+  // A run that recorded nothing has no sigma; one that ended early has one over what it ran.
+  std::vector<bench::RunResult> recorded;
+  for (const bench::RunResult& r : results) {
+    if (r.control_steps > 0) recorded.push_back(r);
+  }
+  if (recorded.empty()) {
+    std::cout << "no step was recorded: no sigma table\n";
+  } else {
+    bench::PrintSigmaTable(std::cout, recorded);
+  }
+  const std::uint64_t planned = PlannedSteps(config);
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    if (!stats[i].error.empty() && results[i].control_steps > 0) {
+      std::cout << "WARNING: the " << bench::ToString(results[i].controller)
+                << " run is incomplete: its sigma covers " << results[i].control_steps << " of "
+                << planned << " steps\n";
+    }
+  }
+}
+
+std::string MergeRunLatency(const bench::BenchConfig& bench, const SessionOptions& options,
+                            const can::BusConfig& bus, const std::vector<RunStats>& stats) {
+  const bool can = bench.actuator_path == bench::ActuatorPath::kCan;
+  std::vector<latency::RunLatencyFiles> files;
+  for (const RunStats& s : stats) {
+    const std::string tag = bench::ToString(s.controller);
+    latency::RunLatencyFiles f{tag, {}, RtStatsPath(options.out_dir, "plant", tag), {}};
+    for (const char* name : {"plant", "controller", "bridge", "servo"}) {
+      f.logs.push_back(LatencyLogPath(options.out_dir, name, tag));
+    }
+    for (const char* name : {"controller", "bridge"}) {
+      f.other_stats.push_back(RtStatsPath(options.out_dir, name, tag));
+    }
+    files.push_back(f);
+  }
+  latency::RunLatencyOptions lo;
+  lo.out_dir = options.out_dir;
+  lo.plot = true;
+  lo.extra = {{"can_backend", can ? can::DescribeBus(bus) : std::string("none")},
+              {"environment", options.environment},
+              {"mode", bench.mode},
+              {"rate_hz", bench.realtime.plant.rate_hz}};
+  try {
+    latency::WriteRunLatency(files, lo, std::cout);
+  } catch (const std::exception& e) {
+    std::cerr << "error: latency report: " << e.what() << "\n";
+    return e.what();
+  }
+  return "";
+}
+
+void DrawRunFigures(const std::string& out_dir) {
+  const report::ScriptRun plot = report::RunRepoScript("bench/report/scripts/plot_run.py",
+                                                       {out_dir}, out_dir + "/logs/plots.log");
+  if (!plot.ok()) {
+    std::cerr << "warning: the figures failed, see " << out_dir << "/logs/plots.log\n";
+  }
+}
+
+}  // namespace hgv::launcher
