@@ -12,53 +12,51 @@
 
 namespace {
 
+struct LoopProbeOptions {
+  double rate_hz = 1000.0;
+  double seconds = 10.0;
+  double grace_s = 0.2;
+  double work_us = 0.0;
+  uint64_t slow_every = 0;  // slow down every Nth cycle (0: never)
+  double slow_us = 0.0;
+  hgv::realtime::RealtimeOptions rt;
+  std::string json_path;
+};
+
 void BusyFor(const hgv::realtime::Clock& clock, int64_t ns) {
   const int64_t end = clock.NowNs() + ns;
   while (clock.NowNs() < end) {
   }
 }
 
-}  // namespace
+class LoopProbe {
+ public:
+  explicit LoopProbe(LoopProbeOptions o) : o_(std::move(o)) {}
 
-int main(int argc, char** argv) {
-  CLI::App app{"Periodic-loop timing probe"};
-  double rate_hz = 1000.0;
-  double seconds = 10.0;
-  double grace_s = 0.2;
-  double work_us = 0.0;
-  uint64_t slow_every = 0;
-  double slow_us = 0.0;
-  hgv::realtime::RealtimeOptions rt;
-  std::string json_path;
-  app.add_option("--rate", rate_hz, "loop rate [Hz]")->check(CLI::PositiveNumber);
-  app.add_option("--seconds", seconds, "run time [s]")->check(CLI::PositiveNumber);
-  app.add_option("--grace", grace_s, "start-up grace period [s]")->check(CLI::NonNegativeNumber);
-  app.add_option("--work-us", work_us, "busy work per cycle [us]");
-  app.add_option("--slow-every", slow_every, "slow down every Nth cycle (0: never)");
-  app.add_option("--slow-us", slow_us, "extra busy work of a slowed cycle [us]");
-  app.add_option("--fifo", rt.fifo_priority, "SCHED_FIFO priority (0: off)");
-  app.add_option("--cpu", rt.cpu_affinity, "CPU affinity");
-  app.add_flag("!--no-mlock", rt.lock_memory, "do not lock memory");
-  app.add_option("--json", json_path, "write the figures as JSON here");
-  CLI11_PARSE(app, argc, argv);
-  try {
-    const hgv::realtime::RealtimeReport report = hgv::realtime::ApplyRealtimeOptions(rt);
+  void Run() {
+    const hgv::realtime::RealtimeReport report = hgv::realtime::ApplyRealtimeOptions(o_.rt);
     std::cout << "real-time set-up: " << report.Summary() << "\n";
     hgv::realtime::MonotonicClock clock;
-    const int64_t period_ns = static_cast<int64_t>(1e9 / rate_hz);
-    hgv::realtime::PeriodicScheduler s(clock, {period_ns, static_cast<int64_t>(grace_s * 1e9)});
-    const int64_t end_ns = clock.NowNs() + static_cast<int64_t>((seconds + grace_s) * 1e9);
+    const int64_t period_ns = static_cast<int64_t>(1e9 / o_.rate_hz);
+    hgv::realtime::PeriodicScheduler s(clock, {period_ns, static_cast<int64_t>(o_.grace_s * 1e9)});
+    const int64_t end_ns = clock.NowNs() + static_cast<int64_t>((o_.seconds + o_.grace_s) * 1e9);
     s.Start();
     for (;;) {
       const hgv::realtime::Cycle c = s.WaitNextCycle();
       if (c.wake_ns >= end_ns) break;
-      int64_t work = static_cast<int64_t>(work_us * 1e3);
-      if (slow_every > 0 && c.release_index % slow_every == slow_every - 1) {
-        work += static_cast<int64_t>(slow_us * 1e3);
+      int64_t work = static_cast<int64_t>(o_.work_us * 1e3);
+      if (o_.slow_every > 0 && c.release_index % o_.slow_every == o_.slow_every - 1) {
+        work += static_cast<int64_t>(o_.slow_us * 1e3);
       }
       if (work > 0) BusyFor(clock, work);
     }
     s.Finish();
+    Report(report, s, period_ns);
+  }
+
+ private:
+  void Report(const hgv::realtime::RealtimeReport& report,
+              const hgv::realtime::PeriodicScheduler& s, int64_t period_ns) const {
     const hgv::realtime::SchedulerStats& st = s.stats();
     hgv::realtime::PrintSummaryHeader(std::cout);
     hgv::realtime::PrintSummaryRow(std::cout, "wake-up lateness", s.lateness());
@@ -70,18 +68,40 @@ int main(int argc, char** argv) {
                               : 0.0)
               << " %; grace: " << st.grace_overruns << " overruns, " << st.grace_missed_releases
               << " missed\n";
-    if (!json_path.empty()) {
-      nlohmann::json j;
-      j["realtime_setup"] = report.Summary();
-      j["period_us"] = period_ns / 1000.0;
-      j["cycles"] = st.releases;
-      j["deadline_misses"] = st.deadline_misses();
-      j["overruns"] = st.overruns;
-      j["missed_releases"] = st.missed_releases;
-      j["grace"] = {{"overruns", st.grace_overruns}, {"missed_releases", st.grace_missed_releases}};
-      j["wake_lateness_us"] = hgv::realtime::SummaryJsonUs(s.lateness());
-      hgv::realtime::WriteJsonFile(json_path, j);
-    }
+    if (o_.json_path.empty()) return;
+    nlohmann::json j;
+    j["realtime_setup"] = report.Summary();
+    j["period_us"] = period_ns / 1000.0;
+    j["cycles"] = st.releases;
+    j["deadline_misses"] = st.deadline_misses();
+    j["overruns"] = st.overruns;
+    j["missed_releases"] = st.missed_releases;
+    j["grace"] = {{"overruns", st.grace_overruns}, {"missed_releases", st.grace_missed_releases}};
+    j["wake_lateness_us"] = hgv::realtime::SummaryJsonUs(s.lateness());
+    hgv::realtime::WriteJsonFile(o_.json_path, j);
+  }
+
+  LoopProbeOptions o_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Periodic-loop timing probe"};
+  LoopProbeOptions o;
+  app.add_option("--rate", o.rate_hz, "loop rate [Hz]")->check(CLI::PositiveNumber);
+  app.add_option("--seconds", o.seconds, "run time [s]")->check(CLI::PositiveNumber);
+  app.add_option("--grace", o.grace_s, "start-up grace period [s]")->check(CLI::NonNegativeNumber);
+  app.add_option("--work-us", o.work_us, "busy work per cycle [us]");
+  app.add_option("--slow-every", o.slow_every, "slow down every Nth cycle (0: never)");
+  app.add_option("--slow-us", o.slow_us, "extra busy work of a slowed cycle [us]");
+  app.add_option("--fifo", o.rt.fifo_priority, "SCHED_FIFO priority (0: off)");
+  app.add_option("--cpu", o.rt.cpu_affinity, "CPU affinity");
+  app.add_flag("!--no-mlock", o.rt.lock_memory, "do not lock memory");
+  app.add_option("--json", o.json_path, "write the figures as JSON here");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    LoopProbe(std::move(o)).Run();
   } catch (const std::exception& e) {
     std::cerr << "hgv_rt_loop_probe: " << e.what() << "\n";
     return 1;
