@@ -11,20 +11,18 @@
 
 #include "hgv/can/can_mapping_loader.h"
 #include "hgv/can/emulator_config.h"
+#include "support/files.h"
 
 namespace hgv::can {
 namespace {
 
 const std::string kShipped = std::string(HGV_SOURCE_DIR) + "/config/can/emulated_servos.yaml";
 
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using test::ReadText;
 
 // Writes the shipped config with `from` replaced by `to` and returns the loader's error text.
 std::string ErrorWith(const std::string& from, const std::string& to) {
-  std::string text = ReadFile(kShipped);
+  std::string text = ReadText(kShipped);
   const size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   if (at == std::string::npos) return "";

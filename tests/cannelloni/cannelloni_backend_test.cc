@@ -8,7 +8,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <string>
 
@@ -18,6 +17,7 @@
 #include "hgv/can/emulator_config.h"
 #include "hgv/can/servo_bridge.h"
 #include "hgv/can/servo_emulator.h"
+#include "support/files.h"
 
 namespace hgv::can {
 namespace {
@@ -26,16 +26,11 @@ using std::chrono::milliseconds;
 
 const std::string kShipped = std::string(HGV_SOURCE_DIR) + "/config/can/emulated_servos.yaml";
 
-std::string ReadFile(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using test::ReadText;
 
 // The shipped mapping with its bus: section replaced.
 YamlReader MappingWithBus(const std::string& backend, const std::string& interface) {
-  YAML::Node root = YAML::Load(ReadFile(kShipped));
+  YAML::Node root = YAML::Load(ReadText(kShipped));
   root["bus"]["backend"] = backend;
   root["bus"]["interface"] = interface;
   return YamlReader(root, "test.yaml");
@@ -155,7 +150,7 @@ TEST(CannelloniBackend, BridgeAndServosTalkOverUdpWithACandumpLog) {
   servo_bus->Close();
 
   // Both directions in the log: the aileron's command (0x110) and feedback (0x210) frames.
-  const std::string text = ReadFile(log);
+  const std::string text = ReadText(log);
   int commands = 0, feedbacks = 0;
   std::istringstream lines(text);
   for (std::string line; std::getline(lines, line);) {

@@ -2,20 +2,16 @@
 // what lockstep needs of the rest of the scenario.
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <regex>
-#include <sstream>
 
 #include "hgv/config/bench_config.h"
+#include "support/files.h"
 
 namespace hgv::bench {
 namespace {
 
 std::string Paper() {
-  std::ifstream f(std::string(HGV_SOURCE_DIR) + "/config/paper.yaml");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
+  return test::ReadText(std::string(HGV_SOURCE_DIR) + "/config/paper.yaml");
 }
 
 // The file lives in config/, so the relative defaults resolve to the repository's files.

@@ -3,11 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <regex>
-#include <sstream>
 
 #include "hgv/config/scenario_config.h"
+#include "support/files.h"
 
 namespace hgv::bench {
 namespace {
@@ -15,10 +14,7 @@ namespace {
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 std::string PaperText() {
-  std::ifstream in(std::string(HGV_SOURCE_DIR) + "/config/paper.yaml");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return test::ReadText(std::string(HGV_SOURCE_DIR) + "/config/paper.yaml");
 }
 
 // Replaces the first match of `pattern` in the paper config.

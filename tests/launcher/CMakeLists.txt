@@ -21,7 +21,6 @@ foreach(t launcher_host_test launcher_can_host_test launcher_vcan_test realtime_
   hgv_add_test(${t} LABEL ${label} TIMEOUT 600
     SOURCES ${t}.cc
     LIBS hgv_report)
-  target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${t} PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                           HGV_TEST_WORK_DIR="${HGV_LAUNCHER_TEST_WORK}"
                                           HGV_LAUNCHER_EXE="$<TARGET_FILE:hil_launcher>")

@@ -6,14 +6,14 @@
 // with the same hops of the unslowed run of the same test binary, by ratio.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <yaml-cpp/yaml.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+
+#include "support/launcher_harness.h"
 
 namespace {
 
@@ -50,14 +50,12 @@ nlohmann::json RunBench(const std::string& name, bool slow) {
   fs::remove_all(dir);
   const std::string config = WriteConfig(dir, slow);
   const std::string out = dir + "/run";
-  const std::string cmd = std::string(HGV_LAUNCHER_EXE) + " '" + config + "' --out '" + out +
-                          "' > '" + dir + "/launcher.log' 2>&1";
-  const int rc = std::system(cmd.c_str());
-  EXPECT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 0) << cmd << "; see " << dir << "/launcher.log";
-  std::ifstream f(out + "/latency.json");
-  EXPECT_TRUE(f.good()) << out << "/latency.json missing; see " << dir << "/launcher.log";
-  if (!f) return nlohmann::json::object();
-  return nlohmann::json::parse(f);
+  const hgv::test::LauncherRun run = hgv::test::RunLauncher(config, out);
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  const std::string latency = hgv::test::ReadText(out + "/latency.json");
+  EXPECT_FALSE(latency.empty()) << out << "/latency.json missing; see " << out << ".log";
+  if (latency.empty()) return nlohmann::json::object();
+  return nlohmann::json::parse(latency);
 }
 
 class RealtimeRun : public ::testing::Test {

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "hgv/realtime/latency_log.h"
+#include "support/files.h"
 
 namespace hgv::realtime {
 namespace {
@@ -56,8 +57,7 @@ TEST_F(LatencyTools, ReportMergesTheLogsIntoLatencyJson) {
   // The slow hop is the one that shows it.
   EXPECT_DOUBLE_EQ(j["hops"]["bridge_receives_feedback"]["max"].get<double>(), 100.0);
   EXPECT_DOUBLE_EQ(j["hops"]["servo_sends_feedback"]["max"].get<double>(), 10.0);
-  std::ifstream table(dir_ + "table.txt");
-  const std::string text((std::istreambuf_iterator<char>(table)), std::istreambuf_iterator<char>());
+  const std::string text = test::ReadText(dir_ + "table.txt");
   EXPECT_NE(text.find("bridge_receives_feedback"), std::string::npos);
 }
 
@@ -82,8 +82,7 @@ TEST_F(LatencyTools, ReportRejectsABrokenLogNamingIt) {
   const std::string cmd =
       std::string(HGV_LATENCY_REPORT) + " " + dir_ + "junk.lat 2> " + dir_ + "err.txt";
   EXPECT_NE(std::system(cmd.c_str()), 0);
-  std::ifstream err(dir_ + "err.txt");
-  const std::string text((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
+  const std::string text = test::ReadText(dir_ + "err.txt");
   EXPECT_NE(text.find("junk.lat"), std::string::npos) << text;
 }
 

@@ -17,18 +17,9 @@
 #include <thread>
 #include <vector>
 
+#include "support/files.h"
+
 namespace hgv::test {
-
-inline std::string ReadText(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
-inline void WriteText(const std::string& path, const std::string& text) {
-  std::ofstream(path) << text;
-}
 
 // A fresh, empty directory under the build tree for one test.
 inline std::string TestDir(const std::string& name) {
@@ -63,8 +54,8 @@ struct LauncherRun {
   double wall_s = 0.0;
 };
 
-// Runs hil_launcher <config> --out <out>. `while_running(pid)` is called every 20 ms until it
-// returns true (then it is not called again).
+// Runs hil_launcher <config> --out <out>, its output into <out>.log. `while_running(pid)` is called
+// every 20 ms until it returns true (then it is not called again).
 inline LauncherRun RunLauncher(const std::string& config, const std::string& out,
                                const std::function<bool(pid_t)>& while_running = nullptr) {
   const std::string log = out + ".log";
