@@ -5,7 +5,8 @@ include(GoogleTest)
 function(hgv_add_test name)
   cmake_parse_arguments(T "" "LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main hgv_warnings)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} hgv_units GTest::gtest GTest::gtest_main
+                                        hgv_warnings)
   # Shared helpers: #include "support/files.h", "support/launcher_harness.h".
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   if(NOT T_TIMEOUT)

@@ -11,6 +11,7 @@
 
 #include "hgv/can/can_mapping_loader.h"
 #include "hgv/can/emulator_config.h"
+#include "hgv/units.h"
 #include "support/files.h"
 
 namespace hgv::can {
@@ -76,8 +77,8 @@ TEST(CanConfig, ShippedEmulatorSection) {
   const auto& rudder = e.profiles[2].faults[2];
   EXPECT_EQ(rudder.mode, actuator::FaultMode::kGainBias);
   EXPECT_DOUBLE_EQ(rudder.gain.At(2.0), 0.5);
-  EXPECT_NEAR(rudder.bias_rad.At(2.0), 2.0 * 3.14159265358979323846 / 180.0, 1e-12);
-  EXPECT_NEAR(e.params.rate_limit_radps, 200.0 * 3.14159265358979323846 / 180.0, 1e-12);
+  EXPECT_NEAR(rudder.bias_rad.At(2.0), 2.0 * kDegToRad, 1e-12);
+  EXPECT_NEAR(e.params.rate_limit_radps, 200.0 * kDegToRad, 1e-12);
 }
 
 struct BadCase {

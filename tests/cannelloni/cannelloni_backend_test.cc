@@ -17,6 +17,7 @@
 #include "hgv/can/emulator_config.h"
 #include "hgv/can/servo_bridge.h"
 #include "hgv/can/servo_emulator.h"
+#include "hgv/units.h"
 #include "support/files.h"
 
 namespace hgv::can {
@@ -128,7 +129,7 @@ TEST(CannelloniBackend, BridgeAndServosTalkOverUdpWithACandumpLog) {
   for (int i = 0; i < 200 && bridge.state() != BridgeState::kOperational; ++i) serve(1);
   ASSERT_EQ(bridge.state(), BridgeState::kOperational) << "no heartbeats over UDP";
 
-  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  constexpr double kDeg = kDegToRad;
   const std::array<double, 3> u{2.0 * kDeg, -3.0 * kDeg, 1.0 * kDeg};
   for (uint32_t k = 0; k < 50; ++k) {
     ASSERT_TRUE(bridge.SendCommand(k, u));

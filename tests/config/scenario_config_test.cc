@@ -6,12 +6,13 @@
 #include <regex>
 
 #include "hgv/config/scenario_config.h"
+#include "hgv/units.h"
 #include "support/files.h"
 
 namespace hgv::bench {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = kDegToRad;
 
 std::string PaperText() {
   return test::ReadText(std::string(HGV_SOURCE_DIR) + "/config/paper.yaml");
