@@ -3,22 +3,19 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <regex>
-#include <sstream>
 
 #include "hgv/config/scenario_config.h"
+#include "hgv/units.h"
+#include "support/files.h"
 
 namespace hgv::bench {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = kDegToRad;
 
 std::string PaperText() {
-  std::ifstream in(std::string(HGV_SOURCE_DIR) + "/config/paper.yaml");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return test::ReadText(std::string(HGV_SOURCE_DIR) + "/config/paper.yaml");
 }
 
 // Replaces the first match of `pattern` in the paper config.

@@ -19,6 +19,7 @@
 #include "hgv/dds/topics.h"
 #include "hgv/dds/wakeup.h"
 #include "hgv/node/node_endpoints.h"
+#include "hgv/realtime/stop_signal.h"
 
 namespace hgv::dds {
 
@@ -40,9 +41,9 @@ struct NodeOptions {
 // --step-timeout.
 void AddNodeOptions(CLI::App& app, NodeOptions& options);
 
-// Installs SIGINT/SIGTERM handlers that set the process-wide stop flag.
-void InstallStopSignals();
-bool StopSignalled();
+// The process-wide stop flag (hgv/realtime/stop_signal.h), named here for the nodes' mains.
+using realtime::InstallStopSignals;
+using realtime::StopSignalled;
 
 // A setup or run failure of a node; the message names what is wrong.
 class NodeError : public std::runtime_error {
