@@ -192,17 +192,24 @@ TEST(LauncherHost, ExternalParticipantStartedByHandRunsTheSameLoop) {
   }
 }
 
-// Waits until the launcher has a child `comm` and `delay` has passed, then sends it `signal`.
+// Waits until the run has started (the launcher's log `launcher_log` says every participant is
+// ready) and `delay` has passed, then sends the launcher's child `comm` `signal`. Timing from the
+// start of the run, not from the child's birth: on a loaded machine discovery alone can take
+// longer than `delay`, and a participant stopped before the start is "never heard", not silent.
 std::function<bool(pid_t)> SignalChildAfter(const std::string& comm, int signal,
-                                            std::chrono::milliseconds delay, pid_t* victim) {
-  auto found_at = std::make_shared<std::chrono::steady_clock::time_point>();
+                                            std::chrono::milliseconds delay, pid_t* victim,
+                                            const std::string& launcher_log) {
+  auto started_at = std::make_shared<std::chrono::steady_clock::time_point>();
+  auto started = std::make_shared<bool>(false);
   return [=](pid_t launcher) {
-    if (*victim <= 0) {
-      *victim = FindChild(launcher, comm);
-      *found_at = std::chrono::steady_clock::now();
-      return false;
+    if (*victim <= 0) *victim = FindChild(launcher, comm);
+    if (*victim <= 0) return false;
+    if (!*started) {
+      if (ReadText(launcher_log).find("all participants ready") == std::string::npos) return false;
+      *started = true;
+      *started_at = std::chrono::steady_clock::now();
     }
-    if (std::chrono::steady_clock::now() - *found_at < delay) return false;
+    if (std::chrono::steady_clock::now() - *started_at < delay) return false;
     kill(*victim, signal);
     return true;
   };
@@ -229,7 +236,8 @@ TEST(LauncherHost, KilledParticipantEndsTheRunNamingItAndKeepsTheRecord) {
   pid_t victim = -1;
   const LauncherRun r = RunLauncher(
       config, dir + "/out",
-      SignalChildAfter("hil_controller_node", SIGKILL, std::chrono::milliseconds(1500), &victim));
+      SignalChildAfter("hil_controller_node", SIGKILL, std::chrono::milliseconds(1000), &victim,
+                       dir + "/out.log"));
   ASSERT_GT(victim, 0) << "the controller was never seen\n" << r.output;
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("participant 'controller'"), std::string::npos) << r.output;
@@ -249,7 +257,8 @@ TEST(LauncherHost, SilentParticipantEndsTheRunNamingIt) {
   pid_t victim = -1;
   const LauncherRun r = RunLauncher(
       config, dir + "/out",
-      SignalChildAfter("hil_plant_node", SIGSTOP, std::chrono::milliseconds(1500), &victim));
+      SignalChildAfter("hil_plant_node", SIGSTOP, std::chrono::milliseconds(1500), &victim,
+                       dir + "/out.log"));
   ASSERT_GT(victim, 0) << r.output;
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("participant 'plant' fell silent"), std::string::npos) << r.output;

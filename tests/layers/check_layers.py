@@ -31,7 +31,7 @@ FOLDERS = [
 
 # Component of an include "hgv/<prefix>/..." (or "hgv/units.h").
 PREFIXES = {
-    "units.h": "units", "plant": "plant", "controller": "controller", "actuator": "actuator",
+    "units.h": "units", "name_table.h": "units", "plant": "plant", "controller": "controller", "actuator": "actuator",
     "can": "can", "msg": "msg", "config": "config", "loop": "loop", "dds": "dds",
     "realtime": "realtime", "mil": "mil", "report": "report", "node": "node",
     "launcher": "launcher",
@@ -46,7 +46,7 @@ ALLOWED = {
     "actuator": {"units"},
     "msg": set(),
     "can": {"units", "actuator"},
-    "config": PURE | {"can"},
+    "config": PURE | {"can", "loop"},
     "loop": PURE,
     "dds": {"units", "msg", "actuator"},
     "realtime": {"units"},

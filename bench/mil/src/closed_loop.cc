@@ -5,7 +5,7 @@
 #include "hgv/actuator/servo_model.h"
 #include "hgv/loop/controller_stepper.h"
 #include "hgv/loop/plant_stepper.h"
-#include "hgv/mil/loop_params.h"
+#include "hgv/config/loop_params.h"
 
 namespace hgv::bench {
 

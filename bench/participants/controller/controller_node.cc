@@ -1,7 +1,7 @@
 #include "controller_node.h"
 
 #include "hgv/loop/controller_stepper.h"
-#include "hgv/mil/loop_params.h"
+#include "hgv/config/loop_params.h"
 
 namespace hgv::participants {
 

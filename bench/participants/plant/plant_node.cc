@@ -1,6 +1,6 @@
 #include "plant_node.h"
 
-#include "hgv/mil/loop_params.h"
+#include "hgv/config/loop_params.h"
 
 namespace hgv::participants {
 

@@ -1,4 +1,4 @@
-#include "hgv/mil/loop_params.h"
+#include "hgv/config/loop_params.h"
 
 namespace hgv::bench {
 
