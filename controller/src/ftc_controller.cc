@@ -140,6 +140,23 @@ Eigen::Vector3d FtcController::Dz2Estimate(const Eigen::Vector3d& z2,
   return Eigen::Vector3d::Zero();
 }
 
+// u = -b^-1 v (law (30)); the last command is held when b is singular or u not finite.
+Eigen::Vector3d FtcController::SolveCommand(const Eigen::Matrix3d& b, const Eigen::Vector3d& v) {
+  Eigen::Vector3d u = last_command_;
+  const Eigen::PartialPivLU<Eigen::Matrix3d> lu(b);
+  if (b.allFinite() && lu.rcond() > kMinRcond) {
+    u = -lu.solve(v);
+    if (!u.allFinite()) {
+      u = last_command_;
+      ++out_.non_finite_replaced;
+    }
+  } else {
+    ++out_.singular_b_held;
+  }
+  last_command_ = u;
+  return u;
+}
+
 const ControllerOutput& FtcController::Step(const ControllerInput& input, double dt_s) {
   if (!(std::isfinite(dt_s) && dt_s > 0.0)) {
     std::ostringstream msg;
@@ -187,18 +204,7 @@ const ControllerOutput& FtcController::Step(const ControllerInput& input, double
   const TerminalSlidingMode::Terms tsm = law_.Evaluate(y1, y2 + z2);
   const Eigen::Vector3d v = a + z4 + dz2 + tsm.v;
 
-  Eigen::Vector3d u = last_command_;
-  const Eigen::PartialPivLU<Eigen::Matrix3d> lu(b);
-  if (b.allFinite() && lu.rcond() > kMinRcond) {
-    u = -lu.solve(v);
-    if (!u.allFinite()) {
-      u = last_command_;
-      ++out_.non_finite_replaced;
-    }
-  } else {
-    ++out_.singular_b_held;
-  }
-  last_command_ = u;
+  const Eigen::Vector3d u = SolveCommand(b, v);
 
   // The integral of (29) over the coming period; what the observers need for it.
   law_.Advance(tsm, dt_s);

@@ -77,6 +77,7 @@ class FtcController {
   void Initialise(const Eigen::Vector3d& y1, const Eigen::Vector3d& y2);
   // Observers from the previous sample to this one (the period that has just elapsed).
   void AdvanceObservers(const Eigen::Vector3d& y1, const Eigen::Vector3d& y2);
+  Eigen::Vector3d SolveCommand(const Eigen::Matrix3d& b, const Eigen::Vector3d& v);
 
   ControllerGains gains_;
   NominalModel model_;
