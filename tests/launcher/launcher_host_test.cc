@@ -192,17 +192,24 @@ TEST(LauncherHost, ExternalParticipantStartedByHandRunsTheSameLoop) {
   }
 }
 
-// Waits until the launcher has a child `comm` and `delay` has passed, then sends it `signal`.
-std::function<bool(pid_t)> SignalChildAfter(const std::string& comm, int signal,
-                                            std::chrono::milliseconds delay, pid_t* victim) {
-  auto found_at = std::make_shared<std::chrono::steady_clock::time_point>();
+// Waits until the launcher (running into `out`) has a child `comm` and has started the run, then
+// `delay` more (steps are being recorded however loaded the machine), then sends it `signal`.
+std::function<bool(pid_t)> SignalChildAfter(const std::string& out, const std::string& comm,
+                                            int signal, std::chrono::milliseconds delay,
+                                            pid_t* victim) {
+  auto started_at = std::make_shared<std::chrono::steady_clock::time_point>();
+  auto started = std::make_shared<bool>(false);
   return [=](pid_t launcher) {
     if (*victim <= 0) {
       *victim = FindChild(launcher, comm);
-      *found_at = std::chrono::steady_clock::now();
       return false;
     }
-    if (std::chrono::steady_clock::now() - *found_at < delay) return false;
+    if (!*started) {
+      *started = RunStarted(out);
+      *started_at = std::chrono::steady_clock::now();
+      return false;
+    }
+    if (std::chrono::steady_clock::now() - *started_at < delay) return false;
     kill(*victim, signal);
     return true;
   };
@@ -227,9 +234,10 @@ TEST(LauncherHost, KilledParticipantEndsTheRunNamingItAndKeepsTheRecord) {
   const std::string config = dir + "/scenario.yaml";
   WriteText(config, PaperVariant(20.0, "[proposed]", BenchSection(kPlantPath)));
   pid_t victim = -1;
-  const LauncherRun r = RunLauncher(
-      config, dir + "/out",
-      SignalChildAfter("hil_controller_node", SIGKILL, std::chrono::milliseconds(1500), &victim));
+  const LauncherRun r =
+      RunLauncher(config, dir + "/out",
+                  SignalChildAfter(dir + "/out", "hil_controller_node", SIGKILL,
+                                   std::chrono::milliseconds(1500), &victim));
   ASSERT_GT(victim, 0) << "the controller was never seen\n" << r.output;
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("participant 'controller'"), std::string::npos) << r.output;
@@ -247,9 +255,10 @@ TEST(LauncherHost, SilentParticipantEndsTheRunNamingIt) {
                     kPlantPath +
                     "  supervision:\n    heartbeat_period_s: 0.1\n    silence_timeout_s: 1.0\n")));
   pid_t victim = -1;
-  const LauncherRun r = RunLauncher(
-      config, dir + "/out",
-      SignalChildAfter("hil_plant_node", SIGSTOP, std::chrono::milliseconds(1500), &victim));
+  const LauncherRun r =
+      RunLauncher(config, dir + "/out",
+                  SignalChildAfter(dir + "/out", "hil_plant_node", SIGSTOP,
+                                   std::chrono::milliseconds(1500), &victim));
   ASSERT_GT(victim, 0) << r.output;
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("participant 'plant' fell silent"), std::string::npos) << r.output;
@@ -264,7 +273,7 @@ TEST(LauncherHost, CtrlCStopsEverythingAndKeepsTheRecord) {
   pid_t plant = -1, controller = -1;
   auto started = std::make_shared<std::chrono::steady_clock::time_point>();
   const LauncherRun r = RunLauncher(config, dir + "/out", [&](pid_t launcher) {
-    if (plant <= 0 || controller <= 0) {
+    if (plant <= 0 || controller <= 0 || !RunStarted(dir + "/out")) {
       plant = FindChild(launcher, "hil_plant_node");
       controller = FindChild(launcher, "hil_controller_node");
       *started = std::chrono::steady_clock::now();

@@ -81,6 +81,12 @@ inline LauncherRun RunLauncher(const std::string& config, const std::string& out
   return r;
 }
 
+// True once the launcher running into `out` has started the run (every participant ready): its
+// log (<out>.log, written by RunLauncher) says so.
+inline bool RunStarted(const std::string& out) {
+  return ReadText(out + ".log").find(": all participants ready") != std::string::npos;
+}
+
 // The pid of the launcher's child whose executable name starts with `comm` (/proc/*/stat), or -1.
 inline pid_t FindChild(pid_t parent, const std::string& comm) {
   for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
