@@ -1,8 +1,8 @@
 # Pure actuator model (Eigen/std only), shared by the model-in-the-loop runner and the servo emulator.
 add_subdirectory(model)
 
-# The CAN side (Linux SocketCAN, YAML config). See README.md for the protocol.
-find_package(yaml-cpp REQUIRED)
+# The CAN side (Linux SocketCAN). Its YAML loaders live in bench/config (hgv_config). See
+# README.md for the protocol.
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
@@ -17,19 +17,16 @@ add_library(hgv_can_bus
 target_include_directories(hgv_can_bus PUBLIC ${HGV_CAN_INCLUDE})
 target_link_libraries(hgv_can_bus PRIVATE hgv_warnings)
 
-# Protocol: CRC, E2E, codec, mapping config and its YAML loader.
+# Protocol: CRC, E2E, codec, mapping config (data types; no YAML).
 add_library(hgv_can_protocol
   src/protocol/crc8.cc
   src/protocol/e2e.cc
   src/protocol/servo_codec.cc
   src/protocol/can_mapping.cc
-  src/protocol/can_mapping_loader.cc
-  src/protocol/servo_message_map.cc
-  src/protocol/yaml_reader.cc)
+  src/protocol/servo_message_map.cc)
 target_include_directories(hgv_can_protocol PUBLIC ${HGV_CAN_INCLUDE})
-# The loader checks a cannelloni endpoint spec; the factory makes the bus.
-target_link_libraries(hgv_can_protocol PUBLIC hgv_can_bus yaml-cpp
-                                       PRIVATE hgv_can_cannelloni hgv_actuator_model hgv_warnings)
+target_link_libraries(hgv_can_protocol PUBLIC hgv_can_bus
+                                       PRIVATE hgv_actuator_model hgv_warnings)
 
 # The bridge's CAN half (used by the DDS bridge process).
 add_library(hgv_can_bridge
@@ -51,11 +48,11 @@ target_link_libraries(hgv_servo_emulator_core
 # hgv_realtime (bench/realtime, std only): process set-up and the servo hops of the latency log.
 add_executable(hgv_servo_emulator apps/servo_emulator_main.cc apps/run_control.cc
                                   apps/emulator_latency.cc)
-target_link_libraries(hgv_servo_emulator PRIVATE hgv_servo_emulator_core hgv_realtime CLI11::CLI11
+target_link_libraries(hgv_servo_emulator PRIVATE hgv_servo_emulator_core hgv_config hgv_realtime CLI11::CLI11
   nlohmann_json::nlohmann_json hgv_warnings)
 
 add_executable(hgv_can_bridge_probe apps/bridge_probe_main.cc apps/run_control.cc)
-target_link_libraries(hgv_can_bridge_probe PRIVATE hgv_can_bridge CLI11::CLI11
+target_link_libraries(hgv_can_bridge_probe PRIVATE hgv_can_bridge hgv_config CLI11::CLI11
   nlohmann_json::nlohmann_json hgv_warnings)
 
 # CAN over UDP (cannelloni wire format), a backend for hosts without SocketCAN (issue 5).

@@ -13,7 +13,7 @@
 #include <thread>
 
 #include "hgv/can/bus_factory.h"
-#include "hgv/can/can_mapping_loader.h"
+#include "hgv/config/can_mapping_loader.h"
 #include "hgv/can/servo_bridge.h"
 #include "run_control.h"
 
@@ -168,7 +168,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
-    hgv::can::CanMappingConfig config = hgv::can::LoadCanMappingFile(config_file);
+    hgv::can::CanMappingConfig config = hgv::config::LoadCanMappingFile(config_file);
     if (!interface.empty()) config.bus.interface = interface;
     const auto base_deg = ParseTriple(command_text, "--command-deg");
     std::vector<FaultAt> faults;

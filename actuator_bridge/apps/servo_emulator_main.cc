@@ -11,7 +11,8 @@
 #include <sstream>
 
 #include "hgv/can/bus_factory.h"
-#include "hgv/can/can_mapping_loader.h"
+#include "hgv/config/can_mapping_loader.h"
+#include "hgv/config/emulator_config_loader.h"
 #include "hgv/can/emulator_config.h"
 #include "hgv/can/servo_emulator.h"
 #include "hgv/can/write_hook_bus.h"
@@ -114,9 +115,8 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
-    hgv::can::CanMappingConfig mapping = hgv::can::LoadCanMappingFile(config_file);
-    hgv::can::EmulatorConfig emu_config =
-        hgv::can::LoadEmulatorConfig(hgv::can::YamlReader::LoadFile(config_file));
+    hgv::can::CanMappingConfig mapping = hgv::config::LoadCanMappingFile(config_file);
+    hgv::can::EmulatorConfig emu_config = hgv::config::LoadEmulatorConfigFile(config_file);
     if (!interface.empty()) mapping.bus.interface = interface;
     if (bitrate >= 0) mapping.bus.bitrate_emulation_bps = bitrate;
     if (!clock.empty()) {

@@ -6,7 +6,7 @@
 
 #include "hgv/config/bench_config.h"
 #include "bridge_node.h"
-#include "hgv/can/can_mapping_loader.h"
+#include "hgv/config/can_mapping_loader.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"HGV bench: actuator bridge participant (DDS <-> CAN)"};
@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   try {
     const hgv::bench::ScenarioConfig config = hgv::bench::LoadScenarioConfig(options.config_path);
     const hgv::bench::BenchConfig bench = hgv::bench::ParseBenchConfig(config);
-    hgv::can::CanMappingConfig mapping = hgv::can::LoadCanMappingFile(mapping_file);
+    hgv::can::CanMappingConfig mapping = hgv::config::LoadCanMappingFile(mapping_file);
     if (!interface.empty()) mapping.bus.interface = interface;
     hgv::participants::BridgeNode node(mapping, bench, options);
     return node.Run();

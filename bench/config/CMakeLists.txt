@@ -1,8 +1,15 @@
-# Config: the scenario file and its bench: section, strictly read. No DDS, CAN I/O or threads.
+# Config: the one strict YAML reader and every loader on it (the scenario, its bench: section,
+# the CAN mapping and the servo emulator's section). No DDS, CAN I/O or threads. The CAN data
+# types come from hgv_can_protocol / hgv_servo_emulator_core; the cannelloni spec check from
+# hgv_can_cannelloni.
 add_library(hgv_config
   src/yaml_reader.cc
+  src/fault_reader.cc
   src/scenario_config.cc
-  src/bench_config.cc)
+  src/bench_config.cc
+  src/can_mapping_loader.cc
+  src/emulator_config_loader.cc)
 target_include_directories(hgv_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(hgv_config PUBLIC hgv_plant hgv_controller hgv_actuator_model yaml-cpp
+target_link_libraries(hgv_config PUBLIC hgv_plant hgv_controller hgv_actuator_model
+                                        hgv_can_protocol hgv_servo_emulator_core yaml-cpp
                                  PRIVATE hgv_can_cannelloni hgv_warnings)

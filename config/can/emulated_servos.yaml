@@ -57,9 +57,9 @@ emulator:
   clock: lockstep                 # lockstep (servo time = step x period) or realtime
   servo_period_s: 0.001           # servo loop substep
   feedback_period_s: 0.002        # realtime clock only
-  bandwidth_radps: 40             # 40/(s+40), section V.B(3)
-  position_limit_deg: 30
-  rate_limit_degps: 200
+  # The servo model (bandwidth, position and rate limits) is the scenario's `actuators:` section:
+  # hil_launcher hands it to the emulator; run by hand, the emulator uses the paper's servo
+  # (40/(s+40), 30 deg, 200 deg/s; actuator::ServoParams).
   command_timeout_s: 0.5          # the servo's own; > bridge command_timeout_s x 1.25
   command_timeout_failsafe: hold_last
   fault_profile: none             # initial profile; the fault command frame selects by index

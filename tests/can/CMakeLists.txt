@@ -6,7 +6,7 @@ hgv_add_test(can_crc8_test LABEL unit SOURCES crc8_test.cc LIBS hgv_can_protocol
 hgv_add_test(can_e2e_test LABEL unit SOURCES e2e_test.cc LIBS hgv_can_protocol)
 hgv_add_test(can_codec_test LABEL unit SOURCES codec_test.cc LIBS hgv_can_protocol)
 hgv_add_test(can_bus_test LABEL unit SOURCES bus_test.cc LIBS hgv_can_bus)
-hgv_add_test(can_config_test LABEL unit SOURCES config_test.cc LIBS hgv_servo_emulator_core)
+hgv_add_test(can_config_test LABEL unit SOURCES config_test.cc LIBS hgv_config)
 target_compile_definitions(can_config_test PRIVATE ${HGV_CAN_TEST_DEFS})
 hgv_add_test(can_dbc_test LABEL unit SOURCES dbc_test.cc LIBS hgv_can_protocol)
 target_compile_definitions(can_dbc_test PRIVATE ${HGV_CAN_TEST_DEFS})

@@ -1,5 +1,5 @@
-// The CAN mapping and emulator config loaders: the shipped file reads as its text says, and every
-// bad input fails with a message that names the key.
+// The CAN mapping and emulator config loaders (bench/config): the shipped file reads as its text
+// says, and every bad input fails with a message that names the file, the line and the key.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -9,11 +9,17 @@
 #include <regex>
 #include <string>
 
-#include "hgv/can/can_mapping_loader.h"
 #include "hgv/can/emulator_config.h"
+#include "hgv/config/can_mapping_loader.h"
+#include "hgv/config/emulator_config_loader.h"
+#include "hgv/units.h"
 
 namespace hgv::can {
 namespace {
+
+using config::ConfigError;
+using config::LoadCanMappingFile;
+using config::LoadEmulatorConfigFile;
 
 const std::string kShipped = std::string(HGV_SOURCE_DIR) + "/config/can/emulated_servos.yaml";
 
@@ -36,7 +42,7 @@ std::string ErrorWith(const std::string& from, const std::string& to) {
   std::string error = "no error";
   try {
     LoadCanMappingFile(path);
-    LoadEmulatorConfig(YamlReader::LoadFile(path));
+    LoadEmulatorConfigFile(path);
   } catch (const ConfigError& e) {
     error = e.what();
   }
@@ -69,7 +75,7 @@ TEST(CanConfig, ShippedFileReadsAsWritten) {
 }
 
 TEST(CanConfig, ShippedEmulatorSection) {
-  const EmulatorConfig e = LoadEmulatorConfig(YamlReader::LoadFile(kShipped));
+  const EmulatorConfig e = LoadEmulatorConfigFile(kShipped);
   EXPECT_EQ(e.clock, EmulatorClock::kLockstep);
   ASSERT_EQ(e.profiles.size(), 3u);
   EXPECT_EQ(FindProfile(e, "paper"), 1);
@@ -78,8 +84,8 @@ TEST(CanConfig, ShippedEmulatorSection) {
   const auto& rudder = e.profiles[2].faults[2];
   EXPECT_EQ(rudder.mode, actuator::FaultMode::kGainBias);
   EXPECT_DOUBLE_EQ(rudder.gain.At(2.0), 0.5);
-  EXPECT_NEAR(rudder.bias_rad.At(2.0), 2.0 * 3.14159265358979323846 / 180.0, 1e-12);
-  EXPECT_NEAR(e.params.rate_limit_radps, 200.0 * 3.14159265358979323846 / 180.0, 1e-12);
+  EXPECT_NEAR(rudder.bias_rad.At(2.0), 2.0 * kPi / 180.0, 1e-12);
+  EXPECT_NEAR(e.params.rate_limit_radps, 200.0 * kPi / 180.0, 1e-12);
 }
 
 struct BadCase {
@@ -126,7 +132,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"gain: {before: 1, start: 0.5", "gain: {before: 1, start: 0",
                 "emulator.fault_profiles[1].surfaces.rudder.gain"},
         BadCase{"mode: gain_bias", "mode: gain_bais",
-                "emulator.fault_profiles[1].surfaces.rudder.mode"}));
+                "emulator.fault_profiles[1].surfaces.rudder.mode"},
+        // The scenario's fault checks (eq. (14): lambda in (0, 1]), not weaker ones.
+        BadCase{"gain: {before: 1, start: 0.5", "gain: {before: 1, start: 1.5",
+                "emulator.fault_profiles[1].surfaces.rudder.gain: lambda must lie in (0, 1]"},
+        // A duplicate key is an error, wherever it is: yaml-cpp would answer with the first.
+        BadCase{"gain: {before: 1, start: 0.5", "gain: {before: 1, start: 0.5, start: 7",
+                "emulator.fault_profiles[1].surfaces.rudder.gain.start: duplicate key"},
+        BadCase{"  latch: false", "  latch: false\n  latch: true", "failsafe.latch: duplicate key"},
+        BadCase{"neutral_deg: 0", "neutral_deg: .inf", "defaults.neutral_deg: must be finite"}));
 
 TEST(CanConfig, MissingServoIsNamed) {
   const std::string path = ::testing::TempDir() + "/can_config_missing.yaml";

@@ -13,11 +13,12 @@
 #include <string>
 
 #include "hgv/can/bus_factory.h"
-#include "hgv/can/can_mapping_loader.h"
 #include "hgv/can/cannelloni_bus.h"
 #include "hgv/can/emulator_config.h"
 #include "hgv/can/servo_bridge.h"
 #include "hgv/can/servo_emulator.h"
+#include "hgv/config/can_mapping_loader.h"
+#include "hgv/config/emulator_config_loader.h"
 
 namespace hgv::can {
 namespace {
@@ -34,11 +35,15 @@ std::string ReadFile(const std::string& path) {
 }
 
 // The shipped mapping with its bus: section replaced.
-YamlReader MappingWithBus(const std::string& backend, const std::string& interface) {
+using config::ConfigError;
+
+// The shipped mapping with its bus replaced, through the mapping loader.
+CanMappingConfig MappingWithBus(const std::string& backend, const std::string& interface) {
   YAML::Node root = YAML::Load(ReadFile(kShipped));
   root["bus"]["backend"] = backend;
   root["bus"]["interface"] = interface;
-  return YamlReader(root, "test.yaml");
+  config::YamlReader reader(root, "test.yaml");
+  return config::ReadCanMapping(reader);
 }
 
 // Ports from the pid, so that parallel test runs on one host do not meet.
@@ -52,14 +57,14 @@ std::string Spec(uint16_t local, uint16_t remote) {
 
 TEST(CannelloniBackend, LoaderAcceptsItAndKeepsTheSpec) {
   const CanMappingConfig c =
-      LoadCanMapping(MappingWithBus("cannelloni", "local=127.0.0.1:20000,remote=127.0.0.1:20001"));
+      MappingWithBus("cannelloni", "local=127.0.0.1:20000,remote=127.0.0.1:20001");
   EXPECT_EQ(c.bus.backend, "cannelloni");
   EXPECT_EQ(c.bus.interface, "local=127.0.0.1:20000,remote=127.0.0.1:20001");
 }
 
 TEST(CannelloniBackend, LoaderNamesTheKeyOfABadSpec) {
   try {
-    LoadCanMapping(MappingWithBus("cannelloni", "vcan0"));
+    MappingWithBus("cannelloni", "vcan0");
     FAIL() << "a network interface name is not a cannelloni spec";
   } catch (const ConfigError& e) {
     const std::string what = e.what();
@@ -67,7 +72,7 @@ TEST(CannelloniBackend, LoaderNamesTheKeyOfABadSpec) {
     EXPECT_NE(what.find("vcan0"), std::string::npos) << what;
   }
   try {
-    LoadCanMapping(MappingWithBus("udp", "x"));
+    MappingWithBus("udp", "x");
     FAIL() << "unknown backend";
   } catch (const ConfigError& e) {
     const std::string what = e.what();
@@ -108,8 +113,8 @@ TEST(CannelloniBackend, FactoryMakesItAndRefusesWhatItCannotMake) {
 // the servo side's candump log holds both directions.
 TEST(CannelloniBackend, BridgeAndServosTalkOverUdpWithACandumpLog) {
   CanMappingConfig map =
-      LoadCanMapping(MappingWithBus("cannelloni", Spec(BasePort(2), BasePort(3))));
-  const EmulatorConfig emu_config = LoadEmulatorConfig(YamlReader::LoadFile(kShipped));
+      MappingWithBus("cannelloni", Spec(BasePort(2), BasePort(3)));
+  const EmulatorConfig emu_config = config::LoadEmulatorConfigFile(kShipped);
   const std::string log = ::testing::TempDir() + "/cannelloni_backend_candump.log";
   auto servo_bus = MakeCanBus(PeerBusConfig(map.bus), true, log, "can0");
   servo_bus->Open();

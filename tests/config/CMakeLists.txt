@@ -8,3 +8,7 @@ hgv_add_test(bench_config_test LABEL unit
   LIBS hgv_config)
 target_compile_definitions(bench_config_test PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                      HGV_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/work")
+
+hgv_add_test(yaml_reader_test LABEL unit
+  SOURCES yaml_reader_test.cc
+  LIBS hgv_config)

@@ -72,7 +72,7 @@ TEST(BenchConfig, ErrorsNameTheKeyPathAndLine) {
   EXPECT_NE(e.find("bench.dds.domian_id: unknown key"), std::string::npos) << e;
   EXPECT_NE(e.find("test.yaml:" + std::to_string(first_bench_line + 2)), std::string::npos) << e;
   e = ErrorOf("bench:\n  dds: {domain_id: 300}\n");
-  EXPECT_NE(e.find("bench.dds.domain_id: must be in [0, 232]"), std::string::npos) << e;
+  EXPECT_NE(e.find("bench.dds.domain_id: must be an integer in 0..232"), std::string::npos) << e;
   e = ErrorOf("bench:\n  dds: {domain_id: 2.5}\n");
   EXPECT_NE(e.find("bench.dds.domain_id"), std::string::npos) << e;
   e = ErrorOf("bench:\n  can: {environment: docker}\n");

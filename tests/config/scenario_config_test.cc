@@ -1,5 +1,5 @@
-// The scenario loader: config/paper.yaml carries NOTES.md's defaults, and every kind of bad input is
-// rejected with a message naming the key.
+// The scenario loader: config/paper.yaml carries NOTES.md's defaults, and every kind of bad input
+// is rejected with a message naming the key.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,12 +7,15 @@
 #include <regex>
 #include <sstream>
 
+#include "hgv/config/bench_config.h"
 #include "hgv/config/scenario_config.h"
+#include "hgv/units.h"
 
 namespace hgv::bench {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = kPi / 180.0;
+const std::string kPaper = std::string(HGV_SOURCE_DIR) + "/config/paper.yaml";
 
 std::string PaperText() {
   std::ifstream in(std::string(HGV_SOURCE_DIR) + "/config/paper.yaml");
@@ -71,7 +74,8 @@ TEST(ScenarioConfig, MissingKeyIsNamed) {
 }
 
 TEST(ScenarioConfig, UnknownKeyIsNamed) {
-  ExpectRejected(Edit("  eta1: 2.0", "  eta1: 2.0\n  eta_1: 2.0"), {"controller.eta_1", "unknown key"});
+  ExpectRejected(Edit("  eta1: 2.0", "  eta1: 2.0\n  eta_1: 2.0"),
+                 {"controller.eta_1", "unknown key"});
   ExpectRejected(Edit("scenario:", "scenari0: {}\nscenario:"), {"scenari0", "unknown key"});
 }
 
@@ -89,7 +93,8 @@ TEST(ScenarioConfig, GainsViolatingCondition23AreRejected) {
 }
 
 TEST(ScenarioConfig, NonPositiveStepIsRejected) {
-  ExpectRejected(Edit("  plant_step_s: 0.001", "  plant_step_s: 0.0"), {"steps.plant_step_s", "> 0"});
+  ExpectRejected(Edit("  plant_step_s: 0.001", "  plant_step_s: 0.0"),
+                 {"steps.plant_step_s", "> 0"});
   ExpectRejected(Edit("  control_period_s: 0.001", "  control_period_s: -0.002"),
                  {"steps.control_period_s"});
   ExpectRejected(Edit("  control_period_s: 0.001", "  control_period_s: 0.0015"),
@@ -97,7 +102,8 @@ TEST(ScenarioConfig, NonPositiveStepIsRejected) {
 }
 
 TEST(ScenarioConfig, BadFaultsAndSchedulesAreRejected) {
-  ExpectRejected(Edit("    mode: gain_bias", "    mode: broken"), {"faults.aileron.mode", "broken"});
+  ExpectRejected(Edit("    mode: gain_bias", "    mode: broken"),
+                 {"faults.aileron.mode", "broken"});
   ExpectRejected(Edit("start: 0.7, end: 0.4", "start: 1.7, end: 0.4"), {"faults.aileron.gain"});
   ExpectRejected(Edit("\\[2.0, 10.0\\]", "[-1.0, 10.0]"), {"reference.mu_deg[1]", "increase"});
   ExpectRejected(Edit("controllers: \\[proposed, baseline\\]", "controllers: [proposed, pid]"),
@@ -110,6 +116,61 @@ TEST(ScenarioConfig, ControlPeriodsOfTwoAndFiveMillisecondsAreAccepted) {
         Edit("  control_period_s: 0.001", std::string("  control_period_s: ") + period), "t.yaml");
     EXPECT_DOUBLE_EQ(c.steps.control_period_s, std::stod(period));
   }
+}
+
+// A file that extends paper.yaml and states `differences`, parsed as t.yaml beside paper.yaml.
+ScenarioConfig Extending(const std::string& differences) {
+  return ParseScenarioConfig("extends: paper.yaml\n" + differences,
+                             std::string(HGV_SOURCE_DIR) + "/config/t.yaml");
+}
+
+std::string ErrorExtending(const std::string& differences) {
+  try {
+    Extending(differences);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ScenarioConfig, ExtendsMergesMappingsAndReplacesListsAndScalars) {
+  const ScenarioConfig base = LoadScenarioConfig(kPaper);
+  const ScenarioConfig c =
+      Extending("scenario: {duration_s: 2.5}\ncontrollers: [baseline]\nvehicle: {mass_kg: 600}\n");
+  EXPECT_EQ(c.name, base.name);  // the rest of scenario: comes from paper.yaml
+  EXPECT_EQ(c.duration_s, 2.5);
+  EXPECT_EQ(c.seed, base.seed);
+  EXPECT_EQ(c.vehicle.mass_kg, 600.0);
+  EXPECT_EQ(c.vehicle.Iyy_kgm2, base.vehicle.Iyy_kgm2);
+  ASSERT_EQ(c.controllers.size(), 1u);  // the list replaces paper.yaml's two
+  EXPECT_EQ(c.controllers[0], ControllerKind::kBaseline);
+  EXPECT_EQ(c.faults[1].gain.start_value, base.faults[1].gain.start_value);
+}
+
+TEST(ScenarioConfig, PaperRealtimeIsPaperPlusItsBenchSection) {
+  const ScenarioConfig base = LoadScenarioConfig(kPaper);
+  const ScenarioConfig rt =
+      LoadScenarioConfig(std::string(HGV_SOURCE_DIR) + "/config/paper-realtime.yaml");
+  EXPECT_EQ(rt.name, base.name);
+  EXPECT_EQ(rt.duration_s, base.duration_s);
+  EXPECT_EQ(rt.gains.k1, base.gains.k1);
+  EXPECT_EQ(rt.reference.channel[1].size(), base.reference.channel[1].size());
+  EXPECT_TRUE(ParseBenchConfig(rt).realtime_mode());
+}
+
+TEST(ScenarioConfig, ExtendsErrorsNameTheFileThatHoldsTheValue) {
+  // A key paper.yaml does not allow is unknown in the extending file too.
+  std::string e = ErrorExtending("vehicle:\n  mass_kgg: 600\n");
+  EXPECT_NE(e.find("t.yaml:3: vehicle.mass_kgg: unknown key"), std::string::npos) << e;
+  e = ErrorExtending("vehicle:\n  mass_kg: -1\n");
+  EXPECT_NE(e.find("t.yaml:3: vehicle.mass_kg: must be > 0"), std::string::npos) << e;
+  // A value missing from both names the key; a base that does not exist names the base.
+  e = ErrorExtending("faults: {aileron: {mode: stuck}}\n");
+  EXPECT_NE(e.find("faults.aileron.t_start_s: missing"), std::string::npos) << e;
+}
+
+TEST(ScenarioConfig, MissingBaseIsNamed) {
+  ExpectRejected("extends: no_such_base.yaml\n", {"test.yaml:1: extends:", "no_such_base.yaml"});
 }
 
 TEST(ScenarioConfig, SyntaxErrorAndMissingFile) {

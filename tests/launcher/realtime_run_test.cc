@@ -25,7 +25,8 @@ constexpr double kSlowUs = 3000.0;  // three periods at 1 kHz: every slowed step
 
 // The real-time paper scenario, kSeconds long, one controller, optionally a slowed controller.
 std::string WriteConfig(const std::string& dir, bool slow) {
-  YAML::Node root = YAML::LoadFile(kSource + "/config/paper-realtime.yaml");
+  YAML::Node root;  // only the differences: the file extends paper-realtime.yaml
+  root["extends"] = kSource + "/config/paper-realtime.yaml";
   root["scenario"]["duration_s"] = kSeconds;
   YAML::Node controllers(YAML::NodeType::Sequence);
   controllers.push_back("proposed");

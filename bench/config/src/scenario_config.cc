@@ -4,32 +4,44 @@
 #include <fstream>
 #include <sstream>
 
-#include "hgv/config/yaml_reader.h"
 #include "hgv/actuator/fault_profile.h"
+#include "hgv/config/enum_table.h"
+#include "hgv/config/fault_reader.h"
+#include "hgv/config/yaml_reader.h"
+#include "hgv/units.h"
 
 namespace hgv::bench {
 
 namespace {
 
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+using config::YamlReader;
 
-void ReadInitialState(YamlMap m, plant::PlantState& s) {
+const config::EnumTable<ControllerKind> kControllerKinds{{ControllerKind::kProposed, "proposed"},
+                                                         {ControllerKind::kBaseline, "baseline"}};
+const config::EnumTable<control::Dz2Source> kDz2Sources{
+    {control::Dz2Source::kFixedTimeDifferentiator, "fixed_time_differentiator"},
+    {control::Dz2Source::kFilteredDerivative, "filtered_derivative"},
+    {control::Dz2Source::kObserverDirect, "observer_direct"}};
+const config::EnumTable<control::R1Rule> kR1Rules{{control::R1Rule::kPaper, "paper"},
+                                                  {control::R1Rule::kHomogeneous, "homogeneous"}};
+
+void ReadInitialState(YamlReader m, plant::PlantState& s) {
   s.x[plant::kX] = m.Number("x_m");
   s.x[plant::kY] = m.Number("y_m");
   s.x[plant::kH] = m.Number("altitude_m");
   s.x[plant::kV] = m.PositiveNumber("V_mps");
-  s.x[plant::kGamma] = m.Number("gamma_deg") * kDegToRad;
-  s.x[plant::kChi] = m.Number("chi_deg") * kDegToRad;
-  s.x[plant::kMu] = m.Number("mu_deg") * kDegToRad;
-  s.x[plant::kAlpha] = m.Number("alpha_deg") * kDegToRad;
-  s.x[plant::kBeta] = m.Number("beta_deg") * kDegToRad;
-  s.x[plant::kP] = m.Number("p_degps") * kDegToRad;
-  s.x[plant::kQ] = m.Number("q_degps") * kDegToRad;
-  s.x[plant::kR] = m.Number("r_degps") * kDegToRad;
+  s.x[plant::kGamma] = m.Number("gamma_deg") * hgv::kDegToRad;
+  s.x[plant::kChi] = m.Number("chi_deg") * hgv::kDegToRad;
+  s.x[plant::kMu] = m.Number("mu_deg") * hgv::kDegToRad;
+  s.x[plant::kAlpha] = m.Number("alpha_deg") * hgv::kDegToRad;
+  s.x[plant::kBeta] = m.Number("beta_deg") * hgv::kDegToRad;
+  s.x[plant::kP] = m.Number("p_degps") * hgv::kDegToRad;
+  s.x[plant::kQ] = m.Number("q_degps") * hgv::kDegToRad;
+  s.x[plant::kR] = m.Number("r_degps") * hgv::kDegToRad;
   m.Finish();
 }
 
-void ReadVehicle(YamlMap m, plant::VehicleParams& v) {
+void ReadVehicle(YamlReader m, plant::VehicleParams& v) {
   v.mass_kg = m.PositiveNumber("mass_kg");
   v.span_m = m.PositiveNumber("span_m");
   v.chord_m = m.PositiveNumber("chord_m");
@@ -41,7 +53,7 @@ void ReadVehicle(YamlMap m, plant::VehicleParams& v) {
   m.Finish();
 }
 
-void ReadUncertainty(YamlMap m, plant::ModelUncertainty& u) {
+void ReadUncertainty(YamlReader m, plant::ModelUncertainty& u) {
   u.Cl_factor = m.PositiveNumber("Cl_factor");
   u.Cm_factor = m.PositiveNumber("Cm_factor");
   u.Cn_factor = m.PositiveNumber("Cn_factor");
@@ -52,18 +64,19 @@ void ReadUncertainty(YamlMap m, plant::ModelUncertainty& u) {
   m.Finish();
 }
 
-void ReadAeroValidity(YamlMap m, plant::AeroValidity& a) {
+void ReadAeroValidity(YamlReader m, plant::AeroValidity& a) {
   a.mach_min = m.PositiveNumber("mach_min");
   a.mach_max = m.PositiveNumber("mach_max");
   a.alpha_min_deg = m.Number("alpha_min_deg");
   a.alpha_max_deg = m.Number("alpha_max_deg");
   a.deflection_max_deg = m.PositiveNumber("deflection_max_deg");
   if (a.mach_max <= a.mach_min) m.Fail("mach_max", "must be greater than mach_min");
-  if (a.alpha_max_deg <= a.alpha_min_deg) m.Fail("alpha_max_deg", "must be greater than alpha_min_deg");
+  if (a.alpha_max_deg <= a.alpha_min_deg)
+    m.Fail("alpha_max_deg", "must be greater than alpha_min_deg");
   m.Finish();
 }
 
-void ReadSteps(YamlMap m, SimulationSteps& s) {
+void ReadSteps(YamlReader m, SimulationSteps& s) {
   s.plant_step_s = m.PositiveNumber("plant_step_s");
   s.control_period_s = m.PositiveNumber("control_period_s");
   const double ratio = s.control_period_s / s.plant_step_s;
@@ -73,33 +86,23 @@ void ReadSteps(YamlMap m, SimulationSteps& s) {
   m.Finish();
 }
 
-std::vector<control::CommandStep> ReadSchedule(YamlMap& m, const std::string& key) {
-  const YAML::Node list = m.Node(key);
-  if (!list.IsSequence() || list.size() == 0) {
-    m.Fail(key, "expected a non-empty list of [t_s, value_deg] pairs");
-  }
+std::vector<control::CommandStep> ReadSchedule(YamlReader& m, const std::string& key) {
+  const std::vector<YamlReader> list = m.List(key);
+  if (list.empty()) m.Fail(key, "expected a non-empty list of [t_s, value_deg] pairs");
   std::vector<control::CommandStep> steps;
   double last_t = -1e300;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::string item = m.KeyPath(key) + "[" + std::to_string(i) + "]";
-    const YAML::Node pair = list[i];
-    if (!pair.IsSequence() || pair.size() != 2) {
-      throw ConfigError(m.file() + ":" + std::to_string(pair.Mark().line + 1) + ": " + item +
-                        ": expected [t_s, value_deg]");
-    }
-    const double t_s = NodeNumber(pair[0], item + "[0]", m.file());
-    const double value_deg = NodeNumber(pair[1], item + "[1]", m.file());
-    if (t_s <= last_t) {
-      throw ConfigError(m.file() + ":" + std::to_string(pair.Mark().line + 1) + ": " + item +
-                        ": times must increase");
-    }
+  for (const YamlReader& item : list) {
+    const std::vector<YamlReader> pair = item.AsList(2);
+    const double t_s = pair[0].AsNumber();
+    const double value_deg = pair[1].AsNumber();
+    if (t_s <= last_t) item.FailHere("times must increase");
     last_t = t_s;
-    steps.push_back({t_s, value_deg * kDegToRad});
+    steps.push_back({t_s, value_deg * hgv::kDegToRad});
   }
   return steps;
 }
 
-void ReadReference(YamlMap m, control::ReferenceProfile& r) {
+void ReadReference(YamlReader m, control::ReferenceProfile& r) {
   r.omega_n_radps = m.PositiveNumber("omega_n_radps");
   r.channel[0] = ReadSchedule(m, "mu_deg");
   r.channel[1] = ReadSchedule(m, "alpha_deg");
@@ -107,101 +110,40 @@ void ReadReference(YamlMap m, control::ReferenceProfile& r) {
   m.Finish();
 }
 
-void ReadServo(YamlMap m, actuator::ServoParams& s) {
+void ReadServo(YamlReader m, actuator::ServoParams& s) {
   s.bandwidth_radps = m.PositiveNumber("bandwidth_radps");
-  s.position_limit_rad = m.PositiveNumber("position_limit_deg") * kDegToRad;
-  s.rate_limit_radps = m.PositiveNumber("rate_limit_degps") * kDegToRad;
+  s.position_limit_rad = m.PositiveNumber("position_limit_deg") * hgv::kDegToRad;
+  s.rate_limit_radps = m.PositiveNumber("rate_limit_degps") * hgv::kDegToRad;
   m.Finish();
 }
 
-actuator::PiecewiseRamp ReadRamp(YamlMap m, double scale) {
-  actuator::PiecewiseRamp r;
-  r.before = m.Number("before") * scale;
-  r.start_value = m.Number("start") * scale;
-  r.end_value = m.Number("end") * scale;
-  r.t_start_s = m.Number("t_start_s");
-  r.t_end_s = m.Number("t_end_s");
-  if (r.t_end_s < r.t_start_s) m.Fail("t_end_s", "must be >= t_start_s");
-  m.Finish();
-  return r;
-}
-
-actuator::SurfaceFault ReadFault(YamlMap m) {
-  actuator::SurfaceFault f;
-  const std::string mode = m.String("mode");
-  if (mode == "none") {
-    f.mode = actuator::FaultMode::kNone;
-  } else if (mode == "gain_bias") {
-    f.mode = actuator::FaultMode::kGainBias;
-    f.gain = ReadRamp(m.Map("gain"), 1.0);
-    f.bias_rad = ReadRamp(m.Map("bias_deg"), kDegToRad);
-    for (double g : {f.gain.before, f.gain.start_value, f.gain.end_value}) {
-      if (!(g > 0.0 && g <= 1.0)) m.Fail("gain", "lambda must lie in (0, 1] (eq. 14)");
-    }
-  } else if (mode == "stuck") {
-    f.mode = actuator::FaultMode::kStuck;
-    f.t_start_s = m.Number("t_start_s");
-    if (m.Has("position_deg")) {
-      f.stuck_at_given_position = true;
-      f.stuck_position_rad = m.Number("position_deg") * kDegToRad;
-    }
-  } else if (mode == "floating") {
-    f.mode = actuator::FaultMode::kFloating;
-    f.t_start_s = m.Number("t_start_s");
-    f.floating_time_constant_s = m.PositiveNumber("time_constant_s");
-  } else {
-    m.Fail("mode", "unknown fault mode '" + mode + "' (none, gain_bias, stuck, floating)");
-  }
-  m.Finish();
-  return f;
-}
-
-void ReadNoise(YamlMap m, plant::NoiseParams& n) {
+void ReadNoise(YamlReader m, plant::NoiseParams& n) {
   n.enabled = m.Bool("enabled");
   auto non_negative = [&m](const std::string& key) {
     const double v = m.Number(key);
     if (v < 0.0) m.Fail(key, "must be >= 0");
     return v;
   };
-  n.attitude_std_rad = non_negative("attitude_std_deg") * kDegToRad;
-  n.rate_std_radps = non_negative("rate_std_degps") * kDegToRad;
+  n.attitude_std_rad = non_negative("attitude_std_deg") * hgv::kDegToRad;
+  n.rate_std_radps = non_negative("rate_std_degps") * hgv::kDegToRad;
   n.dynamic_pressure_std_Pa = non_negative("dynamic_pressure_std_Pa");
   n.mach_std = non_negative("mach_std");
   n.V_std_mps = non_negative("V_std_mps");
-  n.gamma_std_rad = non_negative("gamma_std_deg") * kDegToRad;
+  n.gamma_std_rad = non_negative("gamma_std_deg") * hgv::kDegToRad;
   m.Finish();
 }
 
-control::Dz2Source ParseDz2Source(YamlMap& m) {
-  const std::string s = m.String("dz2_source");
-  if (s == "fixed_time_differentiator") return control::Dz2Source::kFixedTimeDifferentiator;
-  if (s == "filtered_derivative") return control::Dz2Source::kFilteredDerivative;
-  if (s == "observer_direct") return control::Dz2Source::kObserverDirect;
-  m.Fail("dz2_source",
-         "unknown value '" + s +
-             "' (fixed_time_differentiator, filtered_derivative, observer_direct)");
-}
-
-void ReadGains(YamlMap m, control::ControllerGains& g) {
+void ReadGains(YamlReader m, control::ControllerGains& g) {
   g.k1 = m.Number("k1");
   g.k2 = m.Number("k2");
   g.r2 = m.Number("r2");
   g.eta1 = m.Number("eta1");
   g.eta2 = m.Number("eta2");
   g.r3 = m.Number("r3");
-  g.dz2_source = ParseDz2Source(m);
+  g.dz2_source = m.Enum("dz2_source", kDz2Sources);
+  g.r1_rule = m.Enum("r1_rule", kR1Rules);
   {
-    const std::string rule = m.String("r1_rule");
-    if (rule == "paper") {
-      g.r1_rule = control::R1Rule::kPaper;
-    } else if (rule == "homogeneous") {
-      g.r1_rule = control::R1Rule::kHomogeneous;
-    } else {
-      m.Fail("r1_rule", "unknown value '" + rule + "' (paper, homogeneous)");
-    }
-  }
-  {
-    YamlMap o = m.Map("observer");
+    YamlReader o = m.Map("observer");
     g.observer.l1 = o.Number("l1");
     g.observer.l2 = o.Number("l2");
     g.observer.l3 = o.Number("l3");
@@ -216,7 +158,7 @@ void ReadGains(YamlMap m, control::ControllerGains& g) {
     o.Finish();
   }
   {
-    YamlMap d = m.Map("differentiator");
+    YamlReader d = m.Map("differentiator");
     g.differentiator.k1 = d.Number("k1");
     g.differentiator.k2 = d.Number("k2");
     g.differentiator.mu = d.Number("mu");
@@ -232,17 +174,15 @@ void ReadGains(YamlMap m, control::ControllerGains& g) {
   }
 }
 
-DispersionRange ReadRange(YamlMap& m, const std::string& key) {
-  const YAML::Node pair = m.Node(key);
-  if (!pair.IsSequence() || pair.size() != 2) m.Fail(key, "expected [min, max]");
-  DispersionRange r{NodeNumber(pair[0], m.KeyPath(key) + "[0]", m.file()),
-                    NodeNumber(pair[1], m.KeyPath(key) + "[1]", m.file())};
+DispersionRange ReadRange(YamlReader& m, const std::string& key) {
+  const std::vector<double> pair = m.Numbers(key, 2);
+  const DispersionRange r{pair[0], pair[1]};
   if (!(r.min > 0.0 && r.max >= r.min)) m.Fail(key, "needs 0 < min <= max");
   return r;
 }
 
-void ReadMonteCarlo(YamlMap m, MonteCarloConfig& mc) {
-  YamlMap d = m.Map("dispersion");
+void ReadMonteCarlo(YamlReader m, MonteCarloConfig& mc) {
+  YamlReader d = m.Map("dispersion");
   mc.Cl = ReadRange(d, "Cl_factor");
   mc.Cm = ReadRange(d, "Cm_factor");
   mc.Cn = ReadRange(d, "Cn_factor");
@@ -254,44 +194,29 @@ void ReadMonteCarlo(YamlMap m, MonteCarloConfig& mc) {
   m.Finish();
 }
 
-std::vector<ControllerKind> ReadControllers(YamlMap& m) {
-  const YAML::Node list = m.Node("controllers");
-  if (!list.IsSequence() || list.size() == 0) {
-    m.Fail("controllers", "expected a non-empty list of 'proposed' and/or 'baseline'");
-  }
+std::vector<ControllerKind> ReadControllers(YamlReader& m) {
   std::vector<ControllerKind> kinds;
-  for (const auto& item : list) {
-    const std::string s = item.IsScalar() ? item.Scalar() : "";
-    if (s == "proposed") {
-      kinds.push_back(ControllerKind::kProposed);
-    } else if (s == "baseline") {
-      kinds.push_back(ControllerKind::kBaseline);
-    } else {
-      m.Fail("controllers", "unknown controller '" + s + "' (proposed, baseline)");
-    }
-  }
+  for (const YamlReader& item : m.List("controllers"))
+    kinds.push_back(item.AsEnum(kControllerKinds));
+  if (kinds.empty())
+    m.Fail("controllers", "expected a non-empty list of " + kControllerKinds.Names());
   return kinds;
 }
 
 }  // namespace
 
 const char* ToString(ControllerKind kind) {
-  return kind == ControllerKind::kProposed ? "proposed" : "baseline";
+  return kControllerKinds.Name(kind);
 }
 
-ScenarioConfig ParseScenarioConfig(const std::string& yaml_text, const std::string& source_name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(source_name + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " +
-                      e.msg);
-  }
+namespace {
+
+ScenarioConfig ReadScenario(YamlReader m) {
   ScenarioConfig c;
-  c.source_path = source_name;
-  YamlMap m(root, "", source_name);
+  c.source_path = m.file();
+  if (!m.IsMap()) m.FailHere("must be a mapping");
   {
-    YamlMap s = m.Map("scenario");
+    YamlReader s = m.Map("scenario");
     c.name = s.String("name");
     c.duration_s = s.PositiveNumber("duration_s");
     c.seed = s.Unsigned("seed");
@@ -305,27 +230,27 @@ ScenarioConfig ParseScenarioConfig(const std::string& yaml_text, const std::stri
   ReadReference(m.Map("reference"), c.reference);
   ReadServo(m.Map("actuators"), c.servo);
   {
-    YamlMap f = m.Map("faults");
-    for (int i = 0; i < 3; ++i) c.faults[i] = ReadFault(f.Map(actuator::SurfaceName(i)));
+    YamlReader f = m.Map("faults");
+    for (int i = 0; i < 3; ++i) c.faults[i] = config::ReadFault(f.Map(actuator::SurfaceName(i)));
     f.Finish();
   }
   ReadNoise(m.Map("noise"), c.noise);
   ReadGains(m.Map("controller"), c.gains);
   c.controllers = ReadControllers(m);
   ReadMonteCarlo(m.Map("monte_carlo"), c.monte_carlo);
-  if (m.Has("bench")) {
-    c.bench = m.Node("bench");
-  }
+  c.bench = m.OptionalMap("bench");
   m.Finish();
   return c;
 }
 
+}  // namespace
+
+ScenarioConfig ParseScenarioConfig(const std::string& yaml_text, const std::string& source_name) {
+  return ReadScenario(YamlReader::Parse(yaml_text, source_name));
+}
+
 ScenarioConfig LoadScenarioConfig(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open the config file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseScenarioConfig(text.str(), path);
+  return ReadScenario(YamlReader::LoadFile(path));
 }
 
 }  // namespace hgv::bench

@@ -1,21 +1,20 @@
 #include "hgv/launcher/can_setup.h"
 
-#include <cmath>
 #include <unistd.h>
+#include <cmath>
 
 #include <fstream>
 
 #include <yaml-cpp/yaml.h>
 
 #include "hgv/actuator/fault_profile.h"
-#include "hgv/can/can_mapping_loader.h"
-#include "hgv/can/emulator_config.h"
+#include "hgv/config/can_mapping_loader.h"
+#include "hgv/config/emulator_config_loader.h"
+#include "hgv/units.h"
 
 namespace hgv::launcher {
 
 namespace {
-
-constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 
 YAML::Node Ramp(const actuator::PiecewiseRamp& r, double scale) {
   YAML::Node n;
@@ -27,6 +26,7 @@ YAML::Node Ramp(const actuator::PiecewiseRamp& r, double scale) {
   return n;
 }
 
+// A fault in the keys of hgv/config/fault_reader.h (the scenario's own).
 YAML::Node Surface(const actuator::SurfaceFault& f) {
   YAML::Node n;
   switch (f.mode) {
@@ -36,17 +36,17 @@ YAML::Node Surface(const actuator::SurfaceFault& f) {
     case actuator::FaultMode::kGainBias:
       n["mode"] = "gain_bias";
       n["gain"] = Ramp(f.gain, 1.0);
-      n["bias_deg"] = Ramp(f.bias_rad, kDegPerRad);
+      n["bias_deg"] = Ramp(f.bias_rad, kRadToDeg);
       break;
     case actuator::FaultMode::kStuck:
       n["mode"] = "stuck";
       n["t_start_s"] = f.t_start_s;
-      if (f.stuck_at_given_position) n["stuck_position_deg"] = f.stuck_position_rad * kDegPerRad;
+      if (f.stuck_at_given_position) n["position_deg"] = f.stuck_position_rad * kRadToDeg;
       break;
     case actuator::FaultMode::kFloating:
       n["mode"] = "floating";
       n["t_start_s"] = f.t_start_s;
-      n["floating_time_constant_s"] = f.floating_time_constant_s;
+      n["time_constant_s"] = f.floating_time_constant_s;
       break;
   }
   return n;
@@ -60,8 +60,8 @@ can::BusConfig BridgeBus(const bench::BenchConfig& bench) {
   bus.interface = bench.can.interface;
   if (bus.backend == "cannelloni" && bus.interface == "auto") {
     const int base = 40000 + static_cast<int>(getpid() % 10000) * 2;
-    bus.interface = "local=127.0.0.1:" + std::to_string(base) +
-                    ",remote=127.0.0.1:" + std::to_string(base + 1);
+    bus.interface =
+        "local=127.0.0.1:" + std::to_string(base) + ",remote=127.0.0.1:" + std::to_string(base + 1);
   }
   return bus;
 }
@@ -92,10 +92,9 @@ std::string PrepareCanMapping(const bench::ScenarioConfig& config, const bench::
     // The model-in-the-loop runner feeds the controller's u, before any limit, to the fault of
     // eq. (14) and limits only the servo's position. Emulated servos must see the same u, so the
     // command range becomes what the int16 field can carry (real servos keep their own range).
-    const double deg_per_bit =
-        root["defaults"]["deflection_deg_per_bit"]
-            ? root["defaults"]["deflection_deg_per_bit"].as<double>()
-            : 0.01;
+    const double deg_per_bit = root["defaults"]["deflection_deg_per_bit"]
+                                   ? root["defaults"]["deflection_deg_per_bit"].as<double>()
+                                   : 0.01;
     const double range = std::floor(32767.0 * deg_per_bit * 0.98);
     YAML::Node r(YAML::NodeType::Sequence);
     r.push_back(-range);
@@ -111,8 +110,8 @@ std::string PrepareCanMapping(const bench::ScenarioConfig& config, const bench::
   emu["clock"] = "lockstep";
   emu["servo_period_s"] = config.steps.plant_step_s;
   emu["bandwidth_radps"] = config.servo.bandwidth_radps;
-  emu["position_limit_deg"] = config.servo.position_limit_rad * kDegPerRad;
-  emu["rate_limit_degps"] = config.servo.rate_limit_radps * kDegPerRad;
+  emu["position_limit_deg"] = config.servo.position_limit_rad * kRadToDeg;
+  emu["rate_limit_degps"] = config.servo.rate_limit_radps * kRadToDeg;
   YAML::Node profile;
   profile["name"] = kScenarioFaultProfile;
   // Faults injected by the bridge on the command path: the servos themselves stay healthy, or
@@ -147,10 +146,8 @@ std::string PrepareCanMapping(const bench::ScenarioConfig& config, const bench::
     if (!f) throw bench::ConfigError(path + ": cannot write");
   }
   try {
-    const can::CanMappingConfig mapping = can::LoadCanMappingFile(path);
-    const can::EmulatorConfig emulator = can::LoadEmulatorConfig(can::YamlReader::LoadFile(path));
-    (void)mapping;
-    (void)emulator;
+    config::LoadCanMappingFile(path);
+    config::LoadEmulatorConfigFile(path);
   } catch (const std::exception& e) {
     throw bench::ConfigError(std::string("CAN mapping (from ") + bench.can.mapping +
                              "): " + e.what());

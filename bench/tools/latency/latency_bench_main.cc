@@ -49,7 +49,8 @@ std::string Stamp() {
 std::string WriteLoopConfig(const hgv::bench::ScenarioConfig& config,
                             const hgv::bench::BenchConfig& bench, double seconds,
                             const std::string& out_dir) {
-  YAML::Node root = YAML::LoadFile(config.source_path);
+  YAML::Node root;  // only the differences: the copy extends the given file
+  root["extends"] = std::filesystem::absolute(config.source_path).string();
   root["scenario"]["duration_s"] = seconds;
   YAML::Node controllers(YAML::NodeType::Sequence);
   controllers.push_back("proposed");

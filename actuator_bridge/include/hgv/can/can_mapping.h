@@ -1,6 +1,6 @@
 #pragma once
 // The CAN mapping of the three surface servos: IDs, data IDs, scaling, byte order, E2E profile,
-// timeouts and fail-safe. Loaded from YAML (can_mapping_loader.h); the defaults below are the
+// timeouts and fail-safe. Loaded from YAML by hgv/config/can_mapping_loader.h; the defaults below are the
 // protocol of actuator_bridge/README.md and config/hgv_actuators.dbc.
 
 #include <array>

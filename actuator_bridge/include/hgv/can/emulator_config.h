@@ -1,7 +1,7 @@
 #pragma once
 // Configuration of the servo emulator: its clock, servo loop rate, the shared actuator model's
 // parameters and the fault profiles it can apply (the `emulator:` section of the CAN mapping
-// YAML). Nothing outside the emulator reads this.
+// YAML, loaded by hgv/config/emulator_config_loader.h). Nothing outside the emulator reads this.
 
 #include <array>
 #include <string>
@@ -10,7 +10,6 @@
 #include "hgv/actuator/fault_profile.h"
 #include "hgv/actuator/servo_model.h"
 #include "hgv/can/can_mapping.h"
-#include "hgv/can/yaml_reader.h"
 
 namespace hgv::can {
 
@@ -44,10 +43,6 @@ struct EmulatorConfig {
   int initial_profile = 0;
 };
 
-// Reads root["emulator"] (all keys optional). Profile kinds: `paper: true` is eqs. (41)-(43)
-// (actuator::PaperFaults), or per-surface `surfaces: {rudder: {mode: gain_bias, gain: {...},
-// bias_deg: {...}}}` with ramps {before, start, end, t_start_s, t_end_s}.
-EmulatorConfig LoadEmulatorConfig(const YamlReader& root);
 int FindProfile(const EmulatorConfig& config, const std::string& name);  // -1 if absent
 
 }  // namespace hgv::can

@@ -6,8 +6,8 @@
 
 #include <string>
 
-#include "hgv/config/scenario_config.h"
 #include "hgv/config/realtime_config.h"
+#include "hgv/config/scenario_config.h"
 
 namespace hgv::bench {
 

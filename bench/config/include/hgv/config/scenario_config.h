@@ -5,14 +5,13 @@
 
 #include <array>
 #include <cstdint>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include <yaml-cpp/yaml.h>
-
 #include "hgv/actuator/fault_profile.h"
 #include "hgv/actuator/servo_model.h"
+#include "hgv/config/config_error.h"
+#include "hgv/config/yaml_reader.h"
 #include "hgv/controller/gains.h"
 #include "hgv/controller/reference_generator.h"
 #include "hgv/plant/aerodynamics.h"
@@ -22,10 +21,8 @@
 
 namespace hgv::bench {
 
-class ConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+// The one config error type (hgv/config/config_error.h), under the name its callers use.
+using config::ConfigError;
 
 struct SimulationSteps {
   double plant_step_s = 0.001;
@@ -51,21 +48,21 @@ struct ScenarioConfig {
   std::uint64_t seed = 1;
 
   plant::PlantState initial_state;
-  plant::VehicleParams vehicle;           // nominal: what the controller knows
-  plant::ModelUncertainty uncertainty;    // what the plant flies
+  plant::VehicleParams vehicle;         // nominal: what the controller knows
+  plant::ModelUncertainty uncertainty;  // what the plant flies
   plant::AeroValidity aero_validity;
   SimulationSteps steps;
   control::ReferenceProfile reference;
   actuator::ServoParams servo;
   std::array<actuator::SurfaceFault, 3> faults;  // [aileron, elevator, rudder]
   plant::NoiseParams noise;
-  control::ControllerGains gains;        // shared by both controllers; use_observer set per run
+  control::ControllerGains gains;  // shared by both controllers; use_observer set per run
   std::vector<ControllerKind> controllers;
   MonteCarloConfig monte_carlo;
 
-  // Sections of the distributed bench (DDS participants, CAN, real time), parsed and validated by
-  // the launcher's own loader (bench_config.h). Null if the file has none.
-  YAML::Node bench;
+  // The `bench:` section (DDS participants, CAN, real time), read by ParseBenchConfig
+  // (bench_config.h); an empty mapping if the file (and what it extends) has none.
+  config::YamlReader bench{YAML::Node(YAML::NodeType::Map), ""};
 };
 
 // Throws ConfigError.
