@@ -125,7 +125,7 @@ TEST(BenchConfig, FaultInjectionByTheBridgeRefusesWhatTheCommandPathCannotDo) {
             std::string::npos)
       << e;
   e = ErrorOf("bench:\n  faults:\n    injection: software\n");
-  EXPECT_NE(e.find("bench.faults.injection: must be one of: bridge, servo_emulator"),
+  EXPECT_NE(e.find("bench.faults.injection: must be one of: servo_emulator, bridge"),
             std::string::npos)
       << e;
   e = ErrorOf("bench:\n  faults:\n    inject: bridge\n");

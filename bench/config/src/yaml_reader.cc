@@ -157,7 +157,7 @@ bool YamlReader::Has(const std::string& key) {
 // as they hold a mapping there too); a list or a scalar replaces whatever the bases hold.
 YamlReader YamlReader::Child(const std::string& key) {
   if (!IsMap()) FailHere("must be a mapping, got " + Describe(top()));
-  if (!Has(key)) Fail(key, "missing required key");
+  if (!Has(key)) Fail(key, "missing required key" + UnreadKeys());
   std::vector<Layer> merged;
   for (const Layer& layer : layers_) {
     const YAML::Node value = Lookup(layer.node, key);
@@ -307,6 +307,20 @@ std::vector<std::int64_t> YamlReader::Integers(const std::string& key, std::size
   std::vector<std::int64_t> values;
   for (const YamlReader& item : List(key, count)) values.push_back(item.AsInteger());
   return values;
+}
+
+// The keys of this mapping nobody asked for yet: a missing key is often one of them misspelt.
+std::string YamlReader::UnreadKeys() const {
+  std::string unread;
+  for (const Layer& layer : layers_) {
+    if (!layer.node.IsMap()) continue;
+    for (const auto& entry : layer.node) {
+      if (known_.count(entry.first.Scalar()) == 0) {
+        unread += (unread.empty() ? "" : ", ") + entry.first.Scalar();
+      }
+    }
+  }
+  return unread.empty() ? "" : " (misspelt? not read yet here: " + unread + ")";
 }
 
 void YamlReader::Finish() const {

@@ -66,6 +66,10 @@ can::BusConfig BridgeBus(const bench::BenchConfig& bench) {
   return bus;
 }
 
+std::string CanMappingPath(const std::string& out_dir) {
+  return out_dir + "/can_mapping.yaml";
+}
+
 std::string PrepareCanMapping(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
                               const std::string& out_dir) {
   YAML::Node root;
@@ -133,7 +137,7 @@ std::string PrepareCanMapping(const bench::ScenarioConfig& config, const bench::
   emu["fault_profiles"] = kept;
   emu["fault_profile"] = kScenarioFaultProfile;
 
-  const std::string path = out_dir + "/can_mapping.yaml";
+  const std::string path = CanMappingPath(out_dir);
   {
     YAML::Emitter out;
     out.SetDoublePrecision(17);

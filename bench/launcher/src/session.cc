@@ -415,7 +415,8 @@ int RunSession(const bench::ScenarioConfig& config, const bench::BenchConfig& be
                  "injection: servo_emulator); real servos do not run them: use injection: bridge\n";
   }
   const int domain = bench.dds.domain_id >= 0 ? bench.dds.domain_id : AutoDomain();
-  const std::string mapping = can ? PrepareCanMapping(config, bench, options.out_dir) : "";
+  // Written and checked by the launcher before the session (PrepareCanMapping).
+  const std::string mapping = can ? CanMappingPath(options.out_dir) : "";
   Recorder recorder(config, bench, domain);
   std::unique_ptr<FaultCommander> faults;
   if (can && bench.faults.injection == bench::FaultInjection::kBridge) {

@@ -108,6 +108,7 @@ class YamlReader {
   [[noreturn]] void FailAt(const Layer& layer, const YAML::Node& at, const std::string& key_path,
                            const std::string& message) const;
   const YAML::Node& top() const { return layers_.front().node; }
+  std::string UnreadKeys() const;
 
   std::vector<Layer> layers_;
   std::string path_;

@@ -8,16 +8,18 @@
 
 #include <string>
 
+#include "hgv/can/can_mapping.h"
 #include "hgv/config/bench_config.h"
 #include "hgv/config/scenario_config.h"
-#include "hgv/can/can_mapping.h"
 
 namespace hgv::launcher {
 
-// Writes <out_dir>/can_mapping.yaml and checks it with the CAN side's own loaders (mapping and
-// emulator section). Returns its path. Throws ConfigError naming the file and key.
+// Writes CanMappingPath(out_dir) and checks it with the loaders of bench/config (mapping and
+// emulator section). Returns its path. Throws ConfigError naming the file and key. The launcher
+// calls it once, before the session (which only uses the path).
 std::string PrepareCanMapping(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
                               const std::string& out_dir);
+std::string CanMappingPath(const std::string& out_dir);  // <out_dir>/can_mapping.yaml
 
 // The bus the bridge uses: bench.can.interface, or for cannelloni "auto" a link on 127.0.0.1 with
 // ports from this process's pid (so that parallel sessions do not meet; the same in every call).
