@@ -52,6 +52,20 @@ YAML::Node Surface(const actuator::SurfaceFault& f) {
   return n;
 }
 
+// The model-in-the-loop runner feeds the controller's u, before any limit, to the fault of eq. (14)
+// and limits only the servo's position. Emulated servos must see the same u, so each servo's
+// command range becomes what the int16 field carries at its scaling (real servos keep their own).
+void WidenCommandRanges(const can::CanMappingConfig& source, YAML::Node& root) {
+  for (int i = 0; i < can::kSurfaceCount; ++i) {
+    const double range =
+        std::floor(32767.0 * source.servos[i].scaling.deflection_deg_per_bit * 0.98);
+    YAML::Node r(YAML::NodeType::Sequence);
+    r.push_back(-range);
+    r.push_back(range);
+    root["servos"][can::SurfaceName(i)]["command_range_deg"] = r;
+  }
+}
+
 }  // namespace
 
 can::BusConfig BridgeBus(const bench::BenchConfig& bench) {
@@ -93,22 +107,7 @@ std::string PrepareCanMapping(const bench::ScenarioConfig& config, const bench::
   // The servos' own command timeout must exceed the bridge's by its keepalive (emulator_config.h).
   root["emulator"]["command_timeout_s"] = 1.25 * wall_timeout_s + 1.0;
   if (bench.participants.servo_emulator == bench::Launch::kLaunch) {
-    // The model-in-the-loop runner feeds the controller's u, before any limit, to the fault of
-    // eq. (14) and limits only the servo's position. Emulated servos must see the same u, so the
-    // command range becomes what the int16 field can carry (real servos keep their own range).
-    const double deg_per_bit = root["defaults"]["deflection_deg_per_bit"]
-                                   ? root["defaults"]["deflection_deg_per_bit"].as<double>()
-                                   : 0.01;
-    const double range = std::floor(32767.0 * deg_per_bit * 0.98);
-    YAML::Node r(YAML::NodeType::Sequence);
-    r.push_back(-range);
-    r.push_back(range);
-    root["defaults"]["command_range_deg"] = r;
-    if (root["servos"] && root["servos"].IsMap()) {
-      for (auto s : root["servos"]) {
-        if (s.second["command_range_deg"]) s.second["command_range_deg"] = r;
-      }
-    }
+    WidenCommandRanges(config::LoadCanMappingFile(bench.can.mapping), root);
   }
   YAML::Node emu = root["emulator"];
   emu["clock"] = "lockstep";
