@@ -1,8 +1,8 @@
 # Pure actuator model (Eigen/std only), shared by the model-in-the-loop runner and the servo emulator.
 add_subdirectory(model)
 
-# The CAN side (Linux SocketCAN, YAML config). See README.md for the protocol.
-find_package(yaml-cpp REQUIRED)
+# The CAN side (Linux SocketCAN). Its YAML loaders live in bench/config (hgv_config). See
+# README.md for the protocol.
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
@@ -17,21 +17,17 @@ add_library(hgv_can_bus
 target_include_directories(hgv_can_bus PUBLIC ${HGV_CAN_INCLUDE})
 target_link_libraries(hgv_can_bus PRIVATE hgv_warnings)
 
-# Protocol: CRC, E2E, codec, reject reasons, mapping config and its YAML loader.
+# Protocol: CRC, E2E, codec, reject reasons, mapping config (data types; no YAML).
 add_library(hgv_can_protocol
   src/protocol/crc8.cc
   src/protocol/e2e.cc
   src/protocol/reject_reason.cc
   src/protocol/servo_codec.cc
   src/protocol/can_mapping.cc
-  src/protocol/can_mapping_loader.cc
-  src/protocol/servo_message_map.cc
-  src/protocol/yaml_reader.cc)
+  src/protocol/servo_message_map.cc)
 target_include_directories(hgv_can_protocol PUBLIC ${HGV_CAN_INCLUDE})
-# The loader checks a cannelloni endpoint spec.
-target_link_libraries(hgv_can_protocol PUBLIC hgv_can_bus yaml-cpp
-                                       PRIVATE hgv_can_cannelloni hgv_actuator_model hgv_units
-                                               hgv_warnings)
+target_link_libraries(hgv_can_protocol PUBLIC hgv_can_bus
+                                       PRIVATE hgv_actuator_model hgv_units hgv_warnings)
 
 # The bus a mapping's bus: section names (SocketCAN, cannelloni, bit-rate emulation, candump log),
 # for every process on the CAN side: bridge, servo emulator, launcher, latency bench.

@@ -14,7 +14,8 @@ add_executable(hgv_servo_emulator
   servo_emulator_app.cc
   emulator_latency.cc)
 target_link_libraries(hgv_servo_emulator PRIVATE hgv_servo_emulator_core hgv_can_bus_factory
-  hgv_can_app_common hgv_actuator_model hgv_realtime hgv_units CLI11::CLI11 hgv_warnings)
+  hgv_can_app_common hgv_actuator_model hgv_config hgv_realtime hgv_units CLI11::CLI11
+  hgv_warnings)
 
 add_executable(hgv_can_bridge_probe
   bridge_probe_main.cc
@@ -22,4 +23,4 @@ add_executable(hgv_can_bridge_probe
   bridge_probe.cc
   bridge_probe_report.cc)
 target_link_libraries(hgv_can_bridge_probe PRIVATE hgv_can_bridge hgv_can_bus_factory
-  hgv_can_app_common hgv_actuator_model hgv_units CLI11::CLI11 hgv_warnings)
+  hgv_can_app_common hgv_actuator_model hgv_config hgv_units CLI11::CLI11 hgv_warnings)

@@ -7,7 +7,7 @@
 
 #include "bridge_probe_report.h"
 #include "hgv/can/bus_factory.h"
-#include "hgv/can/can_mapping_loader.h"
+#include "hgv/config/can_mapping_loader.h"
 #include "hgv/units.h"
 #include "run_control.h"
 
@@ -19,7 +19,7 @@ int64_t Ns(double seconds) {
 }
 
 CanMappingConfig LoadProbeMapping(const ProbeOptions& options) {
-  CanMappingConfig config = LoadCanMappingFile(options.config_file);
+  CanMappingConfig config = config::LoadCanMappingFile(options.config_file);
   if (!options.interface.empty()) config.bus.interface = options.interface;
   return config;
 }

@@ -6,7 +6,8 @@
 
 #include "counters_json.h"
 #include "hgv/can/bus_factory.h"
-#include "hgv/can/can_mapping_loader.h"
+#include "hgv/config/can_mapping_loader.h"
+#include "hgv/config/emulator_config_loader.h"
 #include "hgv/can/write_hook_bus.h"
 #include "hgv/units.h"
 #include "run_control.h"
@@ -14,7 +15,7 @@
 namespace hgv::can {
 
 EmulatorSetup LoadEmulatorSetup(const std::string& path) {
-  return {LoadCanMappingFile(path), LoadEmulatorConfig(YamlReader::LoadFile(path))};
+  return {config::LoadCanMappingFile(path), config::LoadEmulatorConfigFile(path)};
 }
 
 ServoEmulatorApp::ServoEmulatorApp(EmulatorOptions options)

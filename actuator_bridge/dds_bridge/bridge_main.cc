@@ -5,7 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bridge_node.h"
-#include "hgv/can/can_mapping_loader.h"
+#include "hgv/config/can_mapping_loader.h"
 #include "hgv/node/node_main.h"
 
 namespace {
@@ -24,7 +24,7 @@ struct BridgeHooks {
   }
   int Run(const hgv::bench::ScenarioConfig&, const hgv::bench::BenchConfig& bench,
           const hgv::dds::NodeOptions& options) {
-    hgv::can::CanMappingConfig mapping = hgv::can::LoadCanMappingFile(mapping_file);
+    hgv::can::CanMappingConfig mapping = hgv::config::LoadCanMappingFile(mapping_file);
     if (!interface.empty()) mapping.bus.interface = interface;
     hgv::participants::BridgeNode node(mapping, bench, options);
     return node.Run();

@@ -1,5 +1,5 @@
-// The CAN mapping and emulator config loaders: the shipped file reads as its text says, and every
-// bad input fails with a message that names the key.
+// The CAN mapping and emulator config loaders (bench/config): the shipped file reads as its text
+// says, and every bad input fails with a message that names the file, the line and the key.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -9,13 +9,18 @@
 #include <regex>
 #include <string>
 
-#include "hgv/can/can_mapping_loader.h"
 #include "hgv/can/emulator_config.h"
+#include "hgv/config/can_mapping_loader.h"
+#include "hgv/config/emulator_config_loader.h"
 #include "hgv/units.h"
 #include "support/files.h"
 
 namespace hgv::can {
 namespace {
+
+using config::ConfigError;
+using config::LoadCanMappingFile;
+using config::LoadEmulatorConfigFile;
 
 const std::string kShipped = std::string(HGV_SOURCE_DIR) + "/config/can/emulated_servos.yaml";
 
@@ -35,7 +40,7 @@ std::string ErrorWith(const std::string& from, const std::string& to) {
   std::string error = "no error";
   try {
     LoadCanMappingFile(path);
-    LoadEmulatorConfig(YamlReader::LoadFile(path));
+    LoadEmulatorConfigFile(path);
   } catch (const ConfigError& e) {
     error = e.what();
   }
@@ -68,7 +73,7 @@ TEST(CanConfig, ShippedFileReadsAsWritten) {
 }
 
 TEST(CanConfig, ShippedEmulatorSection) {
-  const EmulatorConfig e = LoadEmulatorConfig(YamlReader::LoadFile(kShipped));
+  const EmulatorConfig e = LoadEmulatorConfigFile(kShipped);
   EXPECT_EQ(e.clock, EmulatorClock::kLockstep);
   ASSERT_EQ(e.profiles.size(), 3u);
   EXPECT_EQ(FindProfile(e, "paper"), 1);
@@ -102,7 +107,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"command:   {id: 0x110", "command:   {id: 0x800", "servos.aileron.command.id"},
         BadCase{"feedback:  {id: 0x212, data_id: 0x412}", "feedback:  {id: 0x212, data_id: zz}",
                 "servos.rudder.feedback.data_id"},
-        BadCase{"feedback:  {id: 0x211", "feedbak:  {id: 0x211", "servos.elevator.feedbak"},
+        BadCase{"feedback:  {id: 0x211", "feedbak:  {id: 0x211",
+                "servos.elevator.feedback: missing required key (misspelt? not read yet here: "
+                "fault, feedbak, heartbeat)"},
         BadCase{"heartbeat: {id: 0x712", "heartbeat: {id: 0x710", "already used by"},
         BadCase{"data_id: 0x312}", "data_id: 0x1312}", "servos.rudder.command.data_id"},
         BadCase{"profile: p11", "profile: p33", "e2e.profile"},
@@ -117,7 +124,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "defaults.command_range_deg"},
         BadCase{"neutral_deg: 0", "neutral_deg: 40", "neutral_deg"},
         BadCase{"byte_order: little_endian", "byte_order: middle", "defaults.byte_order"},
-        BadCase{"  rudder:\n    command:", "  ruder:\n    command:", "servos.ruder"},
+        BadCase{"  rudder:\n    command:", "  ruder:\n    command:",
+                "servos.rudder: missing required key (misspelt? not read yet here: ruder)"},
         BadCase{"bitrate_emulation_bps: 0", "bitrate_emulation_bps: 2000000",
                 "bus.bitrate_emulation_bps"},
         BadCase{"fault_profile: none", "fault_profile: papre", "emulator.fault_profile"},
@@ -125,7 +133,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"gain: {before: 1, start: 0.5", "gain: {before: 1, start: 0",
                 "emulator.fault_profiles[1].surfaces.rudder.gain"},
         BadCase{"mode: gain_bias", "mode: gain_bais",
-                "emulator.fault_profiles[1].surfaces.rudder.mode"}));
+                "emulator.fault_profiles[1].surfaces.rudder.mode"},
+        // The scenario's fault checks (eq. (14): lambda in (0, 1]), not weaker ones.
+        BadCase{"gain: {before: 1, start: 0.5", "gain: {before: 1, start: 1.5",
+                "emulator.fault_profiles[1].surfaces.rudder.gain: lambda must lie in (0, 1]"},
+        // A duplicate key is an error, wherever it is: yaml-cpp would answer with the first.
+        BadCase{"gain: {before: 1, start: 0.5", "gain: {before: 1, start: 0.5, start: 7",
+                "emulator.fault_profiles[1].surfaces.rudder.gain.start: duplicate key"},
+        BadCase{"  latch: false", "  latch: false\n  latch: true", "failsafe.latch: duplicate key"},
+        BadCase{"neutral_deg: 0", "neutral_deg: .inf", "defaults.neutral_deg: must be finite"}));
 
 TEST(CanConfig, MissingServoIsNamed) {
   const std::string path = ::testing::TempDir() + "/can_config_missing.yaml";

@@ -18,7 +18,7 @@
 #include "hgv/report/report.h"
 #include "run.h"
 #include "session_report.h"
-#include "hgv/can/can_mapping_loader.h"
+#include "hgv/config/can_mapping_loader.h"
 #include "hgv/units.h"
 
 namespace hgv::launcher {
@@ -74,7 +74,7 @@ int AutoDomain() {
 std::array<double, 3> FedBackResolution(bool over_can, const std::string& mapping_path) {
   std::array<double, 3> resolution_rad{};
   if (!over_can) return resolution_rad;
-  const can::CanMappingConfig mapping = can::LoadCanMappingFile(mapping_path);
+  const can::CanMappingConfig mapping = config::LoadCanMappingFile(mapping_path);
   for (int i = 0; i < 3; ++i) {
     resolution_rad[i] = mapping.servos[i].scaling.deflection_deg_per_bit * kDegToRad;
   }
@@ -102,7 +102,8 @@ int RunSession(const bench::ScenarioConfig& config, const bench::BenchConfig& be
                  "injection: servo_emulator); real servos do not run them: use injection: bridge\n";
   }
   const int domain = bench.dds.domain_id >= 0 ? bench.dds.domain_id : AutoDomain();
-  const std::string mapping = can ? PrepareCanMapping(config, bench, options.out_dir) : "";
+  // Written and checked by the launcher before the session (PrepareCanMapping).
+  const std::string mapping = can ? CanMappingPath(options.out_dir) : "";
   Recorder recorder(config, bench, domain, FedBackResolution(can, mapping));
   std::unique_ptr<FaultCommander> faults;
   if (can && bench.faults.injection == bench::FaultInjection::kBridge) {

@@ -30,7 +30,8 @@ Percentiles Us(const realtime::LatencyHistogram& h) {
 // its bench files as absolute paths (the copy lives in the output folder).
 std::string WriteLoopConfig(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
                             double seconds, const std::string& out_dir) {
-  YAML::Node root = YAML::LoadFile(config.source_path);
+  YAML::Node root;  // only the differences: the copy extends the given file
+  root["extends"] = std::filesystem::absolute(config.source_path).string();
   root["scenario"]["duration_s"] = seconds;
   YAML::Node controllers(YAML::NodeType::Sequence);
   controllers.push_back("proposed");
