@@ -14,7 +14,6 @@ namespace hgv::bench {
 namespace {
 
 constexpr double kDeg = kDegToRad;
-constexpr double kDeg = kPi / 180.0;
 const std::string kPaper = std::string(HGV_SOURCE_DIR) + "/config/paper.yaml";
 
 std::string PaperText() {

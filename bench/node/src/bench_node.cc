@@ -8,21 +8,6 @@ namespace {
 constexpr auto kPollSlice = std::chrono::milliseconds(50);
 }  // namespace
 
-void AddNodeOptions(CLI::App& app, NodeOptions& o) {
-  app.add_option("--config", o.config_path, "scenario YAML")->required()->check(CLI::ExistingFile);
-  app.add_option("--qos", o.qos_file, "Fast DDS XML QoS profiles")->required();
-  app.add_option("--participant-profile", o.participant_profile,
-                 "participant profile in the QoS file");
-  app.add_option("--domain", o.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
-  app.add_option("--run-id", o.run_id, "run id whose start/stop commands are obeyed");
-  app.add_option("--heartbeat-period", o.heartbeat_period_s, "s")->check(CLI::PositiveNumber);
-  app.add_option("--start-timeout", o.start_timeout_s, "s")->check(CLI::PositiveNumber);
-  app.add_option("--step-timeout", o.step_timeout_s, "s")->check(CLI::PositiveNumber);
-  app.add_option("--resend-period", o.resend_period_s, "s")->check(CLI::PositiveNumber);
-  app.add_option("--latency-log", o.latency_log, "real-time mode: write this node's latency hops");
-  app.add_option("--rt-stats", o.rt_stats, "real-time mode: write its real-time figures (JSON)");
-}
-
 BenchNode::BenchNode(const std::string& name, const NodeOptions& options)
     : name_(name), options_(options) {
   participant_ = std::make_unique<DdsParticipant>(options.qos_file, options.participant_profile,

@@ -1,6 +1,6 @@
 #pragma once
 // What every bench participant process shares: its DDS participant, the heartbeat it publishes,
-// the launcher's bench_control it obeys, Ctrl-C/SIGTERM handling, the common command line and
+// the launcher's bench_control it obeys, Ctrl-C/SIGTERM handling and
 // the lifecycle (Run): configured (the node's constructor, which registers its endpoints), wait
 // until matched with a report of what is missing, run the steps, wait for the stop. The plant,
 // controller and bridge nodes add their own topics and steps on top.
@@ -10,8 +10,6 @@
 #include <functional>
 #include <memory>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "hgv/dds/participant.h"
 #include "hgv/dds/topic_reader.h"
@@ -36,10 +34,6 @@ struct NodeOptions {
   std::string latency_log;  // real-time mode: this node's hops (bench/realtime/latency_log.h)
   std::string rt_stats;     // real-time mode: its figures file (bench/latency/rt_stats.h)
 };
-
-// --config, --qos, --participant-profile, --domain, --run-id, --heartbeat-period, --start-timeout,
-// --step-timeout.
-void AddNodeOptions(CLI::App& app, NodeOptions& options);
 
 // The process-wide stop flag (hgv/realtime/stop_signal.h), named here for the nodes' mains.
 using realtime::InstallStopSignals;
