@@ -1,10 +1,11 @@
 # The CAN-side programs: hgv_servo_emulator and hgv_can_bridge_probe. Each main is an options
 # struct and an app class (in their own files); what both print or need is in hgv_can_app_common.
 
-# Stop signals and the reject-reason counters as JSON, shared by both programs.
-add_library(hgv_can_app_common run_control.cc counters_json.cc)
+# The reject-reason counters as JSON, shared by both programs (stop signals: hgv_realtime).
+add_library(hgv_can_app_common counters_json.cc)
 target_include_directories(hgv_can_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hgv_can_app_common PUBLIC hgv_can_protocol nlohmann_json::nlohmann_json
+target_link_libraries(hgv_can_app_common PUBLIC hgv_can_protocol hgv_realtime
+                                                nlohmann_json::nlohmann_json
                                          PRIVATE hgv_warnings)
 
 # hgv_realtime (bench/realtime, std only): process set-up and the servo hops of the latency log.

@@ -8,8 +8,8 @@
 #include "bridge_probe_report.h"
 #include "hgv/can/bus_factory.h"
 #include "hgv/config/can_mapping_loader.h"
+#include "hgv/realtime/stop_signal.h"
 #include "hgv/units.h"
-#include "run_control.h"
 
 namespace hgv::can {
 namespace {
@@ -42,7 +42,7 @@ BridgeProbe::BridgeProbe(ProbeOptions options)
 int BridgeProbe::Run() {
   bridge_.Configure();
   bridge_.Activate();
-  InstallStopHandlers();
+  realtime::InstallStopSignals();
   t0_ns_ = bridge_.bus().NowNs();
   last_state_ = bridge_.state();
   last_causes_ = bridge_.failsafe_causes();
@@ -77,7 +77,7 @@ void BridgeProbe::NoteState() {
 void BridgeProbe::PollFor(double seconds) {
   CanBus& bus = bridge_.bus();
   const int64_t end = bus.NowNs() + Ns(seconds);
-  while (!StopRequested() && bus.NowNs() < end) {
+  while (!realtime::StopSignalled() && bus.NowNs() < end) {
     bridge_.Poll(std::chrono::nanoseconds(std::min<int64_t>(end - bus.NowNs(), 10'000'000)));
     NoteState();
   }
@@ -94,7 +94,7 @@ void BridgeProbe::PollUntil(int64_t bus_time_ns) {
 bool BridgeProbe::WaitForServos() {
   CanBus& bus = bridge_.bus();
   const int64_t wait_end = bus.NowNs() + Ns(options_.wait_servos_s);
-  while (!StopRequested() && bus.NowNs() < wait_end &&
+  while (!realtime::StopSignalled() && bus.NowNs() < wait_end &&
          bridge_.state() != BridgeState::kOperational) {
     bridge_.Poll(std::chrono::milliseconds(10));
     NoteState();
@@ -105,7 +105,8 @@ bool BridgeProbe::WaitForServos() {
 void BridgeProbe::RunSteps() {
   const double period_s = config_.timing.command_period_s;
   next_send_ns_ = bridge_.bus().NowNs();
-  for (int64_t k = 0; !options_.listen_only && k < options_.steps && !StopRequested(); ++k) {
+  for (int64_t k = 0; !options_.listen_only && k < options_.steps && !realtime::StopSignalled();
+       ++k) {
     const int64_t step = options_.start_step + k;
     if (options_.stop_after >= 0 && step > options_.stop_after) break;
     if (step == options_.pause_at) PauseBefore(step);
@@ -123,7 +124,7 @@ void BridgeProbe::PauseBefore(int64_t step) {
   if (!options_.pause_file.empty()) std::ofstream(options_.pause_file) << step << "\n";
   CanBus& bus = bridge_.bus();
   const int64_t pause_end = bus.NowNs() + Ns(options_.pause_s);
-  while (bus.NowNs() < pause_end && !StopRequested() &&
+  while (bus.NowNs() < pause_end && !realtime::StopSignalled() &&
          (options_.resume_file.empty() || !std::ifstream(options_.resume_file).good())) {
     PollFor(0.01);
   }

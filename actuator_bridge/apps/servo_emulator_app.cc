@@ -6,11 +6,11 @@
 
 #include "counters_json.h"
 #include "hgv/can/bus_factory.h"
+#include "hgv/can/write_hook_bus.h"
 #include "hgv/config/can_mapping_loader.h"
 #include "hgv/config/emulator_config_loader.h"
-#include "hgv/can/write_hook_bus.h"
+#include "hgv/realtime/stop_signal.h"
 #include "hgv/units.h"
-#include "run_control.h"
 
 namespace hgv::can {
 
@@ -34,7 +34,7 @@ int ServoEmulatorApp::Run() {
           : std::make_unique<realtime::LatencyLogWriter>(options_.latency_log, 3));
   marks_ = &marks;
   emu.Start();
-  InstallStopHandlers();
+  realtime::InstallStopSignals();
   PrintStart(*bus);
   if (!options_.ready_file.empty()) std::ofstream(options_.ready_file) << "ready\n";
   Serve(emu, *bus, marks);
@@ -96,7 +96,7 @@ void ServoEmulatorApp::Serve(ServoEmulator& emu, CanBus& bus, EmulatorLatencyMar
   const int64_t start = bus.NowNs();
   const int64_t end =
       options_.duration_s > 0 ? start + static_cast<int64_t>(options_.duration_s * 1e9) : INT64_MAX;
-  while (!StopRequested()) {
+  while (!realtime::StopSignalled()) {
     const int64_t now = bus.NowNs();
     if (now >= end) break;
     const int64_t next = std::min(emu.Service(), end);

@@ -1,4 +1,4 @@
-// The launcher's merge of a run's latency logs (bench/latency/run_latency.h) on hand-made logs:
+// The launcher's merge of a run's latency logs (bench/report/run_latency.h) on hand-made logs:
 // hops and loop are the differences written into them, the deadline counts are the plant's
 // scheduler figures summed over the runs, and both runs' steps (each from 0) are kept apart.
 

@@ -1,4 +1,4 @@
-// The latency benchmark's arithmetic (bench/latency/bench_figures.h) against hand computation.
+// The latency benchmark's arithmetic (bench/tools/latency/bench_figures.h) against hand computation.
 
 #include <gtest/gtest.h>
 

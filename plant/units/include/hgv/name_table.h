@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstddef>
+#include <iterator>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -22,30 +23,30 @@ struct NamedValue {
 };
 
 // The word of `value`, or `fallback` if the table has no such value (a value cast from a number).
-template <typename Enum, std::size_t N>
-constexpr const char* NameIn(const std::array<NamedValue<Enum>, N>& table, Enum value,
-                             const char* fallback = "unknown") {
-  for (const NamedValue<Enum>& entry : table) {
+// `table` is any range of NamedValue<Enum>: a constexpr std::array, or config's EnumTable's list.
+template <typename Table, typename Enum>
+constexpr const char* NameIn(const Table& table, Enum value, const char* fallback = "unknown") {
+  for (const auto& entry : table) {
     if (entry.value == value) return entry.name;
   }
   return fallback;
 }
 
 // The value of `word`, or std::nullopt if no entry has that word.
-template <typename Enum, std::size_t N>
-constexpr std::optional<Enum> ParseIn(const std::array<NamedValue<Enum>, N>& table,
-                                      std::string_view word) {
-  for (const NamedValue<Enum>& entry : table) {
+template <typename Table>
+constexpr auto ParseIn(const Table& table, std::string_view word)
+    -> std::optional<decltype(std::begin(table)->value)> {
+  for (const auto& entry : table) {
     if (word == entry.name) return entry.value;
   }
   return std::nullopt;
 }
 
 // "a, b, c": the words of the table, for an error message that lists what would be accepted.
-template <typename Enum, std::size_t N>
-std::string WordsOf(const std::array<NamedValue<Enum>, N>& table) {
+template <typename Table>
+std::string WordsOf(const Table& table) {
   std::string words;
-  for (const NamedValue<Enum>& entry : table) {
+  for (const auto& entry : table) {
     words += (words.empty() ? "" : ", ") + std::string(entry.name);
   }
   return words;
