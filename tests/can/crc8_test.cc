@@ -7,25 +7,15 @@
 #include <vector>
 
 #include "hgv/can/crc8.h"
+#include "support/reference_crc.h"
 
 namespace hgv::can {
 namespace {
 
+using test::BitwiseCrc;
+
 uint8_t Crc(Crc8Kind kind, const std::vector<uint8_t>& d) {
   return ComputeCrc8(kind, d.data(), d.size());
-}
-
-// Bit by bit, MSB first, straight from the polynomial: no table.
-uint8_t BitwiseCrc(uint8_t poly, const std::vector<uint8_t>& data) {
-  uint8_t crc = 0xFF;
-  for (uint8_t byte : data) {
-    for (int bit = 7; bit >= 0; --bit) {
-      const bool in = ((byte >> bit) & 1) != ((crc >> 7) & 1);
-      crc = static_cast<uint8_t>(crc << 1);
-      if (in) crc ^= poly;
-    }
-  }
-  return static_cast<uint8_t>(crc ^ 0xFF);
 }
 
 const std::vector<uint8_t> kCheck = {'1', '2', '3', '4', '5', '6', '7', '8', '9'};

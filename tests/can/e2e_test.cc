@@ -8,21 +8,12 @@
 
 #include "hgv/can/e2e.h"
 #include "hgv/units.h"
+#include "support/reference_crc.h"
 
 namespace hgv::can {
 namespace {
 
-uint8_t BitwiseCrc(uint8_t poly, const std::vector<uint8_t>& data) {
-  uint8_t crc = 0xFF;
-  for (uint8_t byte : data) {
-    for (int bit = 7; bit >= 0; --bit) {
-      const bool in = ((byte >> bit) & 1) != ((crc >> 7) & 1);
-      crc = static_cast<uint8_t>(crc << 1);
-      if (in) crc ^= poly;
-    }
-  }
-  return static_cast<uint8_t>(crc ^ 0xFF);
-}
+using test::BitwiseCrc;
 
 MessageConfig Message(uint16_t data_id) {
   MessageConfig m;

@@ -2,6 +2,7 @@
 // comparison controller, non-finite and singular inputs, and a closed loop on the nominal model
 // with a known Delta_1 and an actuator bias (Delta_3 = g1 g2 rho).
 #include "hgv/controller/ftc_controller.h"
+#include "support/dz2_source_names.h"
 
 #include <cmath>
 #include <cstdio>
@@ -297,21 +298,7 @@ TEST(FtcController, ObserverSubstepsRecoverTheAccuracyAtTheLongestPeriod) {
   EXPECT_LT(substepped.y1_max, 0.05 * ComparisonEquilibrium(g).norm());
 }
 
-INSTANTIATE_TEST_SUITE_P(All, Dz2Sources,
-                         ::testing::Values(Dz2Source::kFixedTimeDifferentiator,
-                                           Dz2Source::kFilteredDerivative,
-                                           Dz2Source::kObserverDirect),
-                         [](const ::testing::TestParamInfo<Dz2Source>& info) {
-                           switch (info.param) {
-                             case Dz2Source::kFixedTimeDifferentiator:
-                               return "Differentiator";
-                             case Dz2Source::kFilteredDerivative:
-                               return "Filtered";
-                             case Dz2Source::kObserverDirect:
-                               return "Direct";
-                           }
-                           return "Unknown";
-                         });
+INSTANTIATE_TEST_SUITE_P(All, Dz2Sources, test::kAllDz2Sources, test::Dz2SourceTestName);
 
 }  // namespace
 }  // namespace hgv::control

@@ -8,6 +8,7 @@
 #include "hgv/controller/ftc_controller.h"
 #include "hgv/controller/reference_generator.h"
 #include "support/allocation_counter.h"
+#include "support/dz2_source_names.h"
 
 namespace hgv::control {
 namespace {
@@ -62,21 +63,8 @@ TEST_P(StepAllocationPerSource, ControllerAndReferenceStepsAllocateNothing) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(All, StepAllocationPerSource,
-                         ::testing::Values(Dz2Source::kFixedTimeDifferentiator,
-                                           Dz2Source::kFilteredDerivative,
-                                           Dz2Source::kObserverDirect),
-                         [](const ::testing::TestParamInfo<Dz2Source>& info) {
-                           switch (info.param) {
-                             case Dz2Source::kFixedTimeDifferentiator:
-                               return "Differentiator";
-                             case Dz2Source::kFilteredDerivative:
-                               return "Filtered";
-                             case Dz2Source::kObserverDirect:
-                               return "Direct";
-                           }
-                           return "Unknown";
-                         });
+INSTANTIATE_TEST_SUITE_P(All, StepAllocationPerSource, test::kAllDz2Sources,
+                         test::Dz2SourceTestName);
 
 }  // namespace
 }  // namespace hgv::control
