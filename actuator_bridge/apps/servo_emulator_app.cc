@@ -6,20 +6,29 @@
 
 #include "counters_json.h"
 #include "hgv/can/bus_factory.h"
+#include "hgv/can/write_hook_bus.h"
 #include "hgv/config/can_mapping_loader.h"
 #include "hgv/config/emulator_config_loader.h"
-#include "hgv/can/write_hook_bus.h"
+#include "hgv/config/run_plan.h"
 #include "hgv/units.h"
 #include "run_control.h"
 
 namespace hgv::can {
 
-EmulatorSetup LoadEmulatorSetup(const std::string& path) {
+EmulatorSetup LoadEmulatorSetup(const EmulatorOptions& options) {
+  if (!options.plan_file.empty()) {
+    const config::RunPlan plan = config::LoadRunPlan(options.plan_file);
+    if (plan.bench.actuator_path != bench::ActuatorPath::kCan) {
+      throw config::ConfigError(options.plan_file + ": bench.actuator_path is not can: no servos");
+    }
+    return {plan.mapping, plan.emulator};
+  }
+  const std::string& path = options.config_file;
   return {config::LoadCanMappingFile(path), config::LoadEmulatorConfigFile(path)};
 }
 
 ServoEmulatorApp::ServoEmulatorApp(EmulatorOptions options)
-    : options_(std::move(options)), setup_(LoadEmulatorSetup(options_.config_file)) {}
+    : options_(std::move(options)), setup_(LoadEmulatorSetup(options_)) {}
 
 int ServoEmulatorApp::Run() {
   if (!ApplyOverrides()) return 2;
@@ -57,7 +66,8 @@ bool ServoEmulatorApp::ApplyOverrides() {
     emu.initial_profile = FindProfile(emu, options_.fault_profile);
     if (emu.initial_profile < 0) {
       std::cerr << "hgv_servo_emulator: --fault-profile: no profile '" << options_.fault_profile
-                << "' in " << options_.config_file << "\n";
+                << "' in "
+                << (options_.plan_file.empty() ? options_.config_file : options_.plan_file) << "\n";
       return false;
     }
   }

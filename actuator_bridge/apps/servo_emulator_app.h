@@ -16,13 +16,14 @@
 
 namespace hgv::can {
 
-// What the emulator runs with: the CAN mapping and the emulator: section of one file.
+// What the emulator runs with: the CAN mapping and the emulator: section of one document.
 struct EmulatorSetup {
   CanMappingConfig mapping;
   EmulatorConfig emulator;
 };
-// The one place that reads --config. Throws the loaders' errors naming file and key.
-EmulatorSetup LoadEmulatorSetup(const std::string& path);
+// The one place that reads --plan (the run plan's can_mapping) or --config (a mapping file).
+// Throws the loaders' errors naming file and key.
+EmulatorSetup LoadEmulatorSetup(const EmulatorOptions& options);
 
 class ServoEmulatorApp {
  public:

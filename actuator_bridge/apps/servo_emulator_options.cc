@@ -7,9 +7,13 @@
 namespace hgv::can {
 
 void AddEmulatorOptions(CLI::App& app, EmulatorOptions& o) {
-  app.add_option("-c,--config", o.config_file, "CAN mapping YAML (with an emulator: section)")
-      ->required()
+  // Exactly one of the two.
+  CLI::Option_group* source = app.add_option_group("config", "where the mapping comes from");
+  source->add_option("--plan", o.plan_file, "the launcher's run plan (<run>/plan.yaml)")
       ->check(CLI::ExistingFile);
+  source->add_option("-c,--config", o.config_file, "CAN mapping YAML (with an emulator: section)")
+      ->check(CLI::ExistingFile);
+  source->require_option(1);
   app.add_option("-i,--interface", o.interface, "CAN interface, overrides bus.interface");
   app.add_option("--surfaces", o.surfaces, "comma-separated surfaces to emulate");
   app.add_option("--fault-profile", o.fault_profile, "initial fault profile, overrides the config");

@@ -1,7 +1,7 @@
 #pragma once
-// hgv_servo_emulator's command line: the mapping file, which surfaces to emulate, the overrides of
-// the config (interface, fault profile, clock, bit rate, peer end of the link), what to write
-// (stats, ready file, candump log, latency log) and the real-time process set-up.
+// hgv_servo_emulator's command line: the run plan or a mapping file, which surfaces to emulate, the
+// overrides of the config (interface, fault profile, clock, bit rate, peer end of the link), what
+// to write (stats, ready file, candump log, latency log) and the real-time process set-up.
 
 #include <CLI/CLI.hpp>
 
@@ -13,8 +13,11 @@
 namespace hgv::can {
 
 struct EmulatorOptions {
-  std::string config_file;  // CAN mapping YAML with an emulator: section
-  std::string interface;    // overrides bus.interface when set
+  // Exactly one: the launcher's run plan (its can_mapping), or a plain CAN mapping YAML with an
+  // emulator: section (tests/can/vcan, real-actuator users).
+  std::string plan_file;
+  std::string config_file;
+  std::string interface;  // overrides bus.interface when set
   std::string surfaces = "aileron,elevator,rudder";
   std::string fault_profile;  // overrides emulator.initial_profile when set
   std::string clock;          // "lockstep" or "realtime": overrides emulator.clock when set

@@ -1,32 +1,30 @@
 // hil_dds_bridge: the actuator bridge participant (DDS <-> CAN). Started by hil_launcher, or by
-// hand with the same options, e.g. against real servos on can0 with their mapping file.
+// hand with the same options; its CAN mapping is the run plan's (the config's bench.can.mapping,
+// e.g. real servos' mapping file), --interface overrides its bus for a person at a rig.
 #include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "bridge_node.h"
-#include "hgv/config/can_mapping_loader.h"
 #include "hgv/node/node_main.h"
 
 namespace {
 
-// The bridge's own options: the CAN mapping, and the interface that overrides its bus.interface.
+// The bridge's own option: the interface that overrides the plan's bus.interface.
 struct BridgeHooks {
   std::string interface;
-  std::string mapping_file;
 
   void AddOptions(CLI::App& app) {
     app.add_option("--interface", interface,
-                   "CAN interface (overrides the mapping's bus.interface)");
-    app.add_option("--mapping", mapping_file, "CAN mapping YAML (actuator_bridge/README.md)")
-        ->required()
-        ->check(CLI::ExistingFile);
+                   "CAN interface (overrides the plan's can_mapping bus.interface)");
   }
-  int Run(const hgv::bench::ScenarioConfig&, const hgv::bench::BenchConfig& bench,
-          const hgv::dds::NodeOptions& options) {
-    hgv::can::CanMappingConfig mapping = hgv::config::LoadCanMappingFile(mapping_file);
+  int Run(const hgv::config::RunPlan& plan, const hgv::dds::NodeOptions& options) {
+    if (plan.bench.actuator_path != hgv::bench::ActuatorPath::kCan) {
+      throw hgv::dds::NodeError(plan.path + ": bench.actuator_path is not can: no bridge runs");
+    }
+    hgv::can::CanMappingConfig mapping = plan.mapping;
     if (!interface.empty()) mapping.bus.interface = interface;
-    hgv::participants::BridgeNode node(mapping, bench, options);
+    hgv::participants::BridgeNode node(mapping, plan.bench, options);
     return node.Run();
   }
 };

@@ -20,7 +20,7 @@ BridgeNode::BridgeNode(can::CanMappingConfig mapping, const bench::BenchConfig& 
                        const dds::NodeOptions& options)
     : rt_(bench.realtime_mode(), bench.realtime, bench.realtime.bridge, "bridge",
           latency::kSourceBridge, options.latency_log, options.rt_stats),
-      node_((rt_.SetUp(), "bridge"), options),
+      node_((rt_.SetUp(), "bridge"), bench, options),
       command_(node_.participant(), dds::kSurfaceCommandTopic, &node_.wakeup()),
       feedback_(node_.participant(), dds::kActuatorFeedbackTopic, &node_.wakeup()),
       fault_command_(node_.participant(), dds::kFaultCommandTopic, &node_.wakeup()),
@@ -99,7 +99,7 @@ void BridgeNode::ServeFaultCommands(std::uint64_t step) {
 }
 
 void BridgeNode::RunSteps(std::uint64_t steps) {
-  const double timeout_s = node_.options().step_timeout_s;
+  const double timeout_s = node_.supervision().step_timeout_s;
   const std::uint32_t run = node_.options().run_id;
   for (std::uint64_t k = 0; k < steps; ++k) {
     bool have = false;

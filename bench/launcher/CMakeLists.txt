@@ -10,7 +10,6 @@ add_library(hgv_launcher
   src/fault_commander.cc
   src/child_process.cc
   src/bench_summary.cc
-  src/can_setup.cc
   src/uml_guest.cc
   src/host_can.cc
   src/launcher_app.cc)

@@ -12,3 +12,9 @@ target_compile_definitions(bench_config_test PRIVATE HGV_SOURCE_DIR="${PROJECT_S
 hgv_add_test(yaml_reader_test LABEL unit
   SOURCES yaml_reader_test.cc
   LIBS hgv_config)
+
+hgv_add_test(run_plan_test LABEL unit
+  SOURCES run_plan_test.cc
+  LIBS hgv_config hgv_mil)
+target_compile_definitions(run_plan_test PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                 HGV_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/work")

@@ -151,6 +151,7 @@ TEST(LauncherHost, ExternalParticipantStartedByHandRunsTheSameLoop) {
   const std::string out = dir + "/out";
   const std::string marker = "Start it with: ";
   pid_t by_hand = -1;
+  std::string start_line;
   const LauncherRun r = RunLauncher(config, out, [&](pid_t) {
     const std::string log = ReadText(out + ".log");
     const auto at = log.find(marker);
@@ -158,6 +159,7 @@ TEST(LauncherHost, ExternalParticipantStartedByHandRunsTheSameLoop) {
     const auto end = log.find('\n', at);
     if (end == std::string::npos) return false;
     const std::string command = log.substr(at + marker.size(), end - at - marker.size());
+    start_line = command;
     by_hand = fork();
     if (by_hand == 0) {
       const std::string sh = command + " > '" + dir + "/controller_by_hand.log' 2>&1";
@@ -180,6 +182,9 @@ TEST(LauncherHost, ExternalParticipantStartedByHandRunsTheSameLoop) {
   ASSERT_EQ(r.exit_code, 0) << r.output << ReadText(dir + "/controller_by_hand.log");
   EXPECT_NE(r.output.find("participant 'controller' is external"), std::string::npos);
   EXPECT_FALSE(fs::exists(out + "/logs/controller_proposed.log")) << "the launcher started it";
+  // The line names the run plan and nothing the plan holds (one home per value).
+  EXPECT_NE(start_line.find("'--plan' '" + out + "/plan.yaml'"), std::string::npos) << start_line;
+  EXPECT_EQ(start_line.find("--domain"), std::string::npos) << start_line;
 
   const bench::ScenarioConfig scenario = bench::ParseScenarioConfig(text, config);
   bench::RunOptions o = bench::DefaultRunOptions(scenario, bench::ControllerKind::kProposed);

@@ -209,9 +209,7 @@ const char* ToString(ControllerKind kind) {
   return kControllerKinds.Name(kind);
 }
 
-namespace {
-
-ScenarioConfig ReadScenario(YamlReader m) {
+ScenarioConfig ReadScenarioConfig(YamlReader m) {
   ScenarioConfig c;
   c.source_path = m.file();
   if (!m.IsMap()) m.FailHere("must be a mapping");
@@ -243,14 +241,12 @@ ScenarioConfig ReadScenario(YamlReader m) {
   return c;
 }
 
-}  // namespace
-
 ScenarioConfig ParseScenarioConfig(const std::string& yaml_text, const std::string& source_name) {
-  return ReadScenario(YamlReader::Parse(yaml_text, source_name));
+  return ReadScenarioConfig(YamlReader::Parse(yaml_text, source_name));
 }
 
 ScenarioConfig LoadScenarioConfig(const std::string& path) {
-  return ReadScenario(YamlReader::LoadFile(path));
+  return ReadScenarioConfig(YamlReader::LoadFile(path));
 }
 
 }  // namespace hgv::bench

@@ -60,7 +60,41 @@ void RejectDuplicateKeys(const YAML::Node& map, const std::string& file, const s
   }
 }
 
+// The merge of Child over nodes (first: the extending file): the first node that is not a mapping
+// replaces everything below it; mappings merge key by key.
+YAML::Node MergeLayers(const std::vector<YAML::Node>& nodes) {
+  if (!nodes.front().IsMap()) return YAML::Clone(nodes.front());
+  std::vector<YAML::Node> maps;
+  for (const YAML::Node& n : nodes) {
+    if (!n.IsMap()) break;
+    maps.push_back(n);
+  }
+  YAML::Node merged(YAML::NodeType::Map);
+  std::set<std::string> done;
+  for (const YAML::Node& map : maps) {
+    for (const auto& entry : map) {
+      const std::string key = entry.first.Scalar();
+      if (!done.insert(key).second) continue;
+      std::vector<YAML::Node> values;
+      for (const YAML::Node& m : maps) {
+        const YAML::Node value = Lookup(m, key);
+        if (value.IsDefined()) values.push_back(value);
+      }
+      merged[key] = MergeLayers(values);
+    }
+  }
+  return merged;
+}
+
 }  // namespace
+
+YAML::Node YamlReader::Merged() const {
+  std::vector<YAML::Node> nodes;
+  for (const Layer& layer : layers_) nodes.push_back(layer.node);
+  YAML::Node merged = MergeLayers(nodes);
+  if (path_.empty() && merged.IsMap()) merged.remove("extends");
+  return merged;
+}
 
 YamlReader::YamlReader(YAML::Node node, std::string file, std::string path)
     : YamlReader(std::vector<Layer>{{std::move(node), std::move(file)}}, std::move(path)) {}

@@ -1,24 +1,24 @@
 #include "hgv/launcher/bench_summary.h"
 
-#include "hgv/launcher/can_setup.h"
 #include "hgv/report/mil_comparison.h"
 #include "hgv/report/report.h"
 
 namespace hgv::launcher {
 
-nlohmann::json WriteSummary(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
-                            const SessionOptions& options,
+nlohmann::json WriteSummary(const config::RunPlan& plan, const SessionOptions& options,
                             const std::vector<bench::RunResult>& results,
-                            const std::vector<RunStats>& stats, int domain_id, double wall_s) {
+                            const std::vector<RunStats>& stats, double wall_s) {
+  const bench::ScenarioConfig& config = plan.scenario;
+  const bench::BenchConfig& bench = plan.bench;
   nlohmann::json j = bench::SummaryJson(config, results, bench.mode);
   const bool can = bench.actuator_path == bench::ActuatorPath::kCan;
   j["transport"] = "dds";
   j["actuator_path"] = bench::ToString(bench.actuator_path);
-  const can::BusConfig bus = BridgeBus(bench);
+  const can::BusConfig& bus = plan.mapping.bus;
   j["can_interface"] = can ? nlohmann::json(bus.interface) : nlohmann::json();
   j["can_backend"] = can ? nlohmann::json(bus.backend) : nlohmann::json();
   j["environment"] = options.environment;
-  j["dds_domain_id"] = domain_id;
+  j["dds_domain_id"] = bench.dds.domain_id;
   // Where the scenario's faults act: the model-in-the-loop comparison applies them in the servo
   // model; the bridge applies the same eq. (14) on the command path (the same positions).
   j["fault_injection"] = can ? bench::ToString(bench.faults.injection) : "plant";

@@ -1,10 +1,11 @@
 #include "hgv/launcher/launcher_app.h"
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <iostream>
 
 #include "hgv/dds/participant.h"
-#include "hgv/launcher/can_setup.h"
 #include "hgv/launcher/host_can.h"
 #include "hgv/launcher/session.h"
 #include "hgv/launcher/uml_guest.h"
@@ -19,9 +20,13 @@ bool LauncherApp::LoadConfig() {
     if (!fs::is_regular_file(options_.config_path)) {
       throw bench::ConfigError(options_.config_path + ": no such file");
     }
-    config_ = bench::LoadScenarioConfig(options_.config_path);
-    bench_ = bench::ParseBenchConfig(config_);
-    dds::CheckQosProfiles(bench_.dds.qos_profiles, bench_.dds.participant_profile);
+    if (options_.inside_uml) {
+      plan_ = config::LoadRunPlan(options_.config_path);  // the host launcher's plan
+    } else {
+      resolved_ = config::ResolveRunPlan(options_.config_path, static_cast<int>(getpid()));
+      plan_ = resolved_.plan;
+    }
+    dds::CheckQosProfiles(plan_.bench.dds.qos_profiles, plan_.bench.dds.participant_profile);
   } catch (const std::exception& e) {
     std::cerr << "config error: " << e.what() << "\nnothing was started\n";
     return false;
@@ -30,10 +35,21 @@ bool LauncherApp::LoadConfig() {
 }
 
 void LauncherApp::MakeRunFolder() {
-  options_.out = report::MakeRunFolder(options_.out, config_.name + "-hil");
+  options_.out = report::MakeRunFolder(options_.out, plan_.scenario.name + "-hil");
   fs::create_directories(options_.out + "/logs");
   if (!options_.inside_uml) {
     report::CopyFile(options_.config_path, options_.out + "/config.yaml");
+  }
+}
+
+// The plan every process of the run reads; the launcher itself runs on what it reads back.
+void LauncherApp::WritePlan() {
+  const std::string path = config::RunPlanPath(options_.out);
+  config::WriteRunPlan(resolved_, path);
+  plan_ = config::LoadRunPlan(path);
+  if (plan_.bench.actuator_path == bench::ActuatorPath::kCan &&
+      plan_.bench.participants.servo_emulator == bench::Launch::kExternal) {
+    config::WriteCanMappingFile(resolved_, ExternalCanMappingPath(options_.out));
   }
 }
 
@@ -41,32 +57,24 @@ void LauncherApp::MakeRunFolder() {
 // (cannelloni needs no CAN interface: it runs on any host).
 bool LauncherApp::NeedsUmlGuest() const {
   if (options_.inside_uml) return false;
-  const bool can = bench_.actuator_path == bench::ActuatorPath::kCan;
-  const auto env = bench_.can.environment;
-  const bool socketcan = bench_.can.backend == "socketcan";
+  const bench::BenchConfig& bench = plan_.bench;
+  const bool can = bench.actuator_path == bench::ActuatorPath::kCan;
+  const auto env = bench.can.environment;
+  const bool socketcan = bench.can.backend == "socketcan";
   return env == bench::CanEnvironment::kUml ||
          (can && socketcan && env == bench::CanEnvironment::kAuto &&
-          !HostHasCanInterface(bench_.can.interface));
+          !HostHasCanInterface(bench.can.interface));
 }
 
 int LauncherApp::Run() {
   if (!LoadConfig()) return 2;
   try {
     MakeRunFolder();
-    const std::string& out = options_.out;
-    const bool can = bench_.actuator_path == bench::ActuatorPath::kCan;
-    if (can) {
-      try {
-        PrepareCanMapping(config_, bench_, out);
-      } catch (const bench::ConfigError& e) {
-        std::cerr << "config error: " << e.what() << "\nnothing was started\n";
-        return 2;
-      }
-    }
-    SessionOptions session{options_.config_path, out, "host", options_.stop_file};
+    if (!options_.inside_uml) WritePlan();
+    SessionOptions session{options_.out, "host", options_.stop_file};
     if (options_.inside_uml) session.environment = "user-mode-linux";
-    if (NeedsUmlGuest()) return RunInsideUml(bench_, options_.config_path, out);
-    return RunSession(config_, bench_, session);
+    if (NeedsUmlGuest()) return RunInsideUml(plan_, options_.out);
+    return RunSession(plan_, session);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;

@@ -1,12 +1,11 @@
-// How each participant of a run is started: its command line (Run::NodeArgs) and the process
-// set of one run (Run::Start: candump, servo emulator, bridge, controller, plant; external ones
-// get the command to start them by hand).
+// How each participant of a run is started: its command line (Run::NodeArgs: the run plan and
+// the run id, all else is in the plan) and the process set of one run (Run::Start: candump, servo
+// emulator, bridge, controller, plant; external ones get the command to start them by hand).
 #include <filesystem>
 #include <iostream>
 
 #include "executables.h"
 #include "hgv/can/bus_factory.h"
-#include "hgv/launcher/can_setup.h"
 #include "run.h"
 
 namespace hgv::launcher {
@@ -14,19 +13,7 @@ namespace hgv::launcher {
 namespace fs = std::filesystem;
 
 std::vector<std::string> Run::NodeArgs(const char* exe, std::uint32_t run_id) const {
-  const auto& s = bench_.supervision;
-  // clang-format off
-  return {exe,
-          "--config", config_.source_path,
-          "--qos", bench_.dds.qos_profiles,
-          "--participant-profile", bench_.dds.participant_profile,
-          "--domain", std::to_string(domain_id_),
-          "--run-id", std::to_string(run_id),
-          "--heartbeat-period", std::to_string(s.heartbeat_period_s),
-          "--start-timeout", std::to_string(s.start_timeout_s),
-          "--step-timeout", std::to_string(s.step_timeout_s),
-          "--resend-period", std::to_string(s.resend_period_s)};
-  // clang-format on
+  return {exe, "--plan", plan_.path, "--run-id", std::to_string(run_id)};
 }
 
 // Real-time mode: where participant `name` of run `tag` leaves its latency hops and figures.
@@ -63,27 +50,28 @@ void Run::Start(std::uint32_t run_id, const std::string& tag) {
       std::string line;
       for (const std::string& a : argv) line += (line.empty() ? "'" : " '") + a + "'";
       std::cout << tag << ": participant '" << name << "' is external; waiting for it"
-                << (dds ? " (its heartbeat)" : "") << ". Start it with: " << line << "\n"
+                << (dds ? " (its heartbeat)" : "") << ". Start it with: " << line
+                << (name == "servo_emulator" ? " (or servos of your own: their CAN mapping is " +
+                                                   ExternalCanMappingPath(options_.out_dir) + ")"
+                                             : "")
+                << "\n"
                 << std::flush;
     }
     parts_.push_back(std::move(p));
   };
   if (can) {
-    const can::BusConfig bus = BridgeBus(bench_);
+    const can::BusConfig& bus = plan_.mapping.bus;
     const bool watchable = can::CandumpCanWatch(bus);
     const std::string candump_log = options_.out_dir + "/candump_" + tag + ".log";
     if (bench_.can.candump && watchable) {
       add("candump", false, bench::Launch::kLaunch, {"/usr/bin/candump", "-L", bus.interface},
           candump_log);
     }
-    // The servo emulator takes the other end of the link (cannelloni: local and remote swapped,
-    // from the mapping) and, where candump cannot watch the bus, records it itself.
-    std::vector<std::string> emu{
-        kServoEmulatorExe, "--config",        mapping_path_,        "--clock",
-        "lockstep",        "--fault-profile", kScenarioFaultProfile};
-    if (watchable) {
-      emu.insert(emu.end(), {"--interface", bus.interface});
-    } else {
+    // The servo emulator runs the plan's can_mapping (lockstep clock, the scenario's faults); it
+    // takes the other end of the link (cannelloni: local and remote swapped) and, where candump
+    // cannot watch the bus, records it itself.
+    std::vector<std::string> emu{kServoEmulatorExe, "--plan", plan_.path};
+    if (!watchable) {
       emu.push_back("--peer");
       if (bench_.can.candump) emu.insert(emu.end(), {"--candump-log", candump_log});
     }
@@ -99,9 +87,8 @@ void Run::Start(std::uint32_t run_id, const std::string& tag) {
       }
     }
     add("servo_emulator", false, bench_.participants.servo_emulator, emu);
-    std::vector<std::string> bridge = rt_args("bridge", NodeArgs(kDdsBridgeExe, run_id));
-    bridge.insert(bridge.end(), {"--interface", bus.interface, "--mapping", mapping_path_});
-    add("bridge", true, bench_.participants.bridge, bridge);
+    add("bridge", true, bench_.participants.bridge,
+        rt_args("bridge", NodeArgs(kDdsBridgeExe, run_id)));
   }
   add("controller", true, bench_.participants.controller,
       rt_args("controller", NodeArgs(kControllerNodeExe, run_id)));

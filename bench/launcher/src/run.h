@@ -8,8 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "hgv/config/bench_config.h"
-#include "hgv/config/scenario_config.h"
+#include "hgv/config/run_plan.h"
 #include "hgv/launcher/bench_summary.h"
 #include "hgv/launcher/child_process.h"
 #include "hgv/launcher/fault_commander.h"
@@ -32,16 +31,14 @@ struct Participant {
 
 class Run {
  public:
-  Run(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
-      const SessionOptions& options, Recorder& recorder, FaultCommander* faults, int domain_id,
-      std::string mapping_path)
-      : config_(config),
-        bench_(bench),
+  Run(const config::RunPlan& plan, const SessionOptions& options, Recorder& recorder,
+      FaultCommander* faults)
+      : plan_(plan),
+        config_(plan.scenario),
+        bench_(plan.bench),
         options_(options),
         recorder_(recorder),
-        faults_(faults),
-        domain_id_(domain_id),
-        mapping_path_(std::move(mapping_path)) {}
+        faults_(faults) {}
 
   // Returns "" on success, else what went wrong (naming the participant).
   std::string Execute(std::uint32_t run_id, bench::ControllerKind kind, RunStats& stats);
@@ -63,13 +60,12 @@ class Run {
   std::string Supervise(const std::string& tag, std::uint64_t steps);
   std::string StallReport(std::uint64_t step) const;
 
+  const config::RunPlan& plan_;
   const bench::ScenarioConfig& config_;
   const bench::BenchConfig& bench_;
   const SessionOptions& options_;
   Recorder& recorder_;
   FaultCommander* faults_;  // null: the faults are not injected over DDS
-  int domain_id_;
-  std::string mapping_path_;
   std::vector<Participant> parts_;
   bool interrupted_ = false;
 };

@@ -1,7 +1,5 @@
 #include "hgv/launcher/session.h"
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -10,16 +8,14 @@
 
 #include "executables.h"
 #include "hgv/launcher/bench_summary.h"
-#include "hgv/launcher/can_setup.h"
 #include "hgv/launcher/fault_commander.h"
 #include "hgv/launcher/host_can.h"
 #include "hgv/launcher/recorder.h"
 #include "hgv/report/mil_comparison.h"
 #include "hgv/report/report.h"
+#include "hgv/units.h"
 #include "run.h"
 #include "session_report.h"
-#include "hgv/config/can_mapping_loader.h"
-#include "hgv/units.h"
 
 namespace hgv::launcher {
 
@@ -65,16 +61,11 @@ std::string Run::Execute(std::uint32_t run_id, bench::ControllerKind kind, RunSt
 
 namespace {
 
-int AutoDomain() {
-  return 1 + static_cast<int>(getpid() % 200);
-}
-
 // Per surface, the resolution of the positions the recorder measures the saturation from: they
 // crossed CAN at the mapping's scaling, or come unquantized from the plant's actuator model.
-std::array<double, 3> FedBackResolution(bool over_can, const std::string& mapping_path) {
+std::array<double, 3> FedBackResolution(bool over_can, const can::CanMappingConfig& mapping) {
   std::array<double, 3> resolution_rad{};
   if (!over_can) return resolution_rad;
-  const can::CanMappingConfig mapping = config::LoadCanMappingFile(mapping_path);
   for (int i = 0; i < 3; ++i) {
     resolution_rad[i] = mapping.servos[i].scaling.deflection_deg_per_bit * kDegToRad;
   }
@@ -83,8 +74,13 @@ std::array<double, 3> FedBackResolution(bool over_can, const std::string& mappin
 
 }  // namespace
 
-int RunSession(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
-               const SessionOptions& options) {
+std::string ExternalCanMappingPath(const std::string& out_dir) {
+  return out_dir + "/can_mapping.yaml";
+}
+
+int RunSession(const config::RunPlan& plan, const SessionOptions& options) {
+  const bench::ScenarioConfig& config = plan.scenario;
+  const bench::BenchConfig& bench = plan.bench;
   const bool can = bench.actuator_path == bench::ActuatorPath::kCan;
   if (can && bench.can.backend == "socketcan" && !CanInterfaceExists(bench.can.interface)) {
     std::cerr << "error: CAN interface " << bench.can.interface << " does not exist here\n";
@@ -101,10 +97,7 @@ int RunSession(const bench::ScenarioConfig& config, const bench::BenchConfig& be
     std::cerr << "warning: the scenario's faults are left to the external servos (bench.faults."
                  "injection: servo_emulator); real servos do not run them: use injection: bridge\n";
   }
-  const int domain = bench.dds.domain_id >= 0 ? bench.dds.domain_id : AutoDomain();
-  // Written and checked by the launcher before the session (PrepareCanMapping).
-  const std::string mapping = can ? CanMappingPath(options.out_dir) : "";
-  Recorder recorder(config, bench, domain, FedBackResolution(can, mapping));
+  Recorder recorder(config, bench, bench.dds.domain_id, FedBackResolution(can, plan.mapping));
   std::unique_ptr<FaultCommander> faults;
   if (can && bench.faults.injection == bench::FaultInjection::kBridge) {
     faults = std::make_unique<FaultCommander>(recorder.participant(), &recorder.wakeup());
@@ -117,7 +110,7 @@ int RunSession(const bench::ScenarioConfig& config, const bench::BenchConfig& be
   const auto t0 = Clock::now();
   for (std::size_t i = 0; i < config.controllers.size() && error.empty(); ++i) {
     const bench::ControllerKind kind = config.controllers[i];
-    Run run(config, bench, options, recorder, faults.get(), domain, mapping);
+    Run run(plan, options, recorder, faults.get());
     RunStats s;
     s.controller = kind;
     error = run.Execute(static_cast<std::uint32_t>(i + 1), kind, s);
@@ -134,9 +127,8 @@ int RunSession(const bench::ScenarioConfig& config, const bench::BenchConfig& be
     }
   }
   const double wall_s = Seconds(Clock::now() - t0);
-  const nlohmann::json summary =
-      WriteSummary(config, bench, options, results, stats, domain, wall_s);
-  const can::BusConfig bus = BridgeBus(bench);
+  const nlohmann::json summary = WriteSummary(plan, options, results, stats, wall_s);
+  const can::BusConfig& bus = plan.mapping.bus;
   PrintSessionLine(config, bench, options, bus, wall_s);
   PrintSigmas(config, results, stats);
   if (bench.realtime_mode()) {

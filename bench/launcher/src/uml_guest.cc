@@ -16,8 +16,7 @@ namespace fs = std::filesystem;
 
 using report::ShellQuote;
 
-int RunInsideUml(const bench::BenchConfig& bench, const std::string& config_path,
-                 const std::string& out_dir) {
+int RunInsideUml(const config::RunPlan& plan, const std::string& out_dir) {
   const std::string uml_dir = out_dir + "/uml";
   fs::create_directories(uml_dir);
   const std::string init = fs::absolute(uml_dir + "/guest-init.sh").string();
@@ -25,6 +24,7 @@ int RunInsideUml(const bench::BenchConfig& bench, const std::string& config_path
   const std::string stop = fs::absolute(uml_dir + "/stop").string();
   fs::remove(status);
   fs::remove(stop);
+  const bench::BenchConfig& bench = plan.bench;
   const std::string iface = bench.can.interface;
   {
     std::ofstream f(init);
@@ -42,7 +42,7 @@ int RunInsideUml(const bench::BenchConfig& bench, const std::string& config_path
       << "\n"
          "cd "
       << ShellQuote(fs::current_path().string()) << "\n"
-      << ShellQuote(kSelfExe) << " " << ShellQuote(fs::absolute(config_path).string()) << " --out "
+      << ShellQuote(kSelfExe) << " " << ShellQuote(fs::absolute(plan.path).string()) << " --out "
       << ShellQuote(fs::absolute(out_dir).string()) << " --inside-uml --stop-file "
       << ShellQuote(stop)
       << "\n"

@@ -8,10 +8,11 @@ namespace {
 constexpr auto kPollSlice = std::chrono::milliseconds(50);
 }  // namespace
 
-BenchNode::BenchNode(const std::string& name, const NodeOptions& options)
-    : name_(name), options_(options) {
-  participant_ = std::make_unique<DdsParticipant>(options.qos_file, options.participant_profile,
-                                                  options.domain_id, name);
+BenchNode::BenchNode(const std::string& name, const bench::BenchConfig& bench,
+                     const NodeOptions& options)
+    : name_(name), options_(options), supervision_(bench.supervision) {
+  participant_ = std::make_unique<DdsParticipant>(
+      bench.dds.qos_profiles, bench.dds.participant_profile, bench.dds.domain_id, name);
   heartbeat_ = std::make_unique<TopicWriter<msg::HeartbeatPubSubType>>(*participant_,
                                                                        kHeartbeatTopic, &wakeup_);
   control_ = std::make_unique<TopicReader<msg::BenchControlPubSubType>>(
@@ -43,7 +44,7 @@ bool BenchNode::stop_requested() {
 
 bool BenchNode::BeatDue(NodeState state) const {
   return state != last_state_ || std::chrono::steady_clock::now() - last_beat_ >=
-                                     std::chrono::duration<double>(options_.heartbeat_period_s);
+                                     std::chrono::duration<double>(supervision_.heartbeat_period_s);
 }
 
 void BenchNode::Beat(NodeState state, std::uint64_t step, const std::string& detail) {
@@ -65,8 +66,8 @@ std::string BenchNode::Missing(const NodeLifecycle& lifecycle) const {
 }
 
 msg::BenchControl BenchNode::WaitForStart(const NodeLifecycle& lifecycle) {
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration<double>(options_.start_timeout_s);
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration<double>(supervision_.start_timeout_s);
   while (true) {
     if (stop_requested()) throw NodeError("stopped before the start");
     const std::string qos = endpoints_.QosErrors();
@@ -77,9 +78,9 @@ msg::BenchControl BenchNode::WaitForStart(const NodeLifecycle& lifecycle) {
     Beat(ok ? NodeState::kReady : NodeState::kStarting, 0, ok ? "" : Missing(lifecycle));
     if (std::chrono::steady_clock::now() > deadline) {
       throw NodeError(ok ? "no start command from the launcher within " +
-                               std::to_string(options_.start_timeout_s) + " s"
+                               std::to_string(supervision_.start_timeout_s) + " s"
                          : "discovery/matching not complete within " +
-                               std::to_string(options_.start_timeout_s) +
+                               std::to_string(supervision_.start_timeout_s) +
                                " s: " + Missing(lifecycle));
     }
     wakeup_.WaitFor(kPollSlice, [&] { return false; });
@@ -109,7 +110,7 @@ bool BenchNode::WaitUntil(const std::function<bool()>& ready, double timeout_s, 
                           const std::function<void()>& on_idle) {
   const auto start = std::chrono::steady_clock::now();
   const auto deadline = start + std::chrono::duration<double>(timeout_s);
-  const auto resend = std::chrono::duration<double>(options_.resend_period_s);
+  const auto resend = std::chrono::duration<double>(supervision_.resend_period_s);
   auto next_resend = start + resend;
   while (true) {
     if (wakeup_.WaitFor(kPollSlice, ready)) return true;

@@ -24,7 +24,7 @@ ControllerNode::ControllerNode(const bench::ScenarioConfig& config, const bench:
     : config_(config),
       rt_(bench.realtime_mode(), bench.realtime, bench.realtime.controller, "controller",
           latency::kSourceController, options.latency_log, options.rt_stats),
-      node_((rt_.SetUp(), "controller"), options),
+      node_((rt_.SetUp(), "controller"), bench, options),
       measurement_(node_.participant(), dds::kMeasurementTopic, &node_.wakeup()),
       command_(node_.participant(), dds::kSurfaceCommandTopic, &node_.wakeup()),
       estimate_(node_.participant(), dds::kObserverEstimateTopic, &node_.wakeup()),

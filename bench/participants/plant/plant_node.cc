@@ -14,7 +14,7 @@ PlantNode::PlantNode(const bench::ScenarioConfig& config, const bench::BenchConf
       dt_s_(config.steps.control_period_s),
       rt_(bench.realtime_mode(), bench.realtime, bench.realtime.plant, "plant",
           latency::kSourcePlant, options.latency_log, options.rt_stats),
-      node_((rt_.SetUp(), "plant"), options),
+      node_((rt_.SetUp(), "plant"), bench, options),
       measurement_(node_.participant(), dds::kMeasurementTopic, &node_.wakeup()),
       true_state_(node_.participant(), dds::kTrueStateTopic, &node_.wakeup()),
       batch_steps_(static_cast<std::size_t>(bench.record.batch_steps)) {
@@ -53,7 +53,7 @@ Eigen::Vector3d PlantNode::AwaitPositions(std::uint64_t k, double t_s) {
       while (!have && feedback_->Take(fb_msg_)) have = fb_msg_.stamp().step() == k;
       return have;
     };
-    if (!node_.WaitUntil(ready, node_.options().step_timeout_s, dds::NodeState::kRunning, k,
+    if (!node_.WaitUntil(ready, node_.supervision().step_timeout_s, dds::NodeState::kRunning, k,
                          "actuator_feedback from the bridge",
                          [this] { measurement_.Write(m_msg_); })) {
       throw dds::NodeError("stopped");
@@ -64,7 +64,7 @@ Eigen::Vector3d PlantNode::AwaitPositions(std::uint64_t k, double t_s) {
     while (!have && command_->Take(cmd_msg_)) have = cmd_msg_.stamp().step() == k;
     return have;
   };
-  if (!node_.WaitUntil(ready, node_.options().step_timeout_s, dds::NodeState::kRunning, k,
+  if (!node_.WaitUntil(ready, node_.supervision().step_timeout_s, dds::NodeState::kRunning, k,
                        "surface_command from the controller",
                        [this] { measurement_.Write(m_msg_); })) {
     throw dds::NodeError("stopped");

@@ -100,6 +100,11 @@ struct BenchConfig {
 // of the rest of the scenario (lockstep needs control period == plant step).
 BenchConfig ParseBenchConfig(const ScenarioConfig& config);
 
+// The section written back with every key explicit (domain_id "auto" while undecided), which
+// ParseBenchConfig reads back to the same values: the run plan's bench: (run_plan.h). Doubles
+// round-trip when emitted with 17 significant digits.
+YAML::Node BenchConfigDocument(const BenchConfig& bench);
+
 const char* ToString(ActuatorPath path);
 const char* ToString(Launch launch);
 const char* ToString(CanEnvironment environment);

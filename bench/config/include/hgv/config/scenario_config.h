@@ -68,5 +68,7 @@ struct ScenarioConfig {
 // Throws ConfigError.
 ScenarioConfig LoadScenarioConfig(const std::string& path);
 ScenarioConfig ParseScenarioConfig(const std::string& yaml_text, const std::string& source_name);
+// The scenario document viewed by `document` (a whole file, or the plan's `scenario:`).
+ScenarioConfig ReadScenarioConfig(config::YamlReader document);
 
 }  // namespace hgv::bench

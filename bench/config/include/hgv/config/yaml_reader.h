@@ -86,6 +86,11 @@ class YamlReader {
   // Throws for every key present that nobody read or asked for.
   void Finish() const;
 
+  // The value as this reader sees it, as one node: the layers merged as Child merges them
+  // (mappings key by key, the first layer's list or scalar wins), without the root's `extends`.
+  // Scalars keep their original text, so the merged document reads back to the same values.
+  YAML::Node Merged() const;
+
   [[noreturn]] void Fail(const std::string& key, const std::string& message) const;
   [[noreturn]] void FailHere(const std::string& message) const;
   std::string KeyPath(const std::string& key) const;

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "hgv/config/bench_config.h"
+#include "hgv/config/run_plan.h"
 #include "hgv/launcher/session.h"
 #include "hgv/mil/closed_loop.h"
 
@@ -27,9 +27,8 @@ struct RunStats {
 };
 
 // Writes <out_dir>/summary.json and returns it.
-nlohmann::json WriteSummary(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
-                            const SessionOptions& options,
+nlohmann::json WriteSummary(const config::RunPlan& plan, const SessionOptions& options,
                             const std::vector<bench::RunResult>& results,
-                            const std::vector<RunStats>& stats, int domain_id, double wall_s);
+                            const std::vector<RunStats>& stats, double wall_s);
 
 }  // namespace hgv::launcher

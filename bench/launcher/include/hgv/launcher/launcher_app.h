@@ -1,19 +1,19 @@
 #pragma once
-// hil_launcher's work, as a library: validate the whole config (scenario, bench section, QoS
-// profiles) before starting anything, make the run folder, prepare the CAN mapping, choose where
-// the bench runs (this host, or user-mode Linux when the CAN path needs an interface the host
-// cannot have) and run the session there.
+// hil_launcher's work, as a library: resolve the whole config into the run plan (scenario, bench
+// section, CAN mapping, QoS profiles checked; hgv/config/run_plan.h) before starting anything,
+// make the run folder, write the plan there (<run>/plan.yaml: every participant reads it), choose
+// where the bench runs (this host, or user-mode Linux when the CAN path needs an interface the
+// host cannot have) and run the session there.
 
 #include <string>
 
-#include "hgv/config/bench_config.h"
-#include "hgv/config/scenario_config.h"
+#include "hgv/config/run_plan.h"
 
 namespace hgv::launcher {
 
 struct LauncherOptions {
-  std::string config_path = "config/paper.yaml";
-  std::string out;          // "" : runs/<scenario>-hil-<time>/
+  std::string config_path = "config/paper.yaml";  // inside_uml: the host launcher's plan.yaml
+  std::string out;                                // "" : runs/<scenario>-hil-<time>/
   bool inside_uml = false;  // this process is the user-mode-Linux guest's launcher
   std::string stop_file;    // the guest's Ctrl-C: stop when this file appears
 };
@@ -29,11 +29,12 @@ class LauncherApp {
  private:
   bool LoadConfig();  // prints the config error and returns false
   void MakeRunFolder();
+  void WritePlan();
   bool NeedsUmlGuest() const;
 
   LauncherOptions options_;
-  bench::ScenarioConfig config_;
-  bench::BenchConfig bench_;
+  config::ResolvedRunPlan resolved_;  // by this launcher (not inside_uml)
+  config::RunPlan plan_;
 };
 
 }  // namespace hgv::launcher

@@ -6,20 +6,22 @@
 
 #include <string>
 
-#include "hgv/config/bench_config.h"
-#include "hgv/config/scenario_config.h"
+#include "hgv/config/run_plan.h"
 
 namespace hgv::launcher {
 
 struct SessionOptions {
-  std::string config_path;
   std::string out_dir;      // exists
   std::string environment;  // "host" or "user-mode-linux", for the summary
   std::string stop_file;    // if it appears, stop as on Ctrl-C (the UML guest's Ctrl-C)
 };
 
-// Returns the exit code: 0 complete, 1 a run failed (the record is kept), 130 interrupted.
-int RunSession(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
-               const SessionOptions& options);
+// <out_dir>/can_mapping.yaml: with bench.participants.servo_emulator external, the plan's
+// can_mapping as a plain mapping file for whoever starts the servos (the launcher writes it).
+std::string ExternalCanMappingPath(const std::string& out_dir);
+
+// Runs the plan written at plan.path (every participant reads it). Returns the exit code: 0
+// complete, 1 a run failed (the record is kept), 130 interrupted.
+int RunSession(const config::RunPlan& plan, const SessionOptions& options);
 
 }  // namespace hgv::launcher

@@ -7,13 +7,13 @@
 
 #include <string>
 
-#include "hgv/config/bench_config.h"
+#include "hgv/config/run_plan.h"
 
 namespace hgv::launcher {
 
-// Boots the guest and runs `hil_launcher <config> --out <out_dir> --inside-uml` in it. Ctrl-C on
-// the host asks the guest to stop through a stop file. Returns the inner launcher's exit code.
-int RunInsideUml(const bench::BenchConfig& bench, const std::string& config_path,
-                 const std::string& out_dir);
+// Boots the guest and runs `hil_launcher <plan.path> --out <out_dir> --inside-uml` in it (the
+// inner launcher runs the host's plan as it is). Ctrl-C on the host asks the guest to stop
+// through a stop file. Returns the inner launcher's exit code.
+int RunInsideUml(const config::RunPlan& plan, const std::string& out_dir);
 
 }  // namespace hgv::launcher

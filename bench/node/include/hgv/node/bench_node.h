@@ -11,6 +11,7 @@
 #include <memory>
 #include <string>
 
+#include "hgv/config/bench_config.h"
 #include "hgv/dds/participant.h"
 #include "hgv/dds/topic_reader.h"
 #include "hgv/dds/topic_writer.h"
@@ -21,18 +22,13 @@
 
 namespace hgv::dds {
 
+// What a participant's command line adds to the run plan (hgv/config/run_plan.h), which holds
+// everything else: DDS domain, QoS, supervision periods and timeouts (bench.supervision).
 struct NodeOptions {
-  std::string config_path;  // the scenario YAML (with its bench: section)
-  std::string qos_file;     // Fast DDS XML profiles
-  std::string participant_profile = kParticipantProfileShm;
-  int domain_id = 0;
+  std::string plan_path;     // <run>/plan.yaml, written by the launcher
   std::uint32_t run_id = 1;  // only the launcher's start/stop of this run is obeyed
-  double heartbeat_period_s = 0.1;
-  double start_timeout_s = 120.0;  // discovery, matching and the start command together
-  double step_timeout_s = 10.0;    // a lockstep partner silent this long fails the run
-  double resend_period_s = 1.0;    // waiting this long, the chain re-sends its last sample
-  std::string latency_log;  // real-time mode: this node's hops (bench/realtime/latency_log.h)
-  std::string rt_stats;     // real-time mode: its figures file (bench/latency/rt_stats.h)
+  std::string latency_log;   // real-time mode: this node's hops (bench/realtime/latency_log.h)
+  std::string rt_stats;      // real-time mode: its figures file (bench/latency/rt_stats.h)
 };
 
 // The process-wide stop flag (hgv/realtime/stop_signal.h), named here for the nodes' mains.
@@ -60,12 +56,14 @@ struct NodeLifecycle {
 
 class BenchNode {
  public:
-  BenchNode(const std::string& name, const NodeOptions& options);
+  // DDS participant and supervision from the plan's bench section.
+  BenchNode(const std::string& name, const bench::BenchConfig& bench, const NodeOptions& options);
   ~BenchNode();
 
   DdsParticipant& participant() { return *participant_; }
   Wakeup& wakeup() { return wakeup_; }
   const NodeOptions& options() const { return options_; }
+  const bench::BenchConfig::Supervision& supervision() const { return supervision_; }
   const std::string& name() const { return name_; }
 
   // A signal or the launcher's stop command arrived.
@@ -84,10 +82,11 @@ class BenchNode {
   int Run(const NodeLifecycle& lifecycle);
 
   // Waits until ready() holds, beating with (state, step). Returns false on stop; throws NodeError
-  // after timeout_s naming `what`. on_idle runs after every resend period (--resend-period)
-  // without success: the lockstep chain re-sends its last sample, so that a sample lost while
-  // the machine was stalled (a participant lease expiring under load, a match lost and found)
-  // cannot stall the run. Duplicates are recognised by their step and ignored.
+  // after timeout_s naming `what`. on_idle runs after every resend period
+  // (bench.supervision.resend_period_s) without success: the lockstep chain re-sends its last
+  // sample, so that a sample lost while the machine was stalled (a participant lease expiring under
+  // load, a match lost and found) cannot stall the run. Duplicates are recognised by their step and
+  // ignored.
   bool WaitUntil(const std::function<bool()>& ready, double timeout_s, NodeState state,
                  std::uint64_t step, const std::string& what,
                  const std::function<void()>& on_idle = nullptr);
@@ -112,6 +111,7 @@ class BenchNode {
 
   std::string name_;
   NodeOptions options_;
+  bench::BenchConfig::Supervision supervision_;
   Wakeup wakeup_;
   NodeEndpoints endpoints_;
   std::unique_ptr<DdsParticipant> participant_;
