@@ -37,7 +37,7 @@ enum class FaultInjection {
 
 struct BenchConfig {
   // lockstep: deterministic, step by step; realtime: the plant on absolute deadlines at
-  // realtime.plant.rate_hz, every hop timed (bench/latency/realtime_config.h).
+  // realtime.plant.rate_hz, every hop timed (realtime_config.h).
   std::string mode = "lockstep";
   bool realtime_mode() const { return mode == "realtime"; }
   ActuatorPath actuator_path = ActuatorPath::kCan;

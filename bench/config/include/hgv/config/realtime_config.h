@@ -1,5 +1,5 @@
 #pragma once
-// The `bench.realtime:` section of a scenario (read by bench/launcher/bench_config.cc with the
+// The `bench.realtime:` section of a scenario (read by bench/config/src/bench_config.cc with the
 // rest of the bench section, strictly): how each participant runs when bench.mode is realtime.
 //   realtime:
 //     grace_s: 0.5              # start-up whose misses are reported apart

@@ -28,7 +28,7 @@ struct NodeOptions {
   std::string plan_path;     // <run>/plan.yaml, written by the launcher
   std::uint32_t run_id = 1;  // only the launcher's start/stop of this run is obeyed
   std::string latency_log;   // real-time mode: this node's hops (bench/realtime/latency_log.h)
-  std::string rt_stats;      // real-time mode: its figures file (bench/latency/rt_stats.h)
+  std::string rt_stats;      // real-time mode: its figures file (hgv/realtime/rt_stats.h)
 };
 
 // The process-wide stop flag (hgv/realtime/stop_signal.h), named here for the nodes' mains.
