@@ -15,15 +15,13 @@ target_compile_options(hgv_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
-# Precompiled headers: one per kind of target (the test suite's, the DDS processes'), each
-# compiled once and reused; -DHGV_PCH=OFF compiles without them.
-option(HGV_PCH "Use precompiled headers" ON)
-# hgv_use_pch(<target> <kind>): <target> reuses the precompiled header of hgv_<kind>_pch.
-function(hgv_use_pch target kind)
-  if(HGV_PCH)
-    target_precompile_headers(${target} REUSE_FROM hgv_${kind}_pch)
-  endif()
-endfunction()
+# Build time (issue 9): the libraries and programs build as unity translation units (their .cc
+# files merged, so that Fast DDS, Eigen, nlohmann_json and CLI11 are parsed once per target instead
+# of once per file); the test suite shares one precompiled header instead (tests/CMakeLists.txt).
+# -DHGV_UNITY=OFF / -DHGV_PCH=OFF build without them.
+option(HGV_UNITY "Build libraries and programs as unity translation units" ON)
+option(HGV_PCH "Use the test suite's precompiled header" ON)
+set(CMAKE_UNITY_BUILD ${HGV_UNITY})
 
 option(HGV_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HGV_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)

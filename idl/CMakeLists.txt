@@ -24,14 +24,3 @@ target_include_directories(hgv_dds_types SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DI
 target_link_libraries(hgv_dds_types PUBLIC fastrtps fastcdr)
 set_target_properties(hgv_dds_types PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# The precompiled header of every target that talks DDS (Fast DDS, the generated types,
-# nlohmann_json, Eigen): compiled once here, reused by the node, launcher and process targets.
-add_library(hgv_dds_pch OBJECT pch_anchor.cc)
-target_link_libraries(hgv_dds_pch PRIVATE hgv_dds_types nlohmann_json::nlohmann_json Eigen3::Eigen
-                                  hgv_warnings)
-if(HGV_PCH)
-  target_precompile_headers(hgv_dds_pch PRIVATE
-    <fastdds/dds/domain/DomainParticipant.hpp> <fastdds/dds/publisher/DataWriter.hpp>
-    <fastdds/dds/subscriber/DataReader.hpp> <fastdds/dds/topic/TypeSupport.hpp>
-    <nlohmann/json.hpp> <Eigen/Core> <map> <memory> <string> <vector>)
-endif()

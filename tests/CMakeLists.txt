@@ -1,4 +1,6 @@
 find_package(GTest REQUIRED)
+# Test files are small and each has its own helpers: no unity build here (names would clash).
+set(CMAKE_UNITY_BUILD OFF)
 include(GoogleTest)
 
 # One precompiled header for the whole suite (GoogleTest, Eigen, the standard library), compiled

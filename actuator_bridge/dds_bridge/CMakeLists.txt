@@ -2,4 +2,3 @@
 add_executable(hil_dds_bridge bridge_main.cc bridge_node.cc)
 target_link_libraries(hil_dds_bridge PRIVATE hgv_node hgv_can_bridge hgv_config
                                              hgv_warnings)
-hgv_use_pch(hil_dds_bridge dds)

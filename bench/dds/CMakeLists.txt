@@ -8,4 +8,3 @@ target_include_directories(hgv_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hgv_dds PUBLIC hgv_dds_types hgv_actuator_model Eigen3::Eigen
                               PRIVATE hgv_warnings)
 
-hgv_use_pch(hgv_dds dds)

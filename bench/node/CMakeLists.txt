@@ -7,4 +7,3 @@ add_library(hgv_node
 target_include_directories(hgv_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hgv_node PUBLIC hgv_dds hgv_config hgv_realtime CLI11::CLI11
                                PRIVATE hgv_warnings)
-hgv_use_pch(hgv_node dds)

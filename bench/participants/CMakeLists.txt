@@ -6,5 +6,3 @@ target_link_libraries(hil_plant_node PRIVATE hgv_node hgv_warnings)
 
 add_executable(hil_controller_node controller/controller_main.cc controller/controller_node.cc)
 target_link_libraries(hil_controller_node PRIVATE hgv_node hgv_warnings)
-hgv_use_pch(hil_plant_node dds)
-hgv_use_pch(hil_controller_node dds)

@@ -28,7 +28,6 @@ if(HGV_BUILD_DDS)
   add_library(hgv_dds_ping latency/dds_ping.cc)
   target_include_directories(hgv_dds_ping PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/latency)
   target_link_libraries(hgv_dds_ping PUBLIC hgv_dds hgv_realtime PRIVATE hgv_warnings)
-  hgv_use_pch(hgv_dds_ping dds)
 
   # ./bench/hil bench latency: bare DDS, bare CAN and the bench's loop in one run.
   add_executable(hil_latency_bench latency/latency_bench_main.cc latency/latency_bench.cc)
@@ -38,7 +37,6 @@ if(HGV_BUILD_DDS)
   target_compile_definitions(hil_latency_bench PRIVATE
     HGV_LAUNCHER_EXE="$<TARGET_FILE:hil_launcher>")
   add_dependencies(hil_latency_bench hil_launcher)
-  hgv_use_pch(hil_latency_bench dds)
 endif()
 
 if(HGV_BUILD_BENCHMARKS)

@@ -13,12 +13,6 @@ constexpr uint32_t kRtrFlag = 0x40000000u;
 constexpr uint32_t kErrFlag = 0x20000000u;
 constexpr char kHex[] = "0123456789ABCDEF";
 
-int64_t ClockNs(clockid_t id) {
-  timespec ts{};
-  clock_gettime(id, &ts);
-  return static_cast<int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
-}
-
 }  // namespace
 
 size_t FormatCandumpLine(int64_t realtime_ns, const char* interface, uint32_t raw_id, bool extended,

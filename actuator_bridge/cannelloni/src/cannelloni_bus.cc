@@ -17,12 +17,6 @@ using cannelloni::DecodeError;
 
 constexpr size_t kMaxUdpPayload = 65536;
 
-int64_t ClockNs(clockid_t id) {
-  timespec ts{};
-  clock_gettime(id, &ts);
-  return static_cast<int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
-}
-
 sockaddr_in ParseAddress(const std::string& address, uint16_t port, const char* what,
                          bool port_zero_ok) {
   sockaddr_in a{};

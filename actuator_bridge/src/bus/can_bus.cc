@@ -7,6 +7,12 @@
 
 namespace hgv::can {
 
+int64_t ClockNs(clockid_t id) {
+  timespec ts{};
+  clock_gettime(id, &ts);
+  return static_cast<int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+}
+
 void CanBus::NoteErrorFrame(const BusErrorReport& report) {
   ++stats_.error_frames;
   if (report.bus_off) {

@@ -14,12 +14,6 @@
 namespace hgv::can {
 namespace {
 
-int64_t ClockNs(clockid_t id) {
-  timespec ts{};
-  clock_gettime(id, &ts);
-  return static_cast<int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
-}
-
 std::string Errno(const char* what) {
   return std::string(what) + ": " + std::strerror(errno);
 }

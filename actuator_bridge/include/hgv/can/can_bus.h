@@ -3,6 +3,8 @@
 // queue (ENOBUFS/EAGAIN) is reported as kWouldBlock and the caller decides what to retry. Reads
 // wait at most the given timeout. Error frames arrive as ReadStatus::kBusError.
 
+#include <time.h>
+
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -13,6 +15,10 @@
 #include "hgv/can/can_frame.h"
 
 namespace hgv::can {
+
+// clock_gettime(id) in ns: the clocks every backend stamps frames with (CLOCK_MONOTONIC for
+// NowNs, CLOCK_REALTIME where the kernel or a log speaks wall time).
+int64_t ClockNs(clockid_t id);
 
 class CanBusError : public std::runtime_error {
  public:
