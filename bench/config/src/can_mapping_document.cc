@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "hgv/actuator/fault_profile.h"
+#include "hgv/can/servo_emulator.h"
 #include "hgv/config/can_mapping_loader.h"
 #include "hgv/units.h"
 
@@ -25,22 +26,19 @@ YAML::Node Ramp(const actuator::PiecewiseRamp& r, double scale) {
 // A fault in the keys of hgv/config/fault_reader.h (the scenario's own).
 YAML::Node Surface(const actuator::SurfaceFault& f) {
   YAML::Node n;
+  n["mode"] = actuator::FaultModeName(f.mode);
   switch (f.mode) {
     case actuator::FaultMode::kNone:
-      n["mode"] = "none";
       break;
     case actuator::FaultMode::kGainBias:
-      n["mode"] = "gain_bias";
       n["gain"] = Ramp(f.gain, 1.0);
       n["bias_deg"] = Ramp(f.bias_rad, kRadToDeg);
       break;
     case actuator::FaultMode::kStuck:
-      n["mode"] = "stuck";
       n["t_start_s"] = f.t_start_s;
       if (f.stuck_at_given_position) n["position_deg"] = f.stuck_position_rad * kRadToDeg;
       break;
     case actuator::FaultMode::kFloating:
-      n["mode"] = "floating";
       n["t_start_s"] = f.t_start_s;
       n["time_constant_s"] = f.floating_time_constant_s;
       break;
@@ -89,7 +87,7 @@ YAML::Node CanMappingDocument(const bench::ScenarioConfig& config,
     WidenCommandRanges(LoadCanMappingFile(bench.can.mapping), root);
   }
   YAML::Node emu = root["emulator"];
-  emu["clock"] = "lockstep";
+  emu["clock"] = can::EmulatorClockName(can::EmulatorClock::kLockstep);
   emu["servo_period_s"] = config.steps.plant_step_s;
   emu["bandwidth_radps"] = config.servo.bandwidth_radps;
   emu["position_limit_deg"] = config.servo.position_limit_rad * kRadToDeg;

@@ -1,5 +1,6 @@
 #include "hgv/config/emulator_config_loader.h"
 
+#include "hgv/can/servo_emulator.h"
 #include "hgv/config/can_mapping_loader.h"
 #include "hgv/config/enum_table.h"
 #include "hgv/config/fault_reader.h"
@@ -8,8 +9,9 @@
 namespace hgv::config {
 namespace {
 
-const EnumTable<can::EmulatorClock> kEmulatorClocks{{can::EmulatorClock::kLockstep, "lockstep"},
-                                                    {can::EmulatorClock::kRealtime, "realtime"}};
+const EnumTable<can::EmulatorClock> kEmulatorClocks({can::EmulatorClock::kLockstep,
+                                                     can::EmulatorClock::kRealtime},
+                                                    can::EmulatorClockName);
 
 can::NamedFaultProfile ReadProfile(YamlReader p, const can::EmulatorConfig& c) {
   can::NamedFaultProfile profile;

@@ -4,10 +4,11 @@
 
 namespace hgv::config {
 
-const EnumTable<actuator::FaultMode> kFaultModes{{actuator::FaultMode::kNone, "none"},
-                                                 {actuator::FaultMode::kGainBias, "gain_bias"},
-                                                 {actuator::FaultMode::kStuck, "stuck"},
-                                                 {actuator::FaultMode::kFloating, "floating"}};
+const EnumTable<actuator::FaultMode> kFaultModes({actuator::FaultMode::kNone,
+                                                  actuator::FaultMode::kGainBias,
+                                                  actuator::FaultMode::kStuck,
+                                                  actuator::FaultMode::kFloating},
+                                                 actuator::FaultModeName);
 
 namespace {
 

@@ -18,6 +18,11 @@ template <typename E>
 class EnumTable {
  public:
   EnumTable(std::initializer_list<NamedValue<E>> entries) : entries_(entries) {}
+  // The words of an enum whose table lives in a lower library (e.g. actuator::FaultModeName):
+  // the values are listed here, their words stay spelt in that one place.
+  EnumTable(std::initializer_list<E> values, const char* (*name)(E)) {
+    for (E value : values) entries_.push_back({value, name(value)});
+  }
 
   std::optional<E> Find(std::string_view name) const { return ParseIn(entries_, name); }
   // "?" for a value outside the table (a cast from a bad integer).
