@@ -1,6 +1,14 @@
 find_package(GTest REQUIRED)
 # Test files are small and each has its own helpers: no unity build here (names would clash).
 set(CMAKE_UNITY_BUILD OFF)
+# Build time (issue 9): the test files themselves are glue around the libraries under test, which
+# keep the project's optimisation; optimising the glue (GoogleTest macros, nlohmann_json, <regex>)
+# cost a third of the whole build. -DHGV_TEST_OPT=-O2 restores it.
+set(HGV_TEST_OPT "-O0" CACHE STRING "Optimisation level of the test files (not of the libraries)")
+foreach(config RELEASE RELWITHDEBINFO MINSIZEREL)
+  string(REGEX REPLACE "-O[0-3s]" "${HGV_TEST_OPT}" CMAKE_CXX_FLAGS_${config}
+         "${CMAKE_CXX_FLAGS_${config}}")
+endforeach()
 include(GoogleTest)
 
 # One precompiled header for the whole suite (GoogleTest, Eigen, the standard library), compiled
@@ -10,7 +18,9 @@ add_library(hgv_test_pch OBJECT support/pch_anchor.cc)
 target_link_libraries(hgv_test_pch PRIVATE GTest::gtest Eigen3::Eigen hgv_warnings)
 if(HGV_PCH)
   target_precompile_headers(hgv_test_pch PRIVATE <gtest/gtest.h> <Eigen/Core> <Eigen/Dense>
-                            <cmath> <cstdint> <fstream> <sstream> <string> <vector>)
+                            <nlohmann/json.hpp> <cmath> <cstdint> <chrono> <filesystem>
+                            <fstream> <map> <random> <regex> <sstream> <string> <thread>
+                            <vector>)
 endif()
 
 # hgv_add_test(<name> LABEL <unit|integration|vcan> SOURCES ... LIBS ...)
@@ -28,7 +38,7 @@ function(hgv_add_test name)
     set(T_TIMEOUT 300)
   endif()
   gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}
-                       DISCOVERY_TIMEOUT 60)
+                       DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
 endfunction()
 
 foreach(area plant controller actuator can cannelloni config loop realtime mil report dds node launcher tools layers)
