@@ -1,5 +1,5 @@
-# The CAN-side programs: hgv_servo_emulator and hgv_can_bridge_probe. Each main is an options
-# struct and an app class (in their own files); what both print or need is in hgv_can_app_common.
+# The CAN-side programs: hgv_servo_emulator, hgv_can_bridge_probe and hgv_can_gateway. Each main
+# is an options struct and an app class (in their own files); what both print or need is in hgv_can_app_common.
 
 # The reject-reason counters as JSON, shared by both programs (stop signals: hgv_realtime).
 add_library(hgv_can_app_common counters_json.cc)
@@ -25,3 +25,18 @@ add_executable(hgv_can_bridge_probe
   bridge_probe_report.cc)
 target_link_libraries(hgv_can_bridge_probe PRIVATE hgv_can_bridge hgv_can_bus_factory
   hgv_can_app_common hgv_actuator_model hgv_config hgv_units CLI11::CLI11 hgv_warnings)
+
+# The CAN <-> UDP (cannelloni format) gateway: its forwarding core is a library for the tests.
+find_package(Threads REQUIRED)
+add_library(hgv_can_gateway_core can_gateway.cc)
+target_include_directories(hgv_can_gateway_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hgv_can_gateway_core PUBLIC hgv_can_bus Threads::Threads
+                                           PRIVATE hgv_warnings)
+
+add_executable(hgv_can_gateway
+  can_gateway_main.cc
+  can_gateway_options.cc
+  can_gateway_app.cc)
+target_link_libraries(hgv_can_gateway PRIVATE hgv_can_gateway_core hgv_can_bus_factory
+  hgv_can_cannelloni hgv_config hgv_realtime nlohmann_json::nlohmann_json CLI11::CLI11
+  hgv_warnings)

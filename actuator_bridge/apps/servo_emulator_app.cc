@@ -8,6 +8,7 @@
 #include "hgv/can/bus_factory.h"
 #include "hgv/can/write_hook_bus.h"
 #include "hgv/config/can_mapping_loader.h"
+#include "hgv/config/can_placement.h"
 #include "hgv/config/emulator_config_loader.h"
 #include "hgv/config/run_plan.h"
 #include "hgv/realtime/stop_signal.h"
@@ -21,7 +22,11 @@ EmulatorSetup LoadEmulatorSetup(const EmulatorOptions& options) {
     if (plan.bench.actuator_path != bench::ActuatorPath::kCan) {
       throw config::ConfigError(options.plan_file + ": bench.actuator_path is not can: no servos");
     }
-    return {plan.mapping, plan.emulator};
+    // The servos sit on the CAN side: in split placement that is the guest's vcan, not the
+    // bridge's UDP link to the gateway.
+    EmulatorSetup setup{plan.mapping, plan.emulator};
+    setup.mapping.bus = config::CanSideBus(plan);
+    return setup;
   }
   const std::string& path = options.config_file;
   return {config::LoadCanMappingFile(path), config::LoadEmulatorConfigFile(path)};

@@ -1,5 +1,5 @@
 # The launcher of the distributed bench: a library (process set, supervision, recorder, fault
-# commander, CAN set-up, user-mode-Linux guest) and a thin main.
+# commander, CAN set-up, user-mode-Linux guests, the split placement's network namespace) and a thin main.
 add_library(hgv_launcher
   src/session.cc
   src/participant_commands.cc
@@ -11,6 +11,8 @@ add_library(hgv_launcher
   src/child_process.cc
   src/bench_summary.cc
   src/uml_guest.cc
+  src/can_guest.cc
+  src/run_namespace.cc
   src/host_can.cc
   src/launcher_app.cc)
 target_include_directories(hgv_launcher PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
@@ -22,6 +24,10 @@ set(HGV_BRIDGE_EXE "")
 if(TARGET hil_dds_bridge)
   set(HGV_BRIDGE_EXE $<TARGET_FILE:hil_dds_bridge>)
 endif()
+set(HGV_GATEWAY_EXE "")
+if(TARGET hgv_can_gateway)
+  set(HGV_GATEWAY_EXE $<TARGET_FILE:hgv_can_gateway>)
+endif()
 set(HGV_EMULATOR_EXE "")
 if(TARGET hgv_servo_emulator)
   set(HGV_EMULATOR_EXE $<TARGET_FILE:hgv_servo_emulator>)
@@ -31,6 +37,7 @@ target_compile_definitions(hgv_launcher PRIVATE
   HGV_CONTROLLER_NODE_EXE="$<TARGET_FILE:hil_controller_node>"
   HGV_DDS_BRIDGE_EXE="${HGV_BRIDGE_EXE}"
   HGV_SERVO_EMULATOR_EXE="${HGV_EMULATOR_EXE}"
+  HGV_GATEWAY_EXE="${HGV_GATEWAY_EXE}"
   HGV_LAUNCHER_EXE="$<TARGET_FILE:hil_launcher>"
   HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -39,5 +46,5 @@ target_link_libraries(hil_launcher PRIVATE hgv_launcher CLI11::CLI11 hgv_warning
 # The launcher starts these: building it builds them (./bench/hil run builds only this).
 add_dependencies(hil_launcher hil_plant_node hil_controller_node)
 if(TARGET hil_dds_bridge)
-  add_dependencies(hil_launcher hil_dds_bridge hgv_servo_emulator)
+  add_dependencies(hil_launcher hil_dds_bridge hgv_servo_emulator hgv_can_gateway)
 endif()

@@ -15,4 +15,6 @@ hgv_add_test(can_bridge_test LABEL unit SOURCES bridge_test.cc
 hgv_add_test(can_emulator_test LABEL unit SOURCES emulator_test.cc
   LIBS hgv_can_bridge hgv_servo_emulator_core hgv_units)
 
+hgv_add_test(can_gateway_test LABEL unit SOURCES gateway_test.cc LIBS hgv_can_gateway_core)
+
 add_subdirectory(vcan)

@@ -72,7 +72,13 @@ TEST(BenchConfig, ErrorsNameTheKeyPathAndLine) {
   e = ErrorOf("bench:\n  dds: {domain_id: 2.5}\n");
   EXPECT_NE(e.find("bench.dds.domain_id"), std::string::npos) << e;
   e = ErrorOf("bench:\n  can: {environment: docker}\n");
-  EXPECT_NE(e.find("bench.can.environment: must be one of: auto, host, uml (got 'docker')"),
+  EXPECT_NE(e.find("bench.can.environment: must be one of: auto, host, split, all_in_guest "
+                   "(got 'docker')"),
+            std::string::npos)
+      << e;
+  e = ErrorOf("bench:\n  can: {backend: cannelloni, environment: split}\n");
+  EXPECT_NE(e.find("bench.can.environment: split puts a vcan in user-mode Linux: it needs "
+                   "backend socketcan"),
             std::string::npos)
       << e;
   e = ErrorOf("bench:\n  can: {interface: a_very_long_interface_name}\n");

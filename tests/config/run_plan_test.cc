@@ -9,6 +9,7 @@
 #include <regex>
 #include <set>
 
+#include "hgv/config/can_placement.h"
 #include "hgv/config/run_plan.h"
 #include "hgv/mil/closed_loop.h"
 #include "support/files.h"
@@ -308,6 +309,53 @@ TEST(RunPlan, CannelloniAutoIsDecidedFromThePid) {
   EXPECT_EQ(r.plan.mapping.bus.interface, link);
   WriteRunPlan(r, dir + "/plan.yaml");
   EXPECT_EQ(LoadRunPlan(dir + "/plan.yaml").mapping.bus.interface, link);
+}
+
+// auto is decided into the plan by the launcher's probe, asked only where a guest could matter;
+// split gives the bridge the UDP link to the guest's gateway and keeps the servos on the vcan.
+TEST(RunPlan, CanEnvironmentAutoIsDecidedAndSplitGivesTheBridgeTheGatewayLink) {
+  int asked = 0;
+  const auto split = [&asked](const bench::BenchConfig& b) {
+    ++asked;
+    EXPECT_EQ(b.can.interface, "vcan0");
+    return bench::CanEnvironment::kSplit;
+  };
+  const ResolvedRunPlan r = ResolveRunPlan(Config("paper.yaml"), kLauncherPid, split);
+  EXPECT_EQ(asked, 1);
+  EXPECT_EQ(r.plan.bench.can.environment, bench::CanEnvironment::kSplit);
+  EXPECT_EQ(r.plan.mapping.bus.backend, "cannelloni");
+  EXPECT_EQ(r.plan.mapping.bus.interface, "local=10.231.0.1:20000,remote=10.231.0.2:20001");
+  const std::string dir = WorkDir("split");
+  WriteRunPlan(r, dir + "/plan.yaml");
+  const RunPlan back = LoadRunPlan(dir + "/plan.yaml");
+  EXPECT_EQ(back.bench.can.environment, bench::CanEnvironment::kSplit);
+  EXPECT_EQ(back.mapping.bus.interface, r.plan.mapping.bus.interface);
+  const can::BusConfig servos = CanSideBus(back);
+  EXPECT_EQ(servos.backend, "socketcan");
+  EXPECT_EQ(servos.interface, "vcan0");
+
+  // Nothing asks where no guest could matter: no probe given means host.
+  EXPECT_EQ(ResolveRunPlan(Config("paper.yaml"), kLauncherPid).plan.bench.can.environment,
+            bench::CanEnvironment::kHost);
+  EXPECT_EQ(ResolveRunPlan(Config("paper-realtime.yaml"), kLauncherPid, split)
+                .plan.bench.can.environment,
+            bench::CanEnvironment::kHost);
+  EXPECT_EQ(asked, 1) << "asked for a cannelloni config";
+}
+
+TEST(RunPlan, APlanWithAnUndecidedEnvironmentIsRefused) {
+  const std::string dir = WorkDir("undecided");
+  ResolvedRunPlan r = ResolveRunPlan(Config("paper.yaml"), kLauncherPid);
+  r.document["scenario"]["bench"]["can"]["environment"] = "auto";
+  WriteRunPlan(r, dir + "/plan.yaml");
+  try {
+    LoadRunPlan(dir + "/plan.yaml");
+    FAIL() << "an undecided environment was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("bench.can.environment: must be decided in a plan"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -21,7 +21,8 @@ const EnumTable<ActuatorPath> kActuatorPaths{{ActuatorPath::kCan, "can"},
 const EnumTable<std::string> kCanBackends{{"socketcan", "socketcan"}, {"cannelloni", "cannelloni"}};
 const EnumTable<CanEnvironment> kCanEnvironments{{CanEnvironment::kAuto, "auto"},
                                                  {CanEnvironment::kHost, "host"},
-                                                 {CanEnvironment::kUml, "uml"}};
+                                                 {CanEnvironment::kSplit, "split"},
+                                                 {CanEnvironment::kAllInGuest, "all_in_guest"}};
 const EnumTable<FaultInjection> kFaultInjections{{FaultInjection::kServoEmulator, "servo_emulator"},
                                                  {FaultInjection::kBridge, "bridge"}};
 const EnumTable<Launch> kLaunches{{Launch::kLaunch, "launch"}, {Launch::kExternal, "external"}};
@@ -63,6 +64,12 @@ void ReadCan(YamlReader can, ActuatorPath path, BenchConfig::Can& c) {
     }
   }
   c.environment = can.Enum("environment", kCanEnvironments, CanEnvironment::kAuto);
+  const bool in_guest = c.environment == CanEnvironment::kSplit ||
+                        c.environment == CanEnvironment::kAllInGuest;
+  if (in_guest && c.backend != "socketcan") {
+    can.Fail("environment", std::string(ToString(c.environment)) +
+                                " puts a vcan in user-mode Linux: it needs backend socketcan");
+  }
   c.mapping = Resolve(can.String("mapping", "can/emulated_servos.yaml"), can.file());
   if (path == ActuatorPath::kCan && !std::filesystem::is_regular_file(c.mapping)) {
     can.Fail("mapping", "file not found: " + c.mapping);

@@ -7,6 +7,7 @@
 #include "hgv/actuator/fault_profile.h"
 #include "hgv/can/servo_emulator.h"
 #include "hgv/config/can_mapping_loader.h"
+#include "hgv/config/can_placement.h"
 #include "hgv/units.h"
 
 namespace hgv::config {
@@ -70,8 +71,14 @@ YAML::Node CanMappingDocument(const bench::ScenarioConfig& config,
   } catch (const YAML::Exception& e) {
     throw ConfigError(bench.can.mapping + ": " + e.what());
   }
-  root["bus"]["backend"] = bench.can.backend;
-  root["bus"]["interface"] = bench.can.interface;
+  if (bench.can.environment == bench::CanEnvironment::kSplit) {
+    // The bridge's view: the gateway in the guest, over UDP (can_placement.h).
+    root["bus"]["backend"] = "cannelloni";
+    root["bus"]["interface"] = SplitBridgeLink();
+  } else {
+    root["bus"]["backend"] = bench.can.backend;
+    root["bus"]["interface"] = bench.can.interface;
+  }
   root["timing"]["command_period_s"] = config.steps.control_period_s;
   // Lockstep: a step may take far longer than its period in wall time (user-mode Linux, a loaded
   // machine). The wall-clock timeouts of bridge and servos must not fire then, or the fail-safe

@@ -12,8 +12,15 @@ namespace hgv::config {
 namespace {
 
 // What the config leaves to the launcher, decided from its pid.
-void DecideRunChoices(bench::BenchConfig& b, int launcher_pid) {
+void DecideRunChoices(bench::BenchConfig& b, int launcher_pid,
+                      const CanEnvironmentChoice& choose_auto) {
   if (b.dds.domain_id < 0) b.dds.domain_id = 1 + launcher_pid % 200;
+  if (b.can.environment == bench::CanEnvironment::kAuto) {
+    const bool guest_possible =
+        b.actuator_path == bench::ActuatorPath::kCan && b.can.backend == "socketcan";
+    b.can.environment =
+        guest_possible && choose_auto ? choose_auto(b) : bench::CanEnvironment::kHost;
+  }
   if (b.can.backend == "cannelloni" && b.can.interface == "auto") {
     const int base = 40000 + (launcher_pid % 10000) * 2;
     b.can.interface =
@@ -53,13 +60,14 @@ void Write(const YAML::Node& document, const std::string& path, const std::strin
 
 }  // namespace
 
-ResolvedRunPlan ResolveRunPlan(const std::string& config_path, int launcher_pid) {
+ResolvedRunPlan ResolveRunPlan(const std::string& config_path, int launcher_pid,
+                               const CanEnvironmentChoice& choose_auto) {
   const YamlReader file = YamlReader::LoadFile(config_path);
   ResolvedRunPlan r;
   RunPlan& plan = r.plan;
   plan.scenario = bench::ReadScenarioConfig(file);
   plan.bench = bench::ParseBenchConfig(plan.scenario);
-  DecideRunChoices(plan.bench, launcher_pid);
+  DecideRunChoices(plan.bench, launcher_pid, choose_auto);
   YAML::Node scenario = file.Merged();
   scenario["bench"] = bench::BenchConfigDocument(plan.bench);
   r.document["source"] = config_path;
@@ -94,6 +102,9 @@ RunPlan LoadRunPlan(const std::string& path) {
   RequireEveryKey(bench::BenchConfigDocument(plan.bench), plan.scenario.bench);
   if (plan.bench.dds.domain_id < 0) {
     root.Map("scenario").Map("bench").Map("dds").Fail("domain_id", "must be decided in a plan");
+  }
+  if (plan.bench.can.environment == bench::CanEnvironment::kAuto) {
+    root.Map("scenario").Map("bench").Map("can").Fail("environment", "must be decided in a plan");
   }
   if (OverCan(plan.bench)) ReadMapping(root.Map("can_mapping"), plan);
   root.Finish();

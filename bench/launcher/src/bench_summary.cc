@@ -1,5 +1,7 @@
 #include "hgv/launcher/bench_summary.h"
 
+#include "hgv/config/can_placement.h"
+#include "hgv/launcher/host_can.h"
 #include "hgv/report/mil_comparison.h"
 #include "hgv/report/report.h"
 
@@ -14,10 +16,15 @@ nlohmann::json WriteSummary(const config::RunPlan& plan, const SessionOptions& o
   const bool can = bench.actuator_path == bench::ActuatorPath::kCan;
   j["transport"] = "dds";
   j["actuator_path"] = bench::ToString(bench.actuator_path);
+  // The interface the servos are on (in split placement the guest's vcan; the bridge's own link
+  // is can_backend + can_link).
   const can::BusConfig& bus = plan.mapping.bus;
-  j["can_interface"] = can ? nlohmann::json(bus.interface) : nlohmann::json();
+  j["can_interface"] = can ? nlohmann::json(config::CanSideBus(plan).interface) : nlohmann::json();
   j["can_backend"] = can ? nlohmann::json(bus.backend) : nlohmann::json();
+  j["can_link"] = can ? nlohmann::json(bus.interface) : nlohmann::json();
+  j["can_path"] = DescribeCanPath(plan);
   j["environment"] = options.environment;
+  if (!options.network_namespace.empty()) j["network_namespace"] = options.network_namespace;
   j["dds_domain_id"] = bench.dds.domain_id;
   // Where the scenario's faults act: the model-in-the-loop comparison applies them in the servo
   // model; the bridge applies the same eq. (14) on the command path (the same positions).

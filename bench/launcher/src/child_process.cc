@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -21,6 +22,9 @@ ChildProcess::ChildProcess(std::string name, std::vector<std::string> argv,
   if (pid_ < 0) throw std::runtime_error("cannot start " + name_ + ": fork: " + strerror(errno));
   if (pid_ == 0) {
     setpgid(0, 0);
+    // A launcher that dies without stopping its children (SIGKILL) still ends them, so that
+    // nothing keeps the run's network namespace alive (run_namespace.h).
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
     signal(SIGINT, SIG_DFL);
     signal(SIGTERM, SIG_DFL);
     // An empty path keeps the launcher's own stream.

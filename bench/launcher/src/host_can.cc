@@ -6,6 +6,9 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "hgv/can/bus_factory.h"
+#include "hgv/config/can_placement.h"
+
 namespace hgv::launcher {
 
 namespace {
@@ -34,6 +37,34 @@ bool HostHasCanInterface(const std::string& interface) {
   const std::string cmd = "(modprobe vcan || true) >/dev/null 2>&1; ip link add dev " + interface +
                           " type vcan >/dev/null 2>&1 && ip link set up " + interface;
   return std::system(cmd.c_str()) == 0 && CanInterfaceExists(interface);
+}
+
+bench::CanEnvironment ChooseCanEnvironment(const bench::BenchConfig& bench) {
+  if (HostHasCanInterface(bench.can.interface)) return bench::CanEnvironment::kHost;
+  return geteuid() == 0 ? bench::CanEnvironment::kSplit : bench::CanEnvironment::kAllInGuest;
+}
+
+std::string DescribeCanPath(const config::RunPlan& plan) {
+  const bench::BenchConfig& b = plan.bench;
+  if (b.actuator_path != bench::ActuatorPath::kCan) {
+    return "no CAN (actuator model in the plant); DDS participants on the host";
+  }
+  const std::string iface = b.can.interface;
+  switch (b.can.environment) {
+    case bench::CanEnvironment::kSplit:
+      return "CAN: " + iface + " inside user-mode Linux, bridged over UDP (cannelloni format, " +
+             config::kSplitHostAddress + " <-> " + config::kSplitGuestAddress +
+             " inside the run's own network namespace); DDS participants on the host";
+    case bench::CanEnvironment::kAllInGuest:
+      return "CAN: " + iface + " inside user-mode Linux; DDS participants inside it too";
+    default:
+      break;
+  }
+  if (b.can.backend == "cannelloni") {
+    return "CAN: frames over UDP in the cannelloni format (" + can::DescribeBus(plan.mapping.bus) +
+           "), no CAN interface; DDS participants on the host";
+  }
+  return "CAN: " + iface + " on this host; DDS participants on the host";
 }
 
 }  // namespace hgv::launcher

@@ -7,6 +7,7 @@
 
 #include "hgv/dds/participant.h"
 #include "hgv/launcher/host_can.h"
+#include "hgv/launcher/run_namespace.h"
 #include "hgv/launcher/session.h"
 #include "hgv/launcher/uml_guest.h"
 #include "hgv/report/run_folder.h"
@@ -23,7 +24,8 @@ bool LauncherApp::LoadConfig() {
     if (options_.inside_uml) {
       plan_ = config::LoadRunPlan(options_.config_path);  // the host launcher's plan
     } else {
-      resolved_ = config::ResolveRunPlan(options_.config_path, static_cast<int>(getpid()));
+      resolved_ = config::ResolveRunPlan(options_.config_path, static_cast<int>(getpid()),
+                                         ChooseCanEnvironment);
       plan_ = resolved_.plan;
     }
     dds::CheckQosProfiles(plan_.bench.dds.qos_profiles, plan_.bench.dds.participant_profile);
@@ -53,17 +55,11 @@ void LauncherApp::WritePlan() {
   }
 }
 
-// The guest when asked for, or when the CAN path needs an interface this host cannot have
-// (cannelloni needs no CAN interface: it runs on any host).
+// The whole bench in the guest: the plan says all_in_guest (decided from auto where this host has
+// no CAN interface and cannot make the split placement's namespace).
 bool LauncherApp::NeedsUmlGuest() const {
-  if (options_.inside_uml) return false;
-  const bench::BenchConfig& bench = plan_.bench;
-  const bool can = bench.actuator_path == bench::ActuatorPath::kCan;
-  const auto env = bench.can.environment;
-  const bool socketcan = bench.can.backend == "socketcan";
-  return env == bench::CanEnvironment::kUml ||
-         (can && socketcan && env == bench::CanEnvironment::kAuto &&
-          !HostHasCanInterface(bench.can.interface));
+  return !options_.inside_uml &&
+         plan_.bench.can.environment == bench::CanEnvironment::kAllInGuest;
 }
 
 int LauncherApp::Run() {
@@ -71,9 +67,15 @@ int LauncherApp::Run() {
   try {
     MakeRunFolder();
     if (!options_.inside_uml) WritePlan();
-    SessionOptions session{options_.out, "host", options_.stop_file};
-    if (options_.inside_uml) session.environment = "user-mode-linux";
+    SessionOptions session{options_.out, bench::ToString(plan_.bench.can.environment),
+                           options_.stop_file, ""};
+    // Said once, by the launcher the user started.
+    if (!options_.inside_uml) std::cout << DescribeCanPath(plan_) << "\n" << std::flush;
     if (NeedsUmlGuest()) return RunInsideUml(plan_, options_.out);
+    if (plan_.bench.can.environment == bench::CanEnvironment::kSplit) {
+      EnterRunNetworkNamespace();  // before the recorder's DDS participant exists
+      session.network_namespace = CurrentNetworkNamespace();
+    }
     return RunSession(plan_, session);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -1,6 +1,7 @@
 // How each participant of a run is started: its command line (Run::NodeArgs: the run plan and
 // the run id, all else is in the plan) and the process set of one run (Run::Start: candump, servo
-// emulator, bridge, controller, plant; external ones get the command to start them by hand).
+// emulator, bridge, controller, plant; in split placement the guest with the CAN side first;
+// external ones get the command to start them by hand).
 #include <filesystem>
 #include <iostream>
 
@@ -26,6 +27,30 @@ std::string RtStatsPath(const std::string& out_dir, const std::string& name,
   return out_dir + "/latency/rt_" + name + "_" + tag + ".json";
 }
 
+// The servo emulator runs the plan's can_mapping (lockstep clock, the scenario's faults); it
+// takes the other end of the link (cannelloni: local and remote swapped) and, where candump
+// cannot watch the bus, records it itself.
+std::vector<std::string> Run::EmulatorArgv(const std::string& tag, bool watchable) const {
+  std::vector<std::string> emu{kServoEmulatorExe, "--plan", plan_.path};
+  if (!watchable) {
+    emu.push_back("--peer");
+    if (bench_.can.candump) {
+      emu.insert(emu.end(), {"--candump-log", options_.out_dir + "/candump_" + tag + ".log"});
+    }
+  }
+  if (bench_.realtime_mode()) {
+    const auto& s = bench_.realtime.servo_emulator;
+    emu.insert(emu.end(), {"--latency-log", LatencyLogPath(options_.out_dir, "servo", tag)});
+    if (bench_.realtime.lock_memory) emu.push_back("--realtime");
+    if (s.fifo_priority > 0) emu.insert(emu.end(), {"--rt-fifo", std::to_string(s.fifo_priority)});
+    if (!s.cpus.empty()) {
+      emu.push_back("--rt-cpus");
+      for (int c : s.cpus) emu.push_back(std::to_string(c));
+    }
+  }
+  return emu;
+}
+
 void Run::Start(std::uint32_t run_id, const std::string& tag) {
   const std::string logs = options_.out_dir + "/logs/";
   fs::create_directories(logs);
@@ -46,53 +71,45 @@ void Run::Start(std::uint32_t run_id, const std::string& tag) {
       p.process =
           std::make_unique<ChildProcess>(name, std::move(argv), out.empty() ? log : out, log);
     } else {
-      // Started by hand, or replaced by something that speaks the same topics (or CAN frames).
-      std::string line;
-      for (const std::string& a : argv) line += (line.empty() ? "'" : " '") + a + "'";
-      std::cout << tag << ": participant '" << name << "' is external; waiting for it"
-                << (dds ? " (its heartbeat)" : "") << ". Start it with: " << line
-                << (name == "servo_emulator" ? " (or servos of your own: their CAN mapping is " +
-                                                   ExternalCanMappingPath(options_.out_dir) + ")"
-                                             : "")
-                << "\n"
-                << std::flush;
+      PrintExternalStart(tag, name, dds, argv);
     }
     parts_.push_back(std::move(p));
   };
-  if (can) {
+  if (can && bench_.can.environment == bench::CanEnvironment::kSplit) {
+    // The CAN side in its guest first: the bridge's heartbeat wait needs the servos up.
+    guest_ = std::make_unique<CanGuest>(plan_, options_.out_dir, tag, EmulatorArgv(tag, true));
+    add("can_guest", false, bench::Launch::kLaunch, guest_->KernelArgv(), guest_->console_log());
+    WaitGuestReady();
+  } else if (can) {
     const can::BusConfig& bus = plan_.mapping.bus;
     const bool watchable = can::CandumpCanWatch(bus);
-    const std::string candump_log = options_.out_dir + "/candump_" + tag + ".log";
     if (bench_.can.candump && watchable) {
       add("candump", false, bench::Launch::kLaunch, {"/usr/bin/candump", "-L", bus.interface},
-          candump_log);
+          options_.out_dir + "/candump_" + tag + ".log");
     }
-    // The servo emulator runs the plan's can_mapping (lockstep clock, the scenario's faults); it
-    // takes the other end of the link (cannelloni: local and remote swapped) and, where candump
-    // cannot watch the bus, records it itself.
-    std::vector<std::string> emu{kServoEmulatorExe, "--plan", plan_.path};
-    if (!watchable) {
-      emu.push_back("--peer");
-      if (bench_.can.candump) emu.insert(emu.end(), {"--candump-log", candump_log});
-    }
-    if (rt) {
-      const auto& s = bench_.realtime.servo_emulator;
-      emu.insert(emu.end(), {"--latency-log", LatencyLogPath(options_.out_dir, "servo", tag)});
-      if (bench_.realtime.lock_memory) emu.push_back("--realtime");
-      if (s.fifo_priority > 0)
-        emu.insert(emu.end(), {"--rt-fifo", std::to_string(s.fifo_priority)});
-      if (!s.cpus.empty()) {
-        emu.push_back("--rt-cpus");
-        for (int c : s.cpus) emu.push_back(std::to_string(c));
-      }
-    }
-    add("servo_emulator", false, bench_.participants.servo_emulator, emu);
+    add("servo_emulator", false, bench_.participants.servo_emulator, EmulatorArgv(tag, watchable));
+  }
+  if (can) {
     add("bridge", true, bench_.participants.bridge,
         rt_args("bridge", NodeArgs(kDdsBridgeExe, run_id)));
   }
   add("controller", true, bench_.participants.controller,
       rt_args("controller", NodeArgs(kControllerNodeExe, run_id)));
   add("plant", true, bench_.participants.plant, rt_args("plant", NodeArgs(kPlantNodeExe, run_id)));
+}
+
+// Started by hand, or replaced by something that speaks the same topics (or CAN frames).
+void Run::PrintExternalStart(const std::string& tag, const std::string& name, bool dds,
+                             const std::vector<std::string>& argv) const {
+  std::string line;
+  for (const std::string& a : argv) line += (line.empty() ? "'" : " '") + a + "'";
+  std::cout << tag << ": participant '" << name << "' is external; waiting for it"
+            << (dds ? " (its heartbeat)" : "") << ". Start it with: " << line
+            << (name == "servo_emulator" ? " (or servos of your own: their CAN mapping is " +
+                                               ExternalCanMappingPath(options_.out_dir) + ")"
+                                         : "")
+            << "\n"
+            << std::flush;
 }
 
 }  // namespace hgv::launcher

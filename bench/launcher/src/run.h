@@ -10,6 +10,7 @@
 
 #include "hgv/config/run_plan.h"
 #include "hgv/launcher/bench_summary.h"
+#include "hgv/launcher/can_guest.h"
 #include "hgv/launcher/child_process.h"
 #include "hgv/launcher/fault_commander.h"
 #include "hgv/launcher/recorder.h"
@@ -47,6 +48,10 @@ class Run {
  private:
   std::vector<std::string> NodeArgs(const char* exe, std::uint32_t run_id) const;
   void Start(std::uint32_t run_id, const std::string& tag);
+  std::vector<std::string> EmulatorArgv(const std::string& tag, bool watchable) const;
+  void PrintExternalStart(const std::string& tag, const std::string& name, bool dds,
+                          const std::vector<std::string>& argv) const;
+  void WaitGuestReady();  // split placement: throws what is missing, or that it was interrupted
   std::string CheckHealth(bool running);
   bool StopRequested();
   void StopAll();
@@ -67,6 +72,7 @@ class Run {
   Recorder& recorder_;
   FaultCommander* faults_;  // null: the faults are not injected over DDS
   std::vector<Participant> parts_;
+  std::unique_ptr<CanGuest> guest_;  // split placement: this run's CAN side
   bool interrupted_ = false;
 };
 

@@ -82,12 +82,16 @@ int RunSession(const config::RunPlan& plan, const SessionOptions& options) {
   const bench::ScenarioConfig& config = plan.scenario;
   const bench::BenchConfig& bench = plan.bench;
   const bool can = bench.actuator_path == bench::ActuatorPath::kCan;
-  if (can && bench.can.backend == "socketcan" && !CanInterfaceExists(bench.can.interface)) {
+  const bool split = bench.can.environment == bench::CanEnvironment::kSplit;
+  // In split placement the interface is the guest's, made when it boots.
+  if (can && !split && bench.can.backend == "socketcan" &&
+      !CanInterfaceExists(bench.can.interface)) {
     std::cerr << "error: CAN interface " << bench.can.interface << " does not exist here\n";
     return 1;
   }
-  if (can && (std::string(kDdsBridgeExe).empty() || std::string(kServoEmulatorExe).empty())) {
-    std::cerr << "error: the bridge or the servo emulator was not built\n";
+  if (can && (std::string(kDdsBridgeExe).empty() || std::string(kServoEmulatorExe).empty() ||
+              (split && std::string(kGatewayExe).empty()))) {
+    std::cerr << "error: the bridge, the servo emulator or the CAN gateway was not built\n";
     return 1;
   }
   bool any_fault = false;

@@ -2,6 +2,8 @@
 // missing), the health check, stall detection and the progress line, and the orderly stop.
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
+#include <thread>
 
 #include "hgv/realtime/stop_signal.h"
 #include "run.h"
@@ -48,12 +50,39 @@ std::string Run::CheckHealth(bool running) {
 
 void Run::StopAll() {
   recorder_.SendStop();
-  // DDS nodes leave on the stop command; the rest (servo emulator, candump) on SIGTERM.
+  // DDS nodes leave on the stop command; the rest (servo emulator, candump) on SIGTERM; the
+  // split placement's guest on its stop file, so that it stops its servos, gateway and candump.
   for (auto& p : parts_) {
     if (p.process && p.dds) p.process->WaitExit(std::chrono::milliseconds(10000));
   }
+  if (guest_) guest_->RequestStop();
   for (auto& p : parts_) {
+    if (p.process && !p.dds && guest_) p.process->WaitExit(std::chrono::milliseconds(15000));
     if (p.process) p.process->Terminate(std::chrono::milliseconds(3000));
+  }
+  guest_.reset();
+}
+
+// The split placement's guest: booted, its servos and gateway listening. Bounded by the start
+// timeout; the guest's console log says what its kernel and init did.
+void Run::WaitGuestReady() {
+  const auto deadline =
+      Clock::now() + std::chrono::duration<double>(bench_.supervision.start_timeout_s);
+  ChildProcess& guest = *parts_.back().process;
+  while (!guest_->Ready()) {
+    if (StopRequested()) throw std::runtime_error("interrupted before the start");
+    if (!guest.Running()) {
+      throw std::runtime_error("the user-mode-Linux guest (CAN side) " + guest.ExitDescription() +
+                               " before it was ready:" + guest_->Missing() +
+                               "; its console: " + guest_->console_log());
+    }
+    if (Clock::now() > deadline) {
+      throw std::runtime_error("the user-mode-Linux guest (CAN side) was not ready within " +
+                               std::to_string(bench_.supervision.start_timeout_s) +
+                               " s:" + guest_->Missing() + "; its console: " +
+                               guest_->console_log());
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // files on disk: nothing to wait on
   }
 }
 

@@ -54,9 +54,6 @@ int RunInsideUml(const config::RunPlan& plan, const std::string& out_dir) {
   }
   fs::permissions(init, fs::perms::owner_all | fs::perms::group_read | fs::perms::others_read);
 
-  std::cout << "no " << iface << " on this host (kernel without SocketCAN): running the bench "
-            << "inside user-mode Linux\n"
-            << std::flush;
   ChildProcess uml(
       "user-mode-linux",
       {"/usr/bin/" + bench.uml.kernel, "mem=" + std::to_string(bench.uml.memory_mb) + "M",

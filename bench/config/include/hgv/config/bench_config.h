@@ -24,7 +24,16 @@ enum class Launch {
               // waited for through their heartbeat
 };
 
-enum class CanEnvironment { kAuto, kHost, kUml };
+// Where the CAN side runs (can_placement.h). auto is decided by the launcher into the plan:
+// host where this machine has the interface (or can make it), else split (root: it makes the
+// run's network namespace and tap), else all_in_guest.
+enum class CanEnvironment {
+  kAuto,
+  kHost,        // everything on this host, on bench.can.interface
+  kSplit,       // only the CAN side (vcan, servos, candump, gateway) in user-mode Linux; the
+                // bridge reaches it over UDP (cannelloni format) inside the run's namespace
+  kAllInGuest,  // the whole bench inside user-mode Linux (the bridge's own SocketCAN backend)
+};
 
 // Where the scenario's faults (eq. (14)) are applied on the CAN path.
 enum class FaultInjection {
@@ -56,7 +65,7 @@ struct BenchConfig {
     // "local=IP:PORT,remote=IP:PORT" (the servo emulator takes the mirrored end).
     std::string backend = "socketcan";
     std::string interface = "vcan0";
-    CanEnvironment environment = CanEnvironment::kAuto;
+    CanEnvironment environment = CanEnvironment::kAuto;  // decided (not auto) in a run plan
     std::string mapping;  // CAN mapping YAML; default <config dir>/can/emulated_servos.yaml
     bool candump = true;  // record the bus with candump -L
   } can;

@@ -13,6 +13,7 @@
 // It is read with the same loaders as the files it comes from; a missing bench key is an error
 // (a plan states every one), and every error names plan.yaml, the line and the key path.
 
+#include <functional>
 #include <string>
 
 #include <yaml-cpp/yaml.h>
@@ -39,11 +40,17 @@ struct ResolvedRunPlan {
   YAML::Node document;
 };
 
+// What bench.can.environment "auto" becomes on this machine (the launcher probes the host); it
+// is asked only where a guest could matter (actuator_path can, backend socketcan).
+using CanEnvironmentChoice = std::function<bench::CanEnvironment(const bench::BenchConfig&)>;
+
 // Loads config_path (its extends, bench section and CAN mapping), checks it with the loaders and
-// decides what the config leaves to the launcher: the DDS domain (1 + pid % 200) and, for
-// cannelloni "auto", the link on 127.0.0.1 (ports 40000 + 2 (pid % 10000) and the next), so
-// that parallel runs on one machine do not meet. Throws ConfigError naming the file and key.
-ResolvedRunPlan ResolveRunPlan(const std::string& config_path, int launcher_pid);
+// decides what the config leaves to the launcher: the DDS domain (1 + pid % 200), for
+// cannelloni "auto" the link on 127.0.0.1 (ports 40000 + 2 (pid % 10000) and the next), so
+// that parallel runs on one machine do not meet, and the CAN environment (choose_auto; host when
+// none is given or nothing needs a guest). Throws ConfigError naming the file and key.
+ResolvedRunPlan ResolveRunPlan(const std::string& config_path, int launcher_pid,
+                               const CanEnvironmentChoice& choose_auto = {});
 
 // Writes resolved.document to path (doubles with 17 significant digits: they read back exactly).
 void WriteRunPlan(const ResolvedRunPlan& resolved, const std::string& path);

@@ -1,9 +1,10 @@
 #pragma once
 // hil_launcher's work, as a library: resolve the whole config into the run plan (scenario, bench
 // section, CAN mapping, QoS profiles checked; hgv/config/run_plan.h) before starting anything,
-// make the run folder, write the plan there (<run>/plan.yaml: every participant reads it), choose
-// where the bench runs (this host, or user-mode Linux when the CAN path needs an interface the
-// host cannot have) and run the session there.
+// make the run folder, write the plan there (<run>/plan.yaml: every participant reads it), say
+// where CAN runs (bench.can.environment as decided: this host; split, only the CAN side in
+// user-mode Linux, in the run's own network namespace; or all of the bench in user-mode Linux)
+// and run the session there.
 
 #include <string>
 

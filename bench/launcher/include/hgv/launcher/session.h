@@ -1,6 +1,6 @@
 #pragma once
-// One launcher session in the environment that has the CAN interface (the host, or the
-// user-mode-Linux guest): for each controller of the config, start the participants, wait until
+// One launcher session where the bench's DDS side runs (the host, its split placement's network
+// namespace, or the all-in-guest placement's user-mode Linux): for each controller of the config, start the participants, wait until
 // every one is discovered, matched and ready, start the run, supervise it, stop everyone, and
 // write the record.
 
@@ -12,8 +12,9 @@ namespace hgv::launcher {
 
 struct SessionOptions {
   std::string out_dir;      // exists
-  std::string environment;  // "host" or "user-mode-linux", for the summary
+  std::string environment;  // bench.can.environment as decided: host, split or all_in_guest
   std::string stop_file;    // if it appears, stop as on Ctrl-C (the UML guest's Ctrl-C)
+  std::string network_namespace;  // split placement: the run's ("net:[...]"), for the summary
 };
 
 // <out_dir>/can_mapping.yaml: with bench.participants.servo_emulator external, the plan's
