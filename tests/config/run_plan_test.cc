@@ -227,6 +227,7 @@ TEST(RunPlan, BenchSectionHasEveryKey) {
                                     "can.environment",
                                     "can.mapping",
                                     "can.candump",
+                                    "can.actuator_command",
                                     "faults.injection",
                                     "participants.plant",
                                     "participants.controller",

@@ -191,6 +191,31 @@ TEST(LauncherSplit, AKilledParticipantEndsTheRunAndLeavesNoNamespaceBehind) {
   ExpectNamespaceGone(dir + "/out");
 }
 
+// "Swap in a real actuator", rehearsed: bench.can.actuator_command runs a python-can servo
+// written from actuator_bridge/README.md alone in the emulator's place, inside the guest.
+TEST(LauncherSplit, AThirdPartyActuatorInTheGuestServesTheRun) {
+  if (!CanMakeTheNamespace()) GTEST_SKIP() << "needs root and /dev/net/tun";
+  const std::string dir = TestDir("split_python_servo");
+  const std::string servo = std::string(HGV_SOURCE_DIR) + "/tests/can/vcan/python_servo.py";
+  WriteText(dir + "/scenario.yaml",
+            PaperVariant(0.2, "[proposed]",
+                         Split("    actuator_command: /usr/bin/python3 " + servo +
+                               " --channel $HGV_CAN_INTERFACE --stats "
+                               "$HGV_RUN_DIR/python_servo.json\n")));
+  const LauncherRun r = RunLauncher(dir + "/scenario.yaml", dir + "/out");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json s = Summary(dir + "/out");
+  EXPECT_EQ(s["controllers"]["proposed"]["control_steps"].get<std::uint64_t>(), 200u);
+  EXPECT_FALSE(fs::exists(dir + "/out/logs/servo_emulator_proposed.log")) << "the emulator ran";
+  // The python servo's own count: every command checked and answered, none rejected.
+  const nlohmann::json py = nlohmann::json::parse(ReadText(dir + "/out/python_servo.json"));
+  for (const char* surface : {"aileron", "elevator", "rudder"}) {
+    EXPECT_GE(py[surface]["ok"].get<int>(), 200) << surface;
+    EXPECT_EQ(py[surface]["rejected"].get<int>(), 0) << surface;
+  }
+  EXPECT_GE(CountFrames(dir + "/out/candump_proposed.log", "210"), 200);
+}
+
 // The bridge's own SocketCAN backend end to end: everything inside the guest (slow: DDS there).
 TEST(LauncherAllInGuest, LockstepOverTheBridgesSocketCanReproducesModelInTheLoop) {
   const std::string dir = TestDir("all_in_guest");

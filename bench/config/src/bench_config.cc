@@ -75,6 +75,7 @@ void ReadCan(YamlReader can, ActuatorPath path, BenchConfig::Can& c) {
     can.Fail("mapping", "file not found: " + c.mapping);
   }
   c.candump = can.Bool("candump", true);
+  c.actuator_command = can.String("actuator_command", "");
   can.Finish();
 }
 

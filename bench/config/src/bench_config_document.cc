@@ -58,6 +58,7 @@ YAML::Node BenchConfigDocument(const BenchConfig& b) {
   can["environment"] = ToString(b.can.environment);
   can["mapping"] = b.can.mapping;
   can["candump"] = b.can.candump;
+  can["actuator_command"] = b.can.actuator_command;
   n["faults"]["injection"] = ToString(b.faults.injection);
   YAML::Node parts = n["participants"];
   parts["plant"] = ToString(b.participants.plant);

@@ -90,7 +90,8 @@ YAML::Node CanMappingDocument(const bench::ScenarioConfig& config,
   root["timing"]["command_timeout_s"] = wall_timeout_s;
   // The servos' own command timeout must exceed the bridge's by its keepalive (emulator_config.h).
   root["emulator"]["command_timeout_s"] = 1.25 * wall_timeout_s + 1.0;
-  if (bench.participants.servo_emulator == bench::Launch::kLaunch) {
+  if (bench.participants.servo_emulator == bench::Launch::kLaunch &&
+      bench.can.actuator_command.empty()) {
     WidenCommandRanges(LoadCanMappingFile(bench.can.mapping), root);
   }
   YAML::Node emu = root["emulator"];

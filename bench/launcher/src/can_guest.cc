@@ -28,9 +28,17 @@ std::string Quoted(const std::vector<std::string>& argv) {
 
 }  // namespace
 
+std::string ActuatorCommandLine(const config::RunPlan& plan, const std::string& out_dir) {
+  return "export HGV_CAN_INTERFACE=" + ShellQuote(plan.bench.can.interface) +
+         " HGV_RUN_DIR=" + ShellQuote(Absolute(out_dir)) + "; exec " +
+         plan.bench.can.actuator_command;
+}
+
 CanGuest::CanGuest(const config::RunPlan& plan, const std::string& out_dir,
                    const std::string& tag, const std::vector<std::string>& emulator_argv)
-    : kernel_(plan.bench.uml.kernel), memory_mb_(plan.bench.uml.memory_mb) {
+    : own_emulator_(plan.bench.can.actuator_command.empty()),
+      kernel_(plan.bench.uml.kernel),
+      memory_mb_(plan.bench.uml.memory_mb) {
   const std::string uml = Absolute(out_dir + "/uml");
   fs::create_directories(uml);
   init_ = uml + "/guest-init-" + tag + ".sh";
@@ -74,12 +82,17 @@ void CanGuest::WriteInit(const config::RunPlan& plan, const std::string& out_dir
     f << "candump -L " << iface << " > " << ShellQuote(Absolute(out_dir + "/candump_" + tag + ".log"))
       << " 2>&1 &\nCANDUMP=$!\n";
   }
-  f << Quoted(emu) << " > " << ShellQuote(logs + "servo_emulator_" + tag + ".log") << " 2>&1 &\n"
+  const std::string actuator =
+      own_emulator_ ? Quoted(emu) : "/bin/sh -c " + ShellQuote(ActuatorCommandLine(plan, out_dir));
+  f << actuator << " > "
+    << ShellQuote(logs + (own_emulator_ ? "servo_emulator_" : "actuator_") + tag + ".log")
+    << " 2>&1 &\n"
     << "EMU=$!\n"
     << Quoted(gateway) << " > " << ShellQuote(logs + "gateway_" + tag + ".log") << " 2>&1 &\n"
     << "GW=$!\n"
     << "while [ ! -e " << ShellQuote(stop_) << " ]; do\n"
-       "  kill -0 $EMU 2>/dev/null || { echo 'guest: the servo emulator exited'; break; }\n"
+       "  kill -0 $EMU 2>/dev/null || { echo 'guest: the servo emulator (actuator) exited'; "
+       "break; }\n"
        "  kill -0 $GW 2>/dev/null || { echo 'guest: the gateway exited'; break; }\n"
        "  sleep 0.1\n"
        "done\n"
@@ -106,12 +119,12 @@ std::vector<std::string> CanGuest::KernelArgv() const {
 }
 
 bool CanGuest::Ready() const {
-  return fs::exists(emulator_ready_) && fs::exists(gateway_ready_);
+  return (!own_emulator_ || fs::exists(emulator_ready_)) && fs::exists(gateway_ready_);
 }
 
 std::string CanGuest::Missing() const {
   std::string s;
-  if (!fs::exists(emulator_ready_)) s += " the servo emulator";
+  if (own_emulator_ && !fs::exists(emulator_ready_)) s += " the servo emulator";
   if (!fs::exists(gateway_ready_)) s += s.empty() ? " the gateway" : " and the gateway";
   return s.empty() ? "" : s + " not listening yet";
 }

@@ -49,8 +49,10 @@ void LauncherApp::WritePlan() {
   const std::string path = config::RunPlanPath(options_.out);
   config::WriteRunPlan(resolved_, path);
   plan_ = config::LoadRunPlan(path);
+  // Servos not the launcher's own emulator get the mapping as a plain file.
   if (plan_.bench.actuator_path == bench::ActuatorPath::kCan &&
-      plan_.bench.participants.servo_emulator == bench::Launch::kExternal) {
+      (plan_.bench.participants.servo_emulator == bench::Launch::kExternal ||
+       !plan_.bench.can.actuator_command.empty())) {
     config::WriteCanMappingFile(resolved_, ExternalCanMappingPath(options_.out));
   }
 }

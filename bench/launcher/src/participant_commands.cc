@@ -7,6 +7,7 @@
 
 #include "executables.h"
 #include "hgv/can/bus_factory.h"
+#include "hgv/launcher/can_guest.h"
 #include "run.h"
 
 namespace hgv::launcher {
@@ -87,7 +88,13 @@ void Run::Start(std::uint32_t run_id, const std::string& tag) {
       add("candump", false, bench::Launch::kLaunch, {"/usr/bin/candump", "-L", bus.interface},
           options_.out_dir + "/candump_" + tag + ".log");
     }
-    add("servo_emulator", false, bench_.participants.servo_emulator, EmulatorArgv(tag, watchable));
+    if (bench_.can.actuator_command.empty()) {
+      add("servo_emulator", false, bench_.participants.servo_emulator,
+          EmulatorArgv(tag, watchable));
+    } else {
+      add("actuator", false, bench::Launch::kLaunch,
+          {"/bin/sh", "-c", ActuatorCommandLine(plan_, options_.out_dir)});
+    }
   }
   if (can) {
     add("bridge", true, bench_.participants.bridge,

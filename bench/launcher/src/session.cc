@@ -96,7 +96,9 @@ int RunSession(const config::RunPlan& plan, const SessionOptions& options) {
   }
   bool any_fault = false;
   for (const auto& f : config.faults) any_fault |= f.mode != actuator::FaultMode::kNone;
-  if (can && any_fault && bench.participants.servo_emulator == bench::Launch::kExternal &&
+  const bool own_emulator = bench.participants.servo_emulator == bench::Launch::kLaunch &&
+                            bench.can.actuator_command.empty();
+  if (can && any_fault && !own_emulator &&
       bench.faults.injection == bench::FaultInjection::kServoEmulator) {
     std::cerr << "warning: the scenario's faults are left to the external servos (bench.faults."
                  "injection: servo_emulator); real servos do not run them: use injection: bridge\n";

@@ -68,6 +68,11 @@ struct BenchConfig {
     CanEnvironment environment = CanEnvironment::kAuto;  // decided (not auto) in a run plan
     std::string mapping;  // CAN mapping YAML; default <config dir>/can/emulated_servos.yaml
     bool candump = true;  // record the bus with candump -L
+    // "": the launcher's servo emulator. Else a shell command the launcher runs in its place on
+    // the CAN side (in split placement inside the guest), e.g. a third-party or python-can
+    // actuator; it finds the interface in $HGV_CAN_INTERFACE and the run folder in $HGV_RUN_DIR
+    // (one command: it is exec'd, so that SIGTERM at the end of a run reaches it).
+    std::string actuator_command;
   } can;
 
   struct Faults {
