@@ -79,7 +79,8 @@ void CanGuest::WriteInit(const config::RunPlan& plan, const std::string& out_dir
     << " dev eth0 && ip link set eth0 up\n"
     << "cd " << ShellQuote(fs::current_path().string()) << "\n";
   if (plan.bench.can.candump) {
-    f << "candump -L " << iface << " > " << ShellQuote(Absolute(out_dir + "/candump_" + tag + ".log"))
+    // Low priority: it records every frame, and a woken candump should not delay the servos.
+    f << "nice -n 19 candump -L " << iface << " > " << ShellQuote(Absolute(out_dir + "/candump_" + tag + ".log"))
       << " 2>&1 &\nCANDUMP=$!\n";
   }
   const std::string actuator =

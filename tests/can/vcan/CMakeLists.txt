@@ -17,5 +17,7 @@ foreach(scenario servo_loop tools faults)
     COMMAND ${VCAN_RUN} --timeout 150 ${VCAN_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scenario_${scenario}.py
             ${VCAN_ARGS})
 endforeach()
+# On a host with vcan they share vcan0/vcan1, so one at a time; each guest has its own, and the
+# rest of the suite (the launcher's guests included) may run beside them: a lock, not RUN_SERIAL.
 set_tests_properties(vcan_socketcan_bus vcan_servo_loop vcan_tools vcan_faults PROPERTIES
-  LABELS vcan TIMEOUT 240 RUN_SERIAL TRUE)
+  LABELS vcan TIMEOUT 240 RESOURCE_LOCK hgv_vcan_pair)
