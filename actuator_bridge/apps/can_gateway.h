@@ -51,8 +51,7 @@ class CanGateway {
   struct Direction {
     std::atomic<uint64_t> frames{0}, dropped{0}, bus_errors{0}, read_errors{0};
   };
-  static uint64_t Forward(CanBus& from, CanBus& to, Direction& d,
-                          std::chrono::nanoseconds timeout);
+  static uint64_t Forward(CanBus& from, CanBus& to, Direction& d, std::chrono::nanoseconds timeout);
   static GatewayDirectionCounters Snapshot(const Direction& d);
 
   CanBus& can_;

@@ -19,10 +19,12 @@ namespace {
 
 std::atomic<bool> g_counters_requested{false};
 
-void OnCountersRequest(int) { g_counters_requested = true; }
+void OnCountersRequest(int) {
+  g_counters_requested = true;
+}
 
 void InstallCountersRequest() {
-  struct sigaction sa{};
+  struct sigaction sa {};
   sa.sa_handler = OnCountersRequest;
   sigemptyset(&sa.sa_mask);
   sa.sa_flags = SA_RESTART;
@@ -70,9 +72,9 @@ int GatewayApp::Run() {
   gateway.Start();
   std::cerr << "hgv_can_gateway: " << can_->name() << " <-> " << udp_->name() << "\n";
   if (!options_.ready_file.empty()) std::ofstream(options_.ready_file) << "ready\n";
-  const auto end = std::chrono::steady_clock::now() +
-                   std::chrono::duration<double>(options_.duration_s > 0 ? options_.duration_s
-                                                                         : 1e9);
+  const auto end =
+      std::chrono::steady_clock::now() +
+      std::chrono::duration<double>(options_.duration_s > 0 ? options_.duration_s : 1e9);
   // The main thread only waits: the frames go through the gateway's own two threads.
   while (!realtime::StopSignalled() && std::chrono::steady_clock::now() < end) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));

@@ -116,7 +116,8 @@ TEST(CanGateway, ItsThreadsForwardBothWaysUntilStopped) {
   }
   gateway.Stop();
   ASSERT_EQ(bridge->Write(Frame(0x110, {0xFF})), WriteStatus::kOk);
-  EXPECT_EQ(servo->Read(milliseconds(200)).status, ReadStatus::kTimeout) << "stopped, yet forwarded";
+  EXPECT_EQ(servo->Read(milliseconds(200)).status, ReadStatus::kTimeout)
+      << "stopped, yet forwarded";
   const GatewayCounters c = gateway.counters();
   EXPECT_EQ(c.udp_to_can.frames, 20u);
   EXPECT_EQ(c.can_to_udp.frames, 20u);

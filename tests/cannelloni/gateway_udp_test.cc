@@ -66,9 +66,8 @@ TEST(CanGatewayUdp, ForwardsDatagramsAndCountsMalformedOnes) {
   const std::vector<uint8_t> got = far_end.Receive();
   std::vector<CanFrame> frames;
   const auto status = cannelloni::DecodeDatagram(
-      got.data(), got.size(), [&](const cannelloni::WireFrame& w) {
-        frames.push_back(cannelloni::ToCanFrame(w));
-      });
+      got.data(), got.size(),
+      [&](const cannelloni::WireFrame& w) { frames.push_back(cannelloni::ToCanFrame(w)); });
   EXPECT_EQ(status.error, cannelloni::DecodeError::kNone);
   ASSERT_EQ(frames.size(), 1u) << "one frame per datagram: no batching";
   EXPECT_EQ(frames[0].id, 0x210u);

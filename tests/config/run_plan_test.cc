@@ -338,9 +338,9 @@ TEST(RunPlan, CanEnvironmentAutoIsDecidedAndSplitGivesTheBridgeTheGatewayLink) {
   // Nothing asks where no guest could matter: no probe given means host.
   EXPECT_EQ(ResolveRunPlan(Config("paper.yaml"), kLauncherPid).plan.bench.can.environment,
             bench::CanEnvironment::kHost);
-  EXPECT_EQ(ResolveRunPlan(Config("paper-realtime.yaml"), kLauncherPid, split)
-                .plan.bench.can.environment,
-            bench::CanEnvironment::kHost);
+  EXPECT_EQ(
+      ResolveRunPlan(Config("paper-realtime.yaml"), kLauncherPid, split).plan.bench.can.environment,
+      bench::CanEnvironment::kHost);
   EXPECT_EQ(asked, 1) << "asked for a cannelloni config";
 }
 

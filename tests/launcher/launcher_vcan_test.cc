@@ -74,7 +74,9 @@ std::string Split(const std::string& extra = "") {
   return BenchSection("    environment: split\n" + extra);
 }
 
-bool CanMakeTheNamespace() { return geteuid() == 0 && fs::exists("/dev/net/tun"); }
+bool CanMakeTheNamespace() {
+  return geteuid() == 0 && fs::exists("/dev/net/tun");
+}
 
 // The split run's namespace from its summary: named there, and gone now.
 void ExpectNamespaceGone(const std::string& out) {
@@ -110,12 +112,13 @@ TEST(LauncherSplit, LockstepThroughTheGatewayEqualsTheHostLinkAndModelInTheLoop)
   ExpectNamespaceGone(dir + "/out");
 
   // Lockstep does not depend on the transport: the same run over the host's own UDP link.
-  const std::string host = PaperVariant(0.3, "[proposed]",
-                                        BenchSection("    backend: cannelloni\n"));
+  const std::string host =
+      PaperVariant(0.3, "[proposed]", BenchSection("    backend: cannelloni\n"));
   WriteText(dir + "/host.yaml", host);
   const LauncherRun h = RunLauncher(dir + "/host.yaml", dir + "/host");
   ASSERT_EQ(h.exit_code, 0) << h.output;
-  EXPECT_EQ(ReadText(dir + "/out/history_proposed.csv"), ReadText(dir + "/host/history_proposed.csv"))
+  EXPECT_EQ(ReadText(dir + "/out/history_proposed.csv"),
+            ReadText(dir + "/host/history_proposed.csv"))
       << "the split placement's history differs from the host link's";
 
   const bench::ScenarioConfig scenario = bench::ParseScenarioConfig(text, dir + "/split.yaml");
@@ -134,7 +137,8 @@ TEST(LauncherSplit, LockstepThroughTheGatewayEqualsTheHostLinkAndModelInTheLoop)
   for (const char* id : {"110", "111", "112", "210", "211", "212"}) {
     EXPECT_GE(CountFrames(candump, id), 300) << id;
   }
-  const nlohmann::json gw = nlohmann::json::parse(ReadText(dir + "/out/logs/gateway_proposed.json"));
+  const nlohmann::json gw =
+      nlohmann::json::parse(ReadText(dir + "/out/logs/gateway_proposed.json"));
   EXPECT_GE(gw["udp_to_can"]["frames"].get<int>(), 900);
   EXPECT_GE(gw["can_to_udp"]["frames"].get<int>(), 900);
   EXPECT_EQ(gw["datagrams"]["malformed"].get<int>(), 0);
@@ -226,6 +230,9 @@ TEST(LauncherAllInGuest, LockstepOverTheBridgesSocketCanReproducesModelInTheLoop
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(Occurrences(r.output, "CAN: vcan0 inside user-mode Linux; DDS participants inside"), 1)
       << r.output;
+  // The inner launcher's lines reach the terminal; the guest kernel's chatter does not.
+  EXPECT_NE(r.output.find("proposed: all participants ready"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("SELinux"), std::string::npos) << r.output;
   const nlohmann::json s = Summary(dir + "/out");
   EXPECT_EQ(s["environment"], "all_in_guest");
   EXPECT_EQ(s["can_interface"], "vcan0");

@@ -64,8 +64,8 @@ void ReadCan(YamlReader can, ActuatorPath path, BenchConfig::Can& c) {
     }
   }
   c.environment = can.Enum("environment", kCanEnvironments, CanEnvironment::kAuto);
-  const bool in_guest = c.environment == CanEnvironment::kSplit ||
-                        c.environment == CanEnvironment::kAllInGuest;
+  const bool in_guest =
+      c.environment == CanEnvironment::kSplit || c.environment == CanEnvironment::kAllInGuest;
   if (in_guest && c.backend != "socketcan") {
     can.Fail("environment", std::string(ToString(c.environment)) +
                                 " puts a vcan in user-mode Linux: it needs backend socketcan");

@@ -60,8 +60,7 @@ void LauncherApp::WritePlan() {
 // The whole bench in the guest: the plan says all_in_guest (decided from auto where this host has
 // no CAN interface and cannot make the split placement's namespace).
 bool LauncherApp::NeedsUmlGuest() const {
-  return !options_.inside_uml &&
-         plan_.bench.can.environment == bench::CanEnvironment::kAllInGuest;
+  return !options_.inside_uml && plan_.bench.can.environment == bench::CanEnvironment::kAllInGuest;
 }
 
 int LauncherApp::Run() {

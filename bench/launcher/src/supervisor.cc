@@ -78,11 +78,11 @@ void Run::WaitGuestReady() {
     }
     if (Clock::now() > deadline) {
       throw std::runtime_error("the user-mode-Linux guest (CAN side) was not ready within " +
-                               std::to_string(bench_.supervision.start_timeout_s) +
-                               " s:" + guest_->Missing() + "; its console: " +
-                               guest_->console_log());
+                               std::to_string(bench_.supervision.start_timeout_s) + " s:" +
+                               guest_->Missing() + "; its console: " + guest_->console_log());
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // files on disk: nothing to wait on
+    std::this_thread::sleep_for(
+        std::chrono::milliseconds(20));  // files on disk: nothing to wait on
   }
 }
 

@@ -22,8 +22,13 @@ int RunInsideUml(const config::RunPlan& plan, const std::string& out_dir) {
   const std::string init = fs::absolute(uml_dir + "/guest-init.sh").string();
   const std::string status = fs::absolute(uml_dir + "/exit_status").string();
   const std::string stop = fs::absolute(uml_dir + "/stop").string();
+  // The inner launcher's output, which this one copies to the terminal; the guest's console (the
+  // kernel's boot chatter) goes to the run folder's log instead.
+  const std::string output = fs::absolute(uml_dir + "/launcher_output.log").string();
+  const std::string console = out_dir + "/logs/user-mode-linux_console.log";
   fs::remove(status);
   fs::remove(stop);
+  std::ofstream(output).close();
   const bench::BenchConfig& bench = plan.bench;
   const std::string iface = bench.can.interface;
   {
@@ -44,7 +49,7 @@ int RunInsideUml(const config::RunPlan& plan, const std::string& out_dir) {
       << ShellQuote(fs::current_path().string()) << "\n"
       << ShellQuote(kSelfExe) << " " << ShellQuote(fs::absolute(plan.path).string()) << " --out "
       << ShellQuote(fs::absolute(out_dir).string()) << " --inside-uml --stop-file "
-      << ShellQuote(stop)
+      << ShellQuote(stop) << " > " << ShellQuote(output) << " 2>&1"
       << "\n"
          "echo $? > "
       << ShellQuote(status)
@@ -59,9 +64,20 @@ int RunInsideUml(const config::RunPlan& plan, const std::string& out_dir) {
       {"/usr/bin/" + bench.uml.kernel, "mem=" + std::to_string(bench.uml.memory_mb) + "M",
        "root=/dev/root", "rootfstype=hostfs", "rootflags=/", "rw", "quiet", "init=" + init,
        "con=null", "con0=fd:0,fd:1"},
-      "", uml_dir + "/console_err.log");
+      console, console);
+  std::ifstream relay(output);
+  const auto copy_output = [&relay] {
+    relay.clear();  // past the end last time: read what was appended since
+    char buf[4096];
+    do {
+      relay.read(buf, sizeof buf);
+      std::cout.write(buf, relay.gcount());
+    } while (relay);
+    std::cout.flush();
+  };
   bool asked_to_stop = false;
   while (uml.Running()) {
+    copy_output();
     if (realtime::StopSignalled() && !asked_to_stop) {
       asked_to_stop = true;
       std::ofstream(stop) << "stop\n";
@@ -70,11 +86,12 @@ int RunInsideUml(const config::RunPlan& plan, const std::string& out_dir) {
     }
     uml.WaitExit(std::chrono::milliseconds(100));
   }
+  copy_output();
   std::ifstream in(status);
   int code = -1;
   if (!(in >> code)) {
     std::cerr << "error: the user-mode-linux guest ended (" << uml.ExitDescription()
-              << ") without the bench's exit status; see " << uml_dir << "/\n";
+              << ") without the bench's exit status; see " << console << "\n";
     return 1;
   }
   return code;

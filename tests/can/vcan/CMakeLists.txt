@@ -21,3 +21,9 @@ endforeach()
 # rest of the suite (the launcher's guests included) may run beside them: a lock, not RUN_SERIAL.
 set_tests_properties(vcan_socketcan_bus vcan_servo_loop vcan_tools vcan_faults PROPERTIES
   LABELS vcan TIMEOUT 240 RESOURCE_LOCK hgv_vcan_pair)
+
+# The split placement's UDP link (hgv_can_gateway in its own guest, in a network namespace of the
+# test's own) under netem delay and loss: it boots its guest itself, so it needs no lock.
+add_test(NAME vcan_split_link
+  COMMAND ${VCAN_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scenario_split_link.py ${VCAN_ARGS})
+set_tests_properties(vcan_split_link PROPERTIES LABELS vcan TIMEOUT 240 SKIP_RETURN_CODE 77)

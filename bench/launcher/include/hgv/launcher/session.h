@@ -1,8 +1,8 @@
 #pragma once
 // One launcher session where the bench's DDS side runs (the host, its split placement's network
-// namespace, or the all-in-guest placement's user-mode Linux): for each controller of the config, start the participants, wait until
-// every one is discovered, matched and ready, start the run, supervise it, stop everyone, and
-// write the record.
+// namespace, or the all-in-guest placement's user-mode Linux): for each controller of the config,
+// start the participants, wait until every one is discovered, matched and ready, start the run,
+// supervise it, stop everyone, and write the record.
 
 #include <string>
 
@@ -11,9 +11,9 @@
 namespace hgv::launcher {
 
 struct SessionOptions {
-  std::string out_dir;      // exists
-  std::string environment;  // bench.can.environment as decided: host, split or all_in_guest
-  std::string stop_file;    // if it appears, stop as on Ctrl-C (the UML guest's Ctrl-C)
+  std::string out_dir;            // exists
+  std::string environment;        // bench.can.environment as decided: host, split or all_in_guest
+  std::string stop_file;          // if it appears, stop as on Ctrl-C (the UML guest's Ctrl-C)
   std::string network_namespace;  // split placement: the run's ("net:[...]"), for the summary
 };
 

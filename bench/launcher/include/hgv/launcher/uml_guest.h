@@ -13,7 +13,8 @@ namespace hgv::launcher {
 
 // Boots the guest and runs `hil_launcher <plan.path> --out <out_dir> --inside-uml` in it (the
 // inner launcher runs the host's plan as it is). Ctrl-C on the host asks the guest to stop
-// through a stop file. Returns the inner launcher's exit code.
+// through a stop file. The inner launcher's output is copied to this one's; the guest's console
+// (the kernel's boot chatter) goes to <out_dir>/logs/. Returns the inner launcher's exit code.
 int RunInsideUml(const config::RunPlan& plan, const std::string& out_dir);
 
 }  // namespace hgv::launcher
