@@ -83,9 +83,10 @@ void CanGuest::WriteInit(const config::RunPlan& plan, const std::string& out_dir
     << " dev eth0 && ip link set eth0 up\n"
     << "cd " << ShellQuote(fs::current_path().string()) << "\n";
   if (plan.bench.can.candump) {
-    // Low priority: it records every frame, and a woken candump should not delay the servos.
-    f << "nice -n 19 candump -L " << iface << " > "
-      << ShellQuote(Absolute(out_dir + "/candump_" + tag + ".log")) << " 2>&1 &\nCANDUMP=$!\n";
+    // Low priority: it records every frame, and a woken candump should not delay the servos; a
+    // receive buffer large enough that it may fall behind without the kernel dropping frames.
+    f << "DUMP=" << ShellQuote(Absolute(out_dir + "/candump_" + tag + ".log")) << "\n"
+      << "nice -n 19 candump -L -r 8388608 " << iface << " > \"$DUMP\" 2>&1 &\nCANDUMP=$!\n";
   }
   const std::string actuator =
       own_emulator_ ? Quoted(emu) : "/bin/sh -c " + ShellQuote(ActuatorCommandLine(plan, out_dir));
@@ -103,7 +104,14 @@ void CanGuest::WriteInit(const config::RunPlan& plan, const std::string& out_dir
        "  sleep 0.1\n"
        "done\n"
        "kill -TERM $GW $EMU 2>/dev/null; wait $GW $EMU\n"
-       "[ -n \"${CANDUMP:-}\" ] && { kill -TERM $CANDUMP; wait $CANDUMP; }\n"
+       // The bus is quiet now; candump (low priority) may still hold frames: back to normal
+       // priority, and stopped once its log no longer grows.
+       "if [ -n \"${CANDUMP:-}\" ]; then\n"
+       "  renice -n 0 -p $CANDUMP >/dev/null\n"
+       "  while :; do a=$(stat -c %s \"$DUMP\"); sleep 0.2; [ \"$(stat -c %s \"$DUMP\")\" = \"$a\" "
+       "] && break; done\n"
+       "  kill -TERM $CANDUMP; wait $CANDUMP\n"
+       "fi\n"
        "sync\n"
        "poweroff -f\n";
   f.close();

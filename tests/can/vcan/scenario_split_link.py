@@ -175,7 +175,9 @@ finally:
     except subprocess.TimeoutExpired:
         uml.kill()
 gw = json.load(open(S.path("gw.json"))) if os.path.exists(S.path("gw.json")) else {}
-S.check(gw.get("udp_to_can", {}).get("frames", 0) >= 2700 and gw["datagrams"]["malformed"] == 0,
-        f"the gateway forwarded {gw.get('udp_to_can', {}).get('frames')} commands, "
-        f"{gw.get('can_to_udp', {}).get('frames')} answers, no malformed datagram")
+# At least the 1500 command frames of the clean run (the faulty runs send fewer, in fail-safe).
+S.check(gw.get("udp_to_can", {}).get("frames", 0) >= 1500 and gw["datagrams"]["malformed"] == 0
+        and gw["udp_to_can"]["dropped"] == 0,
+        f"the gateway forwarded {gw.get('udp_to_can', {}).get('frames')} commands and "
+        f"{gw.get('can_to_udp', {}).get('frames')} answers, none dropped, no malformed datagram")
 S.finish()
