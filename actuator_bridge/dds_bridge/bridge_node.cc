@@ -165,10 +165,12 @@ void BridgeNode::RunSteps(std::uint64_t steps) {
                    feedback_seq_);
     fb_msg_.frames_rejected(bridge_.Counters().RejectedTotal());
     fb_msg_.fail_safe(fail_safe);
+    // Marked before the write: the DDS hop that follows is the write call plus the delivery.
+    rt_.MarkNow(k, realtime::LatencyEvent::kBridgePublishesFeedback);
     if (!feedback_.Write(fb_msg_)) {
       throw dds::NodeError("actuator_feedback write refused at step " + std::to_string(k));
     }
-    rt_.StepDone(k, t_in, rt_.MarkNow(k, realtime::LatencyEvent::kBridgePublishesFeedback));
+    rt_.StepDone(k, t_in, realtime::MonotonicNowNs());
     if (node_.BeatDue(dds::NodeState::kRunning)) {
       node_.Beat(dds::NodeState::kRunning, k + 1,
                  "rejected CAN frames " + std::to_string(bridge_.Counters().RejectedTotal()));

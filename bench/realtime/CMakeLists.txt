@@ -10,6 +10,7 @@ add_library(hgv_realtime
   src/latency_recorder.cc
   src/latency_report.cc
   src/rt_stats.cc
-  src/stop_signal.cc)
+  src/stop_signal.cc
+  src/host_load.cc)
 target_include_directories(hgv_realtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hgv_realtime PUBLIC nlohmann_json::nlohmann_json PRIVATE hgv_warnings)

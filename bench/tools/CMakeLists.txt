@@ -25,13 +25,15 @@ target_link_libraries(hgv_latency_figures PUBLIC nlohmann_json::nlohmann_json PR
 
 if(HGV_BUILD_DDS)
   # Bare DDS ping-pong on the bench's QoS profiles.
-  add_library(hgv_dds_ping latency/dds_ping.cc)
+  add_library(hgv_dds_ping latency/dds_ping.cc latency/dds_variants.cc)
   target_include_directories(hgv_dds_ping PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/latency)
   target_link_libraries(hgv_dds_ping PUBLIC hgv_dds hgv_realtime PRIVATE hgv_warnings)
 
   # ./bench/hil bench latency: bare DDS, bare CAN and the bench's loop in one run.
-  add_executable(hil_latency_bench latency/latency_bench_main.cc latency/latency_bench.cc)
+  add_executable(hil_latency_bench latency/latency_bench_main.cc latency/latency_bench.cc
+                                   latency/latency_bench_print.cc latency/bench_probes.cc)
   target_link_libraries(hil_latency_bench PRIVATE hgv_dds_ping hgv_latency_figures hgv_launcher
+                                                  hgv_node
                                                   hgv_can_bridge hgv_can_ping CLI11::CLI11
                                                   hgv_warnings)
   target_compile_definitions(hil_latency_bench PRIVATE

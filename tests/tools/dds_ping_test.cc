@@ -43,6 +43,54 @@ TEST(DdsPing, EveryPingIsAnsweredOrCountedLostAndBothDirectionsAreTimed) {
   EXPECT_LE(r.forward.max_ns(), r.rtt.max_ns());
 }
 
+// The minimal ping-pong (WaitSet, no listener) on an alternative profile of the file: the same
+// accounting, and the write call is timed apart (inside the round trip).
+TEST(DdsPing, WaitSetPingPongOnANamedProfileAccountsForEveryPingToo) {
+  DdsPingOptions o;
+  o.qos_file = kQos;
+  o.domain_id = 100 + static_cast<int>(getpid() % 50);
+  o.count = 200;
+  o.warmup = 20;
+  o.timeout_s = 1.0;
+  o.wait = DdsWait::kWaitSet;
+  o.ping_profile = o.pong_profile = "alt_shm";
+  std::atomic<bool> stop{false};
+  uint64_t answers = 0;
+  std::thread pong([&] { answers = RunDdsPong(o, stop); });
+  const DdsPingResult r = RunDdsPing(o);
+  stop = true;
+  pong.join();
+  EXPECT_EQ(r.sent, o.count);
+  EXPECT_EQ(r.rtt.count() + r.lost, r.sent);
+  EXPECT_GT(r.rtt.count(), 0u);
+  EXPECT_GE(answers, r.rtt.count());
+  EXPECT_EQ(r.write.count(), r.sent);
+  EXPECT_LE(r.write.min_ns(), r.rtt.min_ns());
+  EXPECT_NEAR(r.forward.mean_ns() + r.backward.mean_ns(), r.rtt.mean_ns(), 1.0);
+}
+
+TEST(DdsPing, WaitWordsAndAMissingProfileAreNamed) {
+  EXPECT_EQ(ParseDdsWait("waitset"), DdsWait::kWaitSet);
+  EXPECT_STREQ(DdsWaitName(ParseDdsWait("listener")), "listener");
+  try {
+    ParseDdsWait("poll");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'poll'"), std::string::npos) << e.what();
+  }
+  DdsPingOptions o;
+  o.qos_file = kQos;
+  o.domain_id = 100 + static_cast<int>(getpid() % 50);
+  o.wait = DdsWait::kWaitSet;
+  o.ping_profile = "no_such_profile";
+  try {
+    RunDdsPing(o);
+    FAIL();
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_profile"), std::string::npos) << e.what();
+  }
+}
+
 TEST(DdsPing, MissingProfileFileAndNonsenseOptionsAreNamed) {
   DdsPingOptions o;
   o.qos_file = kQos;

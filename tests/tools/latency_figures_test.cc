@@ -17,6 +17,20 @@ TEST(LatencyFigures, BareLoopIsThreeDdsHopsAndTwoCanHops) {
   EXPECT_DOUBLE_EQ(bare.p99_us, 750.0);
 }
 
+TEST(LatencyFigures, TailColumnsAddUpTheSameWayAndUnknownOnesGiveNoRatio) {
+  const Percentiles bare = BareLoop({200.0, 400.0, 600.0, 1000.0}, {60.0, 150.0, 200.0, 300.0});
+  EXPECT_DOUBLE_EQ(bare.p99_9_us, 1.5 * 600.0 + 200.0);
+  EXPECT_DOUBLE_EQ(bare.max_us, 1.5 * 1000.0 + 300.0);
+  const Percentiles r = OverheadRatio({720.0, 1500.0, 2200.0, 0.0}, bare);
+  EXPECT_DOUBLE_EQ(r.p99_9_us, 2200.0 / 1100.0);
+  EXPECT_DOUBLE_EQ(r.max_us, 0.0);
+  const Percentiles none = OverheadRatio({1.0, 1.0, 1.0, 1.0}, {1.0, 1.0, 0.0, 0.0});
+  EXPECT_DOUBLE_EQ(none.p99_9_us, 0.0);
+  const Percentiles hop = Scaled({200.0, 400.0, 600.0, 1000.0}, 0.5);
+  EXPECT_DOUBLE_EQ(hop.p50_us, 100.0);
+  EXPECT_DOUBLE_EQ(hop.max_us, 500.0);
+}
+
 TEST(LatencyFigures, OverheadIsLoopOverBare) {
   const Percentiles r = OverheadRatio({900.0, 3000.0}, {360.0, 750.0});
   EXPECT_DOUBLE_EQ(r.p50_us, 2.5);
@@ -34,6 +48,8 @@ TEST(LatencyFigures, ReadsALatencyJsonSummaryAndRefusesAnEmptyOne) {
   const Percentiles p = FromSummaryJson(s, "loop_us");
   EXPECT_DOUBLE_EQ(p.p50_us, 12.5);
   EXPECT_DOUBLE_EQ(p.p99_us, 40.0);
+  EXPECT_DOUBLE_EQ(p.p99_9_us, 0.0);  // absent: not known
+  EXPECT_DOUBLE_EQ(p.max_us, 41.0);
   try {
     FromSummaryJson(nlohmann::json::parse(R"({"count": 0, "p50": 0, "p99": 0})"), "loop_us");
     FAIL();

@@ -96,10 +96,12 @@ void ControllerNode::RunSteps(std::uint64_t steps, bench::ControllerKind kind) {
     dds::FillStamp(u_msg_.stamp(), k, t, run, command_seq_);
     dds::ToArray(out.command_rad, u_msg_.command_rad());
     rt_.MaybeSlow(k);
+    // Marked before the write: the DDS hop that follows is the write call plus the delivery.
+    rt_.MarkNow(k, realtime::LatencyEvent::kControllerPublishesCommand);
     if (!command_.Write(u_msg_)) {
       throw dds::NodeError("surface_command write refused at step " + std::to_string(k));
     }
-    rt_.StepDone(k, t_in, rt_.MarkNow(k, realtime::LatencyEvent::kControllerPublishesCommand));
+    rt_.StepDone(k, t_in, realtime::MonotonicNowNs());
     dds::FillStamp(e_msg_.stamp(), k, t, run, estimate_seq_);
     dds::ToArray(out.command_rad, e_msg_.command_rad());
     dds::ToArray(out.delta1_hat, e_msg_.delta1_hat());

@@ -2,12 +2,10 @@
 
 #include <chrono>
 #include <stdexcept>
+#include <thread>
 
-#include "hgv/dds/participant.h"
-#include "hgv/dds/topic_reader.h"
-#include "hgv/dds/topic_writer.h"
+#include "dds_ping_links.h"
 #include "hgv/dds/topics.h"
-#include "hgv/dds/wakeup.h"
 #include "hgv/realtime/clock.h"
 #include "hgv/realtime/periodic_scheduler.h"
 
@@ -22,27 +20,22 @@ std::chrono::nanoseconds Ns(double s) {
   return std::chrono::nanoseconds(static_cast<int64_t>(s * 1e9));
 }
 
-template <typename Pred>
-void AwaitMatch(dds::Wakeup& wakeup, double timeout_s, Pred matched, const char* what) {
-  if (!wakeup.WaitFor(Ns(timeout_s), matched)) {
-    throw std::runtime_error(std::string("dds ping: ") + what + " not matched within " +
-                             std::to_string(timeout_s) + " s");
+// Polled: a WaitSetLink has no listener to say so (and match-up is not timed).
+template <typename Link>
+void AwaitMatch(const Link& link, double timeout_s, const char* what) {
+  const auto deadline = std::chrono::steady_clock::now() + Ns(timeout_s);
+  while (!link.Matched()) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      throw std::runtime_error(std::string("dds ping: ") + what + " not matched within " +
+                               std::to_string(timeout_s) + " s");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
 }
 
-}  // namespace
-
-DdsPingResult RunDdsPing(const DdsPingOptions& o) {
-  if (o.count == 0) throw std::invalid_argument("dds ping: count must be > 0");
-  if (o.rate_hz < 0.0) throw std::invalid_argument("dds ping: rate_hz must be >= 0");
-  if (o.timeout_s <= 0.0) throw std::invalid_argument("dds ping: timeout_s must be > 0");
-  dds::Wakeup wakeup;
-  dds::DdsParticipant participant(o.qos_file, o.participant_profile, o.domain_id, "dds_ping");
-  dds::TopicWriter<PingType> ping(participant, dds::kMeasurementTopic, &wakeup);
-  dds::TopicReader<PongType> pong(participant, dds::kSurfaceCommandTopic, &wakeup);
-  AwaitMatch(wakeup, o.match_timeout_s, [&] { return ping.matched() > 0 && pong.matched() > 0; },
-             "the pong (measurement reader and surface_command writer)");
-
+template <typename Link>
+DdsPingResult PingLoop(Link& link, const DdsPingOptions& o) {
+  AwaitMatch(link, o.match_timeout_s, "the pong (measurement reader and surface_command writer)");
   DdsPingResult result;
   realtime::MonotonicClock clock;
   const bool paced = o.rate_hz > 0.0;
@@ -59,14 +52,15 @@ DdsPingResult RunDdsPing(const DdsPingOptions& o) {
     m.stamp().seq(i);
     const int64_t t0 = realtime::MonotonicNowNs();
     m.stamp().source_time_ns(t0);
-    if (!ping.Write(m)) {
+    if (!link.Write(m)) {
       ++result.write_failures;
       continue;
     }
+    const int64_t t_written = realtime::MonotonicNowNs();
     if (timed) ++result.sent;
     int64_t t1 = 0;
-    const bool answered = wakeup.WaitFor(Ns(o.timeout_s), [&] {
-      while (pong.Take(answer)) {
+    const bool answered = link.WaitFor(Ns(o.timeout_s), [&] {
+      while (link.Take(answer)) {
         if (answer.stamp().step() == i) {
           t1 = realtime::MonotonicNowNs();
           return true;
@@ -76,6 +70,7 @@ DdsPingResult RunDdsPing(const DdsPingOptions& o) {
       return false;
     });
     if (!timed) continue;
+    result.write.Record(t_written - t0);
     if (!answered) {
       ++result.lost;
       continue;
@@ -88,18 +83,15 @@ DdsPingResult RunDdsPing(const DdsPingOptions& o) {
   return result;
 }
 
-uint64_t RunDdsPong(const DdsPingOptions& o, const std::atomic<bool>& stop) {
-  dds::Wakeup wakeup;
-  dds::DdsParticipant participant(o.qos_file, o.participant_profile, o.domain_id, "dds_pong");
-  dds::TopicReader<PingType> ping(participant, dds::kMeasurementTopic, &wakeup);
-  dds::TopicWriter<PongType> pong(participant, dds::kSurfaceCommandTopic, &wakeup);
+template <typename Link>
+uint64_t PongLoop(Link& link, const std::atomic<bool>& stop) {
   msg::Measurement m;
   msg::SurfaceCommand answer;
   uint64_t answers = 0;
   while (!stop.load(std::memory_order_relaxed)) {
     int64_t t_rx = 0;
-    const bool got = wakeup.WaitFor(std::chrono::milliseconds(50), [&] {
-      if (!ping.Take(m)) return false;
+    const bool got = link.WaitFor(std::chrono::milliseconds(50), [&] {
+      if (!link.Take(m)) return false;
       t_rx = realtime::MonotonicNowNs();
       return true;
     });
@@ -107,9 +99,48 @@ uint64_t RunDdsPong(const DdsPingOptions& o, const std::atomic<bool>& stop) {
     answer.stamp().step(m.stamp().step());
     answer.stamp().seq(answers);
     answer.stamp().source_time_ns(t_rx);
-    if (pong.Write(answer)) ++answers;
+    if (link.Write(answer)) ++answers;
   }
   return answers;
+}
+
+}  // namespace
+
+const char* DdsWaitName(DdsWait wait) {
+  return wait == DdsWait::kWaitSet ? "waitset" : "listener";
+}
+
+DdsWait ParseDdsWait(const std::string& word) {
+  if (word == "listener") return DdsWait::kListener;
+  if (word == "waitset") return DdsWait::kWaitSet;
+  throw std::invalid_argument("dds ping: wait '" + word + "': must be listener or waitset");
+}
+
+DdsPingResult RunDdsPing(const DdsPingOptions& o) {
+  if (o.count == 0) throw std::invalid_argument("dds ping: count must be > 0");
+  if (o.rate_hz < 0.0) throw std::invalid_argument("dds ping: rate_hz must be >= 0");
+  if (o.timeout_s <= 0.0) throw std::invalid_argument("dds ping: timeout_s must be > 0");
+  dds::DdsParticipant participant(o.qos_file, o.participant_profile, o.domain_id, "dds_ping");
+  if (o.wait == DdsWait::kWaitSet) {
+    WaitSetLink<PingType, PongType> link(participant, dds::kMeasurementTopic, o.ping_profile,
+                                         dds::kSurfaceCommandTopic, o.pong_profile);
+    return PingLoop(link, o);
+  }
+  ListenerLink<PingType, PongType> link(participant, dds::kMeasurementTopic, o.ping_profile,
+                                        dds::kSurfaceCommandTopic, o.pong_profile);
+  return PingLoop(link, o);
+}
+
+uint64_t RunDdsPong(const DdsPingOptions& o, const std::atomic<bool>& stop) {
+  dds::DdsParticipant participant(o.qos_file, o.participant_profile, o.domain_id, "dds_pong");
+  if (o.wait == DdsWait::kWaitSet) {
+    WaitSetLink<PongType, PingType> link(participant, dds::kSurfaceCommandTopic, o.pong_profile,
+                                         dds::kMeasurementTopic, o.ping_profile);
+    return PongLoop(link, stop);
+  }
+  ListenerLink<PongType, PingType> link(participant, dds::kSurfaceCommandTopic, o.pong_profile,
+                                        dds::kMeasurementTopic, o.ping_profile);
+  return PongLoop(link, stop);
 }
 
 }  // namespace hgv::latency

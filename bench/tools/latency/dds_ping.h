@@ -1,9 +1,12 @@
 #pragma once
-// Bare Fast DDS ping-pong with the bench's own QoS: the ping writes `measurement` samples (writer
-// profile "measurement"), the pong answers each on `surface_command` (profile "surface_command"),
-// both profiles loaded by name from the bench's XML file, on the bench's participant profile.
-// Same sample types, same profiles and the same wait (a Wakeup notified by the reader's listener)
-// as the participants: what this measures is what one DDS hop of the loop costs at the least.
+// Bare Fast DDS ping-pong with the bench's own QoS file: the ping writes `measurement` samples
+// (writer profile `ping_profile`, default "measurement"), the pong answers each on
+// `surface_command` (profile `pong_profile`, default "surface_command"), profiles loaded by name
+// from the bench's XML file, on a participant profile of it. Same sample types as the loop. The
+// wait is either the participants' own (a Wakeup notified by the reader's listener) or a WaitSet
+// in the loop thread with no listener at all (dds_ping_links.h): Fast DDS's floor for the same
+// transport and QoS. Alternative profiles of the file (data-sharing, UDP loopback, ...) are
+// measured by naming them.
 // The pong puts its CLOCK_MONOTONIC receive time into the answer's stamp.source_time_ns (both
 // processes are on one host, one clock), so each direction is timed apart as well as the round
 // trip. Pings go out on absolute deadlines at rate_hz, as the plant's measurements do.
@@ -16,9 +19,17 @@
 
 namespace hgv::latency {
 
+enum class DdsWait { kListener, kWaitSet };
+// "listener" / "waitset"; Parse throws std::invalid_argument naming the word.
+const char* DdsWaitName(DdsWait wait);
+DdsWait ParseDdsWait(const std::string& word);
+
 struct DdsPingOptions {
   std::string qos_file;  // the bench's QoS profiles (config/qos/hgv_qos.xml)
   std::string participant_profile = "hgv_participant_shm";
+  std::string ping_profile = "measurement";      // ping writer and pong reader
+  std::string pong_profile = "surface_command";  // pong writer and ping reader
+  DdsWait wait = DdsWait::kListener;
   int domain_id = 0;
   uint64_t count = 10000;      // timed pings
   uint64_t warmup = 200;       // untimed pings first
@@ -31,6 +42,7 @@ struct DdsPingResult {
   realtime::LatencyHistogram rtt;       // before write -> answer taken
   realtime::LatencyHistogram forward;   // before write -> pong took the ping
   realtime::LatencyHistogram backward;  // pong took the ping -> answer taken (incl. its write)
+  realtime::LatencyHistogram write;     // the ping's write() call alone
   uint64_t sent = 0;
   uint64_t lost = 0;
   uint64_t stray = 0;  // answers to an earlier ping (arrived after its timeout)

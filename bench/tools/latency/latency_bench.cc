@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -11,8 +10,10 @@
 
 #include "hgv/can/bus_factory.h"
 #include "hgv/launcher/child_process.h"
+#include "hgv/node/participant_rt.h"
 #include "hgv/realtime/latency_report.h"
 #include "hgv/realtime/process_setup.h"
+#include "hgv/realtime/rt_stats.h"
 #include "hgv/realtime/stop_signal.h"
 #include "hgv/report/run_folder.h"
 
@@ -22,14 +23,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-Percentiles Us(const realtime::LatencyHistogram& h) {
-  return {h.ValueAtPercentile(50) / 1e3, h.ValueAtPercentile(99) / 1e3};
-}
+Percentiles Us(const realtime::LatencyHistogram& h) { return PercentilesUs(h); }
 
-// The scenario for the loop part: the given real-time scenario, one controller, `seconds` long,
-// its bench files as absolute paths (the copy lives in the output folder).
+// The scenario for one loop part: the given real-time scenario, one controller, `seconds` long,
+// on `schedule`, its bench files as absolute paths (the copy lives in the output folder).
 std::string WriteLoopConfig(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
-                            double seconds, const std::string& out_dir) {
+                            double seconds, const std::string& schedule,
+                            const std::string& out_dir) {
   YAML::Node root;  // only the differences: the copy extends the given file
   root["extends"] = std::filesystem::absolute(config.source_path).string();
   root["scenario"]["duration_s"] = seconds;
@@ -38,46 +38,81 @@ std::string WriteLoopConfig(const bench::ScenarioConfig& config, const bench::Be
   root["controllers"] = controllers;
   root["bench"]["dds"]["qos_profiles"] = bench.dds.qos_profiles;
   root["bench"]["can"]["mapping"] = bench.can.mapping;
-  const std::string path = out_dir + "/loop_config.yaml";
+  root["bench"]["realtime"]["schedule"] = schedule;
+  const std::string path = out_dir + "/loop_config_" + schedule + ".yaml";
   YAML::Emitter e;
   e << root;
   std::ofstream(path) << "# hil_latency_bench: " << config.source_path << ", " << seconds
-                      << " s, proposed controller only\n"
+                      << " s, proposed controller only, schedule " << schedule << "\n"
                       << e.c_str() << "\n";
   return path;
+}
+
+std::vector<std::string> RtArgs(const realtime::RealtimeOptions& rt) {
+  std::vector<std::string> a{"--rt-fifo", std::to_string(rt.fifo_priority)};
+  for (int cpu : rt.cpu_affinity) a.insert(a.end(), {"--rt-cpu", std::to_string(cpu)});
+  return a;
+}
+
+nlohmann::json PingJson(const DdsPingResult& r, const DdsVariant& v) {
+  return {{"what", v.what},
+          {"wait", DdsWaitName(v.wait)},
+          {"profiles", {v.ping_profile, v.pong_profile}},
+          {"participant_profile", v.participant_profile},
+          {"rtt_us", realtime::SummaryJsonUs(r.rtt)},
+          {"forward_us", realtime::SummaryJsonUs(r.forward)},
+          {"backward_us", realtime::SummaryJsonUs(r.backward)},
+          {"write_us", realtime::SummaryJsonUs(r.write)},
+          {"sent", r.sent},
+          {"lost", r.lost},
+          {"stray", r.stray},
+          {"loadavg", LoadAverageJson()}};
 }
 
 }  // namespace
 
 int RunPongRole(const LatencyBenchOptions& options) {
-  realtime::RealtimeOptions rt;
-  realtime::ApplyRealtimeOptions(rt);
   if (options.role == "dds-pong") {
-    std::cerr << "dds pong: " << RunDdsPong(options.dds, realtime::StopFlag()) << " answers\n";
+    realtime::RealtimeReport rt;
+    const uint64_t n = RunInRealtimeThread(options.rt, rt, [&] {
+      return RunDdsPong(options.dds, realtime::StopFlag());
+    });
+    std::cerr << "dds pong (" << rt.Summary() << "): " << n << " answers\n";
     return 0;
   }
-  can::BusConfig bus;
-  bus.backend = options.can_spec.rfind("local=", 0) == 0 ? "cannelloni" : "socketcan";
-  bus.interface = options.can_spec;
-  auto b = can::MakeCanBus(bus, false);
-  b->Open();
-  std::cerr << "can pong on " << b->name() << ": "
-            << realtime::RunCanPong(*b, realtime::CanPingOptions{}, realtime::StopFlag())
-            << " answers\n";
+  realtime::RealtimeReport rt;
+  const uint64_t n = RunInRealtimeThread(options.rt, rt, [&] {
+    can::BusConfig bus;
+    bus.backend = options.can_spec.rfind("local=", 0) == 0 ? "cannelloni" : "socketcan";
+    bus.interface = options.can_spec;
+    auto b = can::MakeCanBus(bus, false);
+    b->Open();
+    return realtime::RunCanPong(*b, realtime::CanPingOptions{}, realtime::StopFlag());
+  });
+  std::cerr << "can pong (" << rt.Summary() << "): " << n << " answers\n";
   return 0;
 }
 
 int LatencyBench::Run() {
   Setup();
-  MeasureDds();
-  MeasureCan();
-  bare_ = BareLoop(Us(dds_.rtt), Us(can_.rtt));
-  result_["bare_loop_us"] = {{"p50", bare_.p50_us}, {"p99", bare_.p99_us}};
-  if (!options_.skip_loop && !realtime::StopSignalled()) MeasureLoop();
+  MeasureTimerLoop();
+  if (!realtime::StopSignalled()) MeasureDds();
+  if (!realtime::StopSignalled()) MeasureCyclone();
+  if (!realtime::StopSignalled()) MeasureCan();
+  bare_ = BareLoop(minimal_rtt_, Us(can_.rtt));
+  result_["bare_loop_us"] = ToJson(bare_);
+  for (const std::string& schedule : options_.schedules) {
+    if (!options_.skip_loop && !realtime::StopSignalled()) MeasureLoop(schedule);
+  }
+  result_["loadavg_end"] = LoadAverageJson();
   realtime::WriteJsonFile(options_.out + "/latency_bench.json", result_);
   PrintFigures();
   std::cout << "results in " << options_.out << "/latency_bench.json\n";
   return 0;
+}
+
+realtime::RealtimeOptions LatencyBench::RtOf(const bench::RealtimeParticipantConfig& p) const {
+  return OptionsFor(bench_.realtime, p);
 }
 
 void LatencyBench::Setup() {
@@ -95,127 +130,172 @@ void LatencyBench::Setup() {
   rate_hz_ = 1.0 / config_.steps.plant_step_s;
   options_.out = report::MakeRunFolder(options_.out, "latency-bench");
   fs::create_directories(options_.out + "/logs");
-
-  const realtime::RealtimeReport rt = realtime::ApplyRealtimeOptions(realtime::RealtimeOptions{});
-  std::cout << "latency benchmark on this host, " << rate_hz_
-            << " Hz; real-time set-up: " << rt.Summary() << "\n"
+  std::cout << "latency benchmark on this host, " << rate_hz_ << " Hz, load average "
+            << LoadAverage()[0] << "\n"
             << std::flush;
   result_["host"] = "host";
   result_["rate_hz"] = rate_hz_;
   result_["can_backend"] = can::DescribeBus(bus_);
   result_["qos_profiles"] = bench_.dds.qos_profiles;
+  result_["loadavg_start"] = LoadAverageJson();
 }
 
-// 1. Bare DDS ping-pong.
+// 1. The scheduler alone, as the plant is scheduled.
+void LatencyBench::MeasureTimerLoop() {
+  std::cout << "bare timer loop: " << options_.loop_seconds << " s at " << rate_hz_
+            << " Hz, the plant's set-up\n"
+            << std::flush;
+  timer_ = RunTimerLoop(RtOf(bench_.realtime.plant), rate_hz_, options_.loop_seconds,
+                        bench_.realtime.grace_s);
+  const realtime::SchedulerStats& s = timer_.stats;
+  result_["timer_loop"] = {{"seconds", options_.loop_seconds},
+                           {"cycles", s.releases},
+                           {"deadline_misses", s.deadline_misses()},
+                           {"overruns", s.overruns},
+                           {"missed_releases", s.missed_releases},
+                           {"wake_lateness_us", realtime::SummaryJsonUs(timer_.lateness)},
+                           {"realtime_setup", RealtimeReportJson(timer_.setup)},
+                           {"loadavg", LoadAverageJson()}};
+}
+
+// 2. The DDS ping-pongs, one after the other, each on a domain of its own.
 void LatencyBench::MeasureDds() {
+  variants_ = DdsVariants(options_.alternatives);
+  for (size_t i = 0; i < variants_.size() && !realtime::StopSignalled(); ++i) {
+    const DdsVariant& v = variants_[i];
+    const DdsPingResult r = MeasureDdsVariant(v, static_cast<int>(i));
+    dds_rtt_[v.key] = Us(r.rtt);
+    result_["dds"][v.key] = PingJson(r, v);
+  }
+  minimal_rtt_ = dds_rtt_.at(kMinimalDdsKey);
+}
+
+DdsPingResult LatencyBench::MeasureDdsVariant(const DdsVariant& v, int index) {
   DdsPingOptions dds = options_.dds;
   dds.qos_file = bench_.dds.qos_profiles;
-  dds.participant_profile = bench_.dds.participant_profile;
-  dds.domain_id = 200 + static_cast<int>(getpid() % 30);
+  dds.participant_profile =
+      v.participant_profile.empty() ? bench_.dds.participant_profile : v.participant_profile;
+  dds.ping_profile = v.ping_profile;
+  dds.pong_profile = v.pong_profile;
+  dds.wait = v.wait;
+  dds.domain_id = 100 + static_cast<int>(getpid() % 10) * 12 + index;
   dds.count = options_.count;
   dds.rate_hz = rate_hz_;
-  const std::string log = options_.out + "/logs/dds_pong.log";
-  launcher::ChildProcess pong(
-      "dds_pong",
-      {options_.self_exe, "--role", "dds-pong", "--qos", dds.qos_file, "--participant-profile",
-       dds.participant_profile, "--domain", std::to_string(dds.domain_id)},
-      log, log);
-  std::cout << "bare DDS ping-pong: " << options_.count << " pings at " << rate_hz_ << " Hz ("
-            << dds.participant_profile << ", profiles measurement/surface_command)\n"
+  const std::string log = options_.out + "/logs/dds_pong_" + v.key + ".log";
+  std::vector<std::string> argv{options_.self_exe,
+                                "--role",
+                                "dds-pong",
+                                "--qos",
+                                dds.qos_file,
+                                "--participant-profile",
+                                dds.participant_profile,
+                                "--domain",
+                                std::to_string(dds.domain_id),
+                                "--ping-profile",
+                                dds.ping_profile,
+                                "--pong-profile",
+                                dds.pong_profile,
+                                "--wait",
+                                DdsWaitName(dds.wait)};
+  const std::vector<std::string> rt = RtArgs(RtOf(bench_.realtime.controller));
+  argv.insert(argv.end(), rt.begin(), rt.end());
+  launcher::ChildProcess pong("dds_pong", argv, log, log);
+  std::cout << "DDS ping-pong " << v.what << ": " << options_.count << " pings at " << rate_hz_
+            << " Hz\n"
             << std::flush;
-  dds_ = RunDdsPing(dds);
+  realtime::RealtimeReport setup;
+  DdsPingResult r =
+      RunInRealtimeThread(RtOf(bench_.realtime.plant), setup, [&] { return RunDdsPing(dds); });
   pong.Terminate(std::chrono::milliseconds(3000));
-  result_["dds"] = {{"rtt_us", realtime::SummaryJsonUs(dds_.rtt)},
-                    {"forward_us", realtime::SummaryJsonUs(dds_.forward)},
-                    {"backward_us", realtime::SummaryJsonUs(dds_.backward)},
-                    {"sent", dds_.sent},
-                    {"lost", dds_.lost},
-                    {"stray", dds_.stray}};
+  return r;
 }
 
-// 2. Bare CAN ping-pong on the bench's backend (bridge end pings, servo end answers).
+// 3. Another DDS implementation's floor on this machine, same sitting.
+void LatencyBench::MeasureCyclone() {
+  std::cout << "Cyclone DDS ddsperf ping-pong (loopback): 10 s at " << rate_hz_ << " Hz\n"
+            << std::flush;
+  cyclone_ = RunCyclonePing(options_.out + "/logs", rate_hz_, 10.0,
+                            200 + static_cast<int>(getpid() % 30));
+  if (!cyclone_.ran) {
+    std::cout << "  not measured: " << cyclone_.why_not << "\n";
+    result_["cyclone"] = {{"ran", false}, {"why_not", cyclone_.why_not}};
+    return;
+  }
+  result_["cyclone"] = {{"ran", true},
+                        {"rtt_us", {{"p50", cyclone_.p50_us}, {"p99", cyclone_.p99_us},
+                                    {"max", cyclone_.max_us}}},
+                        {"note", "medians of ddsperf's per-second p50 and p99, overall max"},
+                        {"seconds", cyclone_.seconds},
+                        {"loadavg", LoadAverageJson()}};
+}
+
+// 4. Bare CAN ping-pong on the bench's backend (bridge end pings, servo end answers).
 void LatencyBench::MeasureCan() {
   const can::BusConfig peer = can::PeerBusConfig(bus_);
   const std::string log = options_.out + "/logs/can_pong.log";
-  launcher::ChildProcess pong(
-      "can_pong", {options_.self_exe, "--role", "can-pong", "--can-spec", peer.interface}, log,
-      log);
-  auto b = can::MakeCanBus(bus_, false);
-  b->Open();
+  std::vector<std::string> argv{options_.self_exe, "--role", "can-pong", "--can-spec",
+                                peer.interface};
+  const std::vector<std::string> rt = RtArgs(RtOf(bench_.realtime.servo_emulator));
+  argv.insert(argv.end(), rt.begin(), rt.end());
+  launcher::ChildProcess pong("can_pong", argv, log, log);
   realtime::CanPingOptions po;
   po.count = options_.count;
   po.rate_hz = rate_hz_;
   po.warmup = 200;
   std::cout << "bare CAN ping-pong: " << options_.count << " pings at " << rate_hz_ << " Hz on "
-            << b->name() << "\n"
+            << can::DescribeBus(bus_) << "\n"
             << std::flush;
   // The pong may still be binding its socket: the warm-up pings absorb that (lost, untimed).
-  can_ = realtime::RunCanPing(*b, po);
+  realtime::RealtimeReport setup;
+  can_ = RunInRealtimeThread(RtOf(bench_.realtime.bridge), setup, [&] {
+    auto b = can::MakeCanBus(bus_, false);
+    b->Open();
+    return realtime::RunCanPing(*b, po);
+  });
   pong.Terminate(std::chrono::milliseconds(3000));
   result_["can"] = {{"rtt_us", realtime::SummaryJsonUs(can_.rtt)},
                     {"rtt_kernel_us", realtime::SummaryJsonUs(can_.rtt_kernel)},
                     {"sent", can_.sent},
                     {"lost", can_.lost},
-                    {"stray", can_.stray}};
+                    {"stray", can_.stray},
+                    {"loadavg", LoadAverageJson()}};
 }
 
-// 3. The bench's closed loop in real time.
-void LatencyBench::MeasureLoop() {
-  const std::string loop_out = options_.out + "/loop";
-  const std::string cfg = WriteLoopConfig(config_, bench_, options_.loop_seconds, options_.out);
-  std::cout << "closed loop: " << options_.loop_seconds << " s real time (" << cfg << ") -> "
-            << loop_out << "\n"
+// 5. The bench's closed loop in real time on `schedule`.
+void LatencyBench::MeasureLoop(const std::string& schedule) {
+  const std::string loop_out = options_.out + "/loop_" + schedule;
+  const std::string cfg =
+      WriteLoopConfig(config_, bench_, options_.loop_seconds, schedule, options_.out);
+  std::cout << "closed loop, schedule " << schedule << ": " << options_.loop_seconds
+            << " s real time -> " << loop_out << "\n"
             << std::flush;
-  launcher::ChildProcess launcher("hil_launcher", {HGV_LAUNCHER_EXE, cfg, "--out", loop_out}, "",
-                                  "");
+  launcher::ChildProcess launcher("hil_launcher", {HGV_LAUNCHER_EXE, cfg, "--out", loop_out},
+                                  loop_out + ".log", loop_out + ".log");
   while (launcher.Running()) {
     if (realtime::StopSignalled()) launcher.Terminate(std::chrono::milliseconds(20000));
     usleep(100000);
   }
   if (!launcher.exited_cleanly()) {
     throw std::runtime_error("the closed-loop run " + launcher.ExitDescription() + "; see " +
-                             loop_out);
+                             loop_out + ".log");
   }
   std::ifstream f(loop_out + "/latency.json");
   if (!f) throw std::runtime_error(loop_out + "/latency.json: not written");
-  const nlohmann::json& lat = loop_latency_ = nlohmann::json::parse(f);
-  loop_ = FromSummaryJson(lat.at("loop_us"), "latency.json loop_us");
-  ratio_ = OverheadRatio(loop_, bare_);
-  result_["loop"] = {{"loop_us", lat.at("loop_us")},
-                     {"hops", lat.at("hops")},
-                     {"cycles", lat.at("cycles")},
-                     {"deadline_misses", lat.at("deadline_misses")},
-                     {"deadline_miss_rate", lat.value("deadline_miss_rate", 0.0)},
-                     {"run", loop_out}};
-  result_["overhead_ratio"] = {{"p50", ratio_.p50_us}, {"p99", ratio_.p99_us}};
-}
-
-void LatencyBench::PrintFigures() const {
-  std::cout << "\nlatency benchmark (this host, " << rate_hz_ << " Hz, CAN "
-            << can::DescribeBus(bus_) << ")\n"
-            << "  " << std::string(34, ' ') << "    p50 us     p99 us\n";
-  PrintFiguresRow(std::cout, "bare DDS round trip", Us(dds_.rtt),
-                  "(lost " + std::to_string(dds_.lost) + ")");
-  PrintFiguresRow(std::cout, "  DDS one way, ping -> pong", Us(dds_.forward));
-  PrintFiguresRow(std::cout, "bare CAN round trip", Us(can_.rtt),
-                  "(lost " + std::to_string(can_.lost) + ")");
-  PrintFiguresRow(std::cout, "bare loop = 1.5 DDS rtt + CAN rtt", bare_);
-  if (loop_latency_.is_null()) return;
-  const nlohmann::json& lat = loop_latency_;
-  for (const auto& [name, s] : lat.at("hops").items()) {
-    if (s.value("count", 0) > 0)
-      PrintFiguresRow(std::cout, "  hop " + name, {s.at("p50"), s.at("p99")});
-  }
-  PrintFiguresRow(std::cout, "bench loop", loop_);
-  char line[200];
-  std::snprintf(line, sizeof line,
-                "  overhead ratio loop / bare loop: p50 %.2f, p99 %.2f\n"
-                "  deadline misses %llu of %llu cycles (%.4f %%) over %.0f s\n",
-                ratio_.p50_us, ratio_.p99_us,
-                static_cast<unsigned long long>(lat.at("deadline_misses").get<uint64_t>()),
-                static_cast<unsigned long long>(lat.at("cycles").get<uint64_t>()),
-                100.0 * lat.value("deadline_miss_rate", 0.0), options_.loop_seconds);
-  std::cout << line;
+  const nlohmann::json lat = nlohmann::json::parse(f);
+  const Percentiles loop = FromSummaryJson(lat.at("loop_us"), "latency.json loop_us");
+  nlohmann::json j = {{"loop_us", lat.at("loop_us")},
+                      {"hops", lat.at("hops")},
+                      {"cycles", lat.at("cycles")},
+                      {"deadline_misses", lat.at("deadline_misses")},
+                      {"overruns", lat.value("overruns", 0)},
+                      {"missed_releases", lat.value("missed_releases", 0)},
+                      {"deadline_miss_rate", lat.value("deadline_miss_rate", 0.0)},
+                      {"realtime_setup", lat.value("realtime_setup", nlohmann::json())},
+                      {"loadavg", lat.value("loadavg", LoadAverageJson())},
+                      {"run", loop_out}};
+  j["overhead_ratio"] = ToJson(OverheadRatio(loop, bare_));
+  loops_[schedule] = j;
+  result_["loops"][schedule] = j;
 }
 
 }  // namespace hgv::latency

@@ -39,12 +39,12 @@ struct LatencyEventInfo {
 inline constexpr std::array<LatencyEventInfo, kLatencyEventCount> kLatencyEvents{{
     {LatencyEvent::kPlantCycleRelease, "plant_cycle_release", "(reference: scheduled release)"},
     {LatencyEvent::kPlantPublishesMeasurements, "plant_publishes_measurements",
-     "plant release -> measurements published (plant step)"},
+     "plant release -> measurements ready to write (plant step)"},
     {LatencyEvent::kControllerReceivesMeasurements, "controller_receives_measurements",
-     "DDS measurements, plant -> controller"},
+     "DDS measurements, plant -> controller (write call + delivery)"},
     {LatencyEvent::kControllerPublishesCommand, "controller_publishes_command", "controller step"},
     {LatencyEvent::kBridgeReceivesCommand, "bridge_receives_command",
-     "DDS command, controller -> bridge"},
+     "DDS command, controller -> bridge (write call + delivery)"},
     {LatencyEvent::kCanCommandSent, "can_command_sent", "bridge encodes and writes CAN"},
     {LatencyEvent::kServoReceivesCommand, "servo_receives_command", "CAN command frame"},
     {LatencyEvent::kServoSendsFeedback, "servo_sends_feedback", "servo step"},
@@ -52,7 +52,7 @@ inline constexpr std::array<LatencyEventInfo, kLatencyEventCount> kLatencyEvents
     {LatencyEvent::kBridgePublishesFeedback, "bridge_publishes_feedback",
      "bridge decodes and publishes"},
     {LatencyEvent::kPlantReceivesFeedback, "plant_receives_feedback",
-     "DDS feedback, bridge -> plant"},
+     "DDS feedback, bridge -> plant (write call + delivery)"},
 }};
 
 inline constexpr int EventIndex(LatencyEvent e) {
