@@ -2,13 +2,16 @@
 <!--
   QoS of the distributed HIL bench: one data_writer and one data_reader profile per topic, named
   after the topic, loaded by name (no QoS value in the code). Why each topic has what it has:
-  - measurement, surface_command, actuator_feedback: the lockstep chain. Only the newest sample
-    matters (keep-last 1), but none may be lost (reliable: a lost sample would stall lockstep).
-    Deadline 1 s: a few steps of the slowest lockstep cadence (50 to 200 ms per step inside
-    user-mode Linux on a loaded host); misses are counted and reported, not fatal. A shorter
-    deadline there only adds timer wake-ups to every step.
-  - surface_command also carries the controller's liveliness (automatic, lease 2 s): the plant
-    and the bridge watch it.
+  - measurement, surface_command, actuator_feedback: the loop (lockstep chain, or the 1 kHz
+    real-time loop). Only the newest sample matters (keep-last 1), but none may be lost (reliable:
+    a lost sample would stall lockstep). Delivered by data-sharing (the writer's history in shared
+    memory, the reader notified directly): the fastest delivery measured on this machine, in the
+    same run as the alternatives (alt_* below; ./bench/hil bench latency, figures in
+    bench/tools/latency/README.md). No deadline and no liveliness QoS: each restarts a timer of
+    the middleware's event thread on every sample written and read (thread wake-ups on the hop's
+    path), and nothing used them: a participant that stops is named by its heartbeat's liveliness,
+    a lost step by the chain's own timeouts. Synchronous publication (the default): write()
+    delivers in the caller's thread, no publisher thread hand-off.
   - true_state, observer_estimate: the record. Every sample must reach the recorder (reliable,
     keep-all); the writer blocks briefly rather than drop a sample.
   - fault_command, fault_ack, bench_control: commands and their answers. Reliable and
@@ -22,6 +25,11 @@
       <transport_descriptor>
         <transport_id>hgv_shm</transport_id>
         <type>SHM</type>
+      </transport_descriptor>
+      <transport_descriptor>
+        <transport_id>hgv_udp_loopback</transport_id>
+        <type>UDPv4</type>
+        <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
       </transport_descriptor>
     </transport_descriptors>
 
@@ -52,13 +60,37 @@
       </rtps>
     </participant>
 
+    <!-- The latency benchmark's UDP alternative: UDPv4 on the loopback interface only, unicast
+         discovery to 127.0.0.1 (no multicast, nothing leaves this host). -->
+    <participant profile_name="hgv_participant_udp_loopback">
+      <rtps>
+        <userTransports><transport_id>hgv_udp_loopback</transport_id></userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <metatrafficUnicastLocatorList>
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+          </metatrafficUnicastLocatorList>
+          <initialPeersList>
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+          </initialPeersList>
+          <discovery_config>
+            <leaseDuration><sec>60</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+        <defaultUnicastLocatorList>
+          <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+        </defaultUnicastLocatorList>
+      </rtps>
+    </participant>
+
     <!-- measurement: plant -> controller -->
     <data_writer profile_name="measurement">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec></max_blocking_time></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>1</sec></period></deadline>
+        <data_sharing><kind>ON</kind></data_sharing>
       </qos>
     </data_writer>
     <data_reader profile_name="measurement">
@@ -66,7 +98,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>1</sec></period></deadline>
+        <data_sharing><kind>ON</kind></data_sharing>
       </qos>
     </data_reader>
 
@@ -76,9 +108,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec></max_blocking_time></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>1</sec></period></deadline>
-        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>2</sec></lease_duration>
-          <announcement_period><sec>0</sec><nanosec>500000000</nanosec></announcement_period></liveliness>
+        <data_sharing><kind>ON</kind></data_sharing>
       </qos>
     </data_writer>
     <data_reader profile_name="surface_command">
@@ -86,8 +116,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>1</sec></period></deadline>
-        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>2</sec></lease_duration></liveliness>
+        <data_sharing><kind>ON</kind></data_sharing>
       </qos>
     </data_reader>
 
@@ -97,7 +126,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec></max_blocking_time></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>1</sec></period></deadline>
+        <data_sharing><kind>ON</kind></data_sharing>
       </qos>
     </data_writer>
     <data_reader profile_name="actuator_feedback">
@@ -105,7 +134,99 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>ON</kind></data_sharing>
+      </qos>
+    </data_reader>
+
+    <!-- The latency benchmark's alternatives for the loop topics (./bench/hil bench latency
+         measures each in the same run as the bench; the loop topics' profiles above are the
+         winner). All reliable, keep-last 1, volatile, as the loop needs. -->
+    <!-- the SHM transport carries the data (data-sharing off) -->
+    <data_writer profile_name="alt_shm">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec></max_blocking_time></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="alt_shm">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_reader>
+    <!-- data-sharing forced on (the writer's history in shared memory) -->
+    <data_writer profile_name="alt_data_sharing">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec></max_blocking_time></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>ON</kind></data_sharing>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="alt_data_sharing">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>ON</kind></data_sharing>
+      </qos>
+    </data_reader>
+    <!-- Fast DDS's default: data-sharing AUTOMATIC (on for these bounded types) -->
+    <data_writer profile_name="alt_auto">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec></max_blocking_time></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="alt_auto">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_reader>
+    <!-- SHM, data-sharing off, no positive ACKNACKs from the readers -->
+    <data_writer profile_name="alt_no_positive_acks">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec></max_blocking_time></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <disablePositiveAcks><enabled>true</enabled></disablePositiveAcks>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="alt_no_positive_acks">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <disablePositiveAcks><enabled>true</enabled></disablePositiveAcks>
+      </qos>
+    </data_reader>
+    <!-- the loop profiles before issue 11: deadline 1 s and liveliness lease 2 s timers -->
+    <data_writer profile_name="alt_timers">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec></max_blocking_time></reliability>
+        <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>1</sec></period></deadline>
+        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>2</sec></lease_duration>
+          <announcement_period><sec>0</sec><nanosec>500000000</nanosec></announcement_period></liveliness>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="alt_timers">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <deadline><period><sec>1</sec></period></deadline>
+        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>2</sec></lease_duration></liveliness>
       </qos>
     </data_reader>
 
