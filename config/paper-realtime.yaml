@@ -17,7 +17,14 @@ bench:
     lock_memory: true         # mlockall; refused -> warning
     timer_slack_ns: 1
     feedback_timeout_s: 0.1   # the plant holds the last positions after this (counted)
-    plant: {rate_hz: 1000, fifo_priority: 0, cpus: []}     # SCHED_FIFO 1..99 where permitted
-    controller: {fifo_priority: 0, cpus: [], slow_every: 0, slow_us: 0}
-    bridge: {fifo_priority: 0, cpus: []}
-    servo_emulator: {fifo_priority: 0, cpus: []}
+    schedule: chain           # chain (feedback of step k before release k+1) | pipelined
+    # SCHED_FIFO 1..99 where permitted (refused: a warning, and latency.json says what was in
+    # force). On a 2-core machine the whole chain shares CPU 1: in `chain` only one participant
+    # works at a time, so it never needs two cores; a hand-off on one core wakes the receiver
+    # without a cross-core interrupt and on a warm cache, and CPU 0 is left to everything else
+    # (the launcher's recorder, builds). One priority for all: each wakes the next and then
+    # blocks, so none needs to preempt another. Figures: bench/tools/latency/README.md.
+    plant: {rate_hz: 1000, fifo_priority: 80, cpus: [1]}
+    controller: {fifo_priority: 80, cpus: [1], slow_every: 0, slow_us: 0}
+    bridge: {fifo_priority: 80, cpus: [1]}
+    servo_emulator: {fifo_priority: 80, cpus: [1]}

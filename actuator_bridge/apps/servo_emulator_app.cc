@@ -10,6 +10,7 @@
 #include "hgv/config/can_mapping_loader.h"
 #include "hgv/config/emulator_config_loader.h"
 #include "hgv/config/run_plan.h"
+#include "hgv/realtime/rt_stats.h"
 #include "hgv/realtime/stop_signal.h"
 #include "hgv/units.h"
 
@@ -81,6 +82,13 @@ void ServoEmulatorApp::SetUpRealtime() const {
   rt.lock_memory = options_.realtime;
   const realtime::RealtimeReport report = realtime::ApplyRealtimeOptions(rt);
   std::cerr << "hgv_servo_emulator: real-time set-up: " << report.Summary() << "\n";
+  if (!options_.rt_stats.empty()) {
+    std::ofstream(options_.rt_stats)
+        << nlohmann::json{{"participant", "servo_emulator"},
+                          {"setup", latency::RealtimeReportJson(report)}}
+               .dump(2)
+        << "\n";
+  }
 }
 
 // Outermost: the feedback mark just before the frame goes to the (bit-rate emulated) bus.

@@ -34,6 +34,8 @@ void AddEmulatorOptions(CLI::App& app, EmulatorOptions& o) {
   app.add_option("--rt-fifo", o.rt.fifo_priority,
                  "SCHED_FIFO priority 1..99 (0: default scheduler)");
   app.add_option("--rt-cpus", o.rt.cpu_affinity, "CPU affinity (list of CPUs)");
+  app.add_option("--rt-stats", o.rt_stats,
+                 "write the real-time set-up as applied (JSON, the launcher's latency.json)");
 }
 
 unsigned ParseSurfaceList(const std::string& list) {

@@ -27,6 +27,7 @@ struct EmulatorOptions {
   bool peer = false;  // the other end of the mapping's link
   std::string candump_log, candump_name = "can0";
   std::string latency_log;
+  std::string rt_stats;   // real-time set-up as applied, JSON (hgv/realtime/rt_stats.h)
   bool realtime = false;  // lock memory
   realtime::RealtimeOptions rt = NoMemoryLock();
 

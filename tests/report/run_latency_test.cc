@@ -12,6 +12,7 @@
 #include "hgv/realtime/latency_report.h"
 #include "hgv/report/run_latency.h"
 #include "hgv/realtime/rt_stats.h"
+#include "support/files.h"
 
 namespace hgv::latency {
 namespace {
@@ -94,6 +95,36 @@ TEST(RunLatency, HopsLoopAndDeadlinesFromTheLogsAndTheSchedulerFigures) {
   EXPECT_TRUE(fs::exists(dir + "/latency_hist.json"));
   EXPECT_TRUE(fs::exists(dir + "/latency_proposed.json"));
   EXPECT_NE(table.str().find("controller_publishes_command"), std::string::npos) << table.str();
+}
+
+TEST(RunLatency, MissesAreSplitAndEachParticipantsSetUpAsItWasGotIsReported) {
+  const std::string dir = ::testing::TempDir() + "/run_latency_setup_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  WriteLogs(dir, "proposed", 50, 0);
+  const std::string plant = dir + "/rt_plant_proposed.json";
+  WriteStats(plant, 1000, 3, 2);
+  nlohmann::json p = nlohmann::json::parse(test::ReadText(plant));
+  p["setup"] = {{"summary", "memory locked, SCHED_FIFO 80, CPUs {1}"}};
+  std::ofstream(plant) << p.dump();
+  const std::string servo = dir + "/rt_servo_emulator_proposed.json";
+  const std::string refused =
+      "memory locked, default scheduler, any CPU; warning: SCHED_FIFO priority 80 refused";
+  std::ofstream(servo) << nlohmann::json{{"participant", "servo_emulator"},
+                                         {"setup", {{"summary", refused}}}}
+                              .dump();
+  RunLatencyOptions o;
+  o.out_dir = dir;
+  std::ostringstream table;
+  const nlohmann::json j = WriteRunLatency(
+      {{"proposed", {dir + "/latency_plant_proposed.lat"}, plant, {servo, dir + "/absent.json"}}},
+      o, table);
+  EXPECT_EQ(j["overruns"], 3);
+  EXPECT_EQ(j["missed_releases"], 2);
+  EXPECT_EQ(j["deadline_misses"], 5);
+  EXPECT_EQ(j["realtime_setup"]["plant"], "memory locked, SCHED_FIFO 80, CPUs {1}");
+  EXPECT_EQ(j["realtime_setup"]["servo_emulator"], refused);
+  EXPECT_EQ(j["runs"]["proposed"]["realtime_setup"], j["realtime_setup"]);
 }
 
 TEST(RunLatency, WithoutPlantFiguresThereAreHopsButNoDeadlineCounts) {

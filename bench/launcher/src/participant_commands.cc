@@ -77,7 +77,8 @@ void Run::Start(std::uint32_t run_id, const std::string& tag) {
     }
     if (rt) {
       const auto& s = bench_.realtime.servo_emulator;
-      emu.insert(emu.end(), {"--latency-log", LatencyLogPath(options_.out_dir, "servo", tag)});
+      emu.insert(emu.end(), {"--latency-log", LatencyLogPath(options_.out_dir, "servo", tag),
+                             "--rt-stats", RtStatsPath(options_.out_dir, "servo_emulator", tag)});
       if (bench_.realtime.lock_memory) emu.push_back("--realtime");
       if (s.fifo_priority > 0)
         emu.insert(emu.end(), {"--rt-fifo", std::to_string(s.fifo_priority)});

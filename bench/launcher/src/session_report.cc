@@ -5,6 +5,7 @@
 #include "hgv/can/bus_factory.h"
 #include "hgv/report/repo_script.h"
 #include "hgv/report/report.h"
+#include "hgv/realtime/host_load.h"
 #include "hgv/report/run_latency.h"
 #include "run.h"
 
@@ -53,7 +54,7 @@ std::string MergeRunLatency(const bench::BenchConfig& bench, const SessionOption
     for (const char* name : {"plant", "controller", "bridge", "servo"}) {
       f.logs.push_back(LatencyLogPath(options.out_dir, name, tag));
     }
-    for (const char* name : {"controller", "bridge"}) {
+    for (const char* name : {"controller", "bridge", "servo_emulator"}) {
       f.other_stats.push_back(RtStatsPath(options.out_dir, name, tag));
     }
     files.push_back(f);
@@ -64,7 +65,9 @@ std::string MergeRunLatency(const bench::BenchConfig& bench, const SessionOption
   lo.extra = {{"can_backend", can ? can::DescribeBus(bus) : std::string("none")},
               {"environment", options.environment},
               {"mode", bench.mode},
-              {"rate_hz", bench.realtime.plant.rate_hz}};
+              {"schedule", bench::ToString(bench.realtime.schedule)},
+              {"rate_hz", bench.realtime.plant.rate_hz},
+              {"loadavg", realtime::LoadAverageJson()}};
   try {
     latency::WriteRunLatency(files, lo, std::cout);
   } catch (const std::exception& e) {

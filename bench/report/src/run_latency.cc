@@ -50,6 +50,7 @@ nlohmann::json WriteRunLatency(const std::vector<RunLatencyFiles>& runs,
   int64_t period_ns = 0;
   bool have_timing = false;
   nlohmann::json per_run = nlohmann::json::object();
+  nlohmann::json last_setup = nlohmann::json::object();
   for (const RunLatencyFiles& run : runs) {
     // One recorder per run: steps restart at 0 in each.
     LatencyRecorder rec;
@@ -84,6 +85,13 @@ nlohmann::json WriteRunLatency(const std::vector<RunLatencyFiles>& runs,
     }
     nlohmann::json j = realtime::LatencyJson(rec, timing);
     j["participants"] = run_extra;
+    // What each participant's real-time set-up actually got (refusals included), in one place.
+    nlohmann::json setup = nlohmann::json::object();
+    for (const auto& [who, stats] : run_extra.items()) {
+      if (stats.contains("setup")) setup[who] = stats["setup"].value("summary", "");
+    }
+    j["realtime_setup"] = setup;
+    last_setup = setup;
     per_run[run.tag] = j;
     realtime::WriteJsonFile(options.out_dir + "/latency_" + run.tag + ".json", j);
     all.Merge(rec);
@@ -92,6 +100,7 @@ nlohmann::json WriteRunLatency(const std::vector<RunLatencyFiles>& runs,
   if (have_timing) timing = LoopTiming{period_ns, total, &lateness};
   nlohmann::json extra = options.extra;
   extra["runs"] = per_run;
+  extra["realtime_setup"] = last_setup;
   const nlohmann::json latency = realtime::LatencyJson(all, timing, extra);
   realtime::WriteJsonFile(options.out_dir + "/latency.json", latency);
   const std::string hist = options.out_dir + "/latency_hist.json";
