@@ -89,6 +89,19 @@ TEST(BenchConfig, ErrorsNameTheKeyPathAndLine) {
   EXPECT_NE(e.find("bench: must be a mapping"), std::string::npos) << e;
 }
 
+TEST(BenchConfig, ScheduleIsChainUnlessPipelinedIsAskedForAndNothingElse) {
+  EXPECT_EQ(Parse("").realtime.schedule, Schedule::kChain);
+  EXPECT_FALSE(Parse("").realtime.pipelined());
+  const BenchConfig b = Parse("bench:\n  realtime: {schedule: pipelined}\n");
+  EXPECT_EQ(b.realtime.schedule, Schedule::kPipelined);
+  EXPECT_STREQ(ToString(b.realtime.schedule), "pipelined");
+  EXPECT_STREQ(ToString(Schedule::kChain), "chain");
+  const std::string e = ErrorOf("bench:\n  realtime: {schedule: overlapped}\n");
+  EXPECT_NE(e.find("bench.realtime.schedule: must be one of: chain, pipelined (got 'overlapped')"),
+            std::string::npos)
+      << e;
+}
+
 TEST(BenchConfig, LockstepNeedsControlPeriodEqualToPlantStep) {
   const std::string scenario = std::regex_replace(
       Paper(), std::regex("control_period_s: [0-9.e-]+"), "control_period_s: 0.002");

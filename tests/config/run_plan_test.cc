@@ -114,6 +114,7 @@ void ExpectBench(const bench::BenchConfig& a, const bench::BenchConfig& b) {
   EXPECT_EQ(a.realtime.lock_memory, b.realtime.lock_memory);
   EXPECT_EQ(a.realtime.timer_slack_ns, b.realtime.timer_slack_ns);
   EXPECT_EQ(a.realtime.feedback_timeout_s, b.realtime.feedback_timeout_s);
+  EXPECT_EQ(a.realtime.schedule, b.realtime.schedule);
   ExpectRealtimeParticipant(a.realtime.plant, b.realtime.plant);
   ExpectRealtimeParticipant(a.realtime.controller, b.realtime.controller);
   ExpectRealtimeParticipant(a.realtime.bridge, b.realtime.bridge);

@@ -59,6 +59,38 @@ TEST(LauncherHost, LockstepOverDdsEqualsModelInTheLoopAndRepeatsExactly) {
   EXPECT_TRUE(fs::exists(dir + "/a/config.yaml"));
 }
 
+// The pipelined schedule: the plant integrates step k with the answer of step k-1. In lockstep
+// that is deterministic, so the bench must equal the MIL runner with the same one-step delay bit
+// for bit, and differ from the MIL runner without it (the delay is really there).
+TEST(LauncherHost, PipelinedLockstepEqualsModelInTheLoopWithTheOneStepDelay) {
+  const std::string dir = TestDir("pipelined_equals_mil");
+  const std::string text = PaperVariant(
+      1.0, "[proposed]", BenchSection(kPlantPath + "  realtime: {schedule: pipelined}\n"));
+  const std::string config = dir + "/scenario.yaml";
+  WriteText(config, text);
+  const LauncherRun a = RunLauncher(config, dir + "/a");
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  const bench::ScenarioConfig scenario = bench::ParseScenarioConfig(text, config);
+  bench::RunOptions o = bench::DefaultRunOptions(scenario, bench::ControllerKind::kProposed);
+  o.record_history = false;
+  o.schedule = bench::Schedule::kPipelined;
+  const bench::RunResult delayed = bench::RunClosedLoop(scenario, o);
+  o.schedule = bench::Schedule::kChain;
+  const bench::RunResult chain = bench::RunClosedLoop(scenario, o);
+  const nlohmann::json s = Summary(dir + "/a");
+  EXPECT_EQ(s["schedule"], "pipelined");
+  const auto& c = s["controllers"]["proposed"];
+  EXPECT_EQ(c["control_steps"].get<std::uint64_t>(), 1000u);
+  bool differs_from_chain = false;
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_DOUBLE_EQ(c["sigma_deg"][i].get<double>(), delayed.sigma_deg[i]) << "channel " << i;
+    EXPECT_DOUBLE_EQ(s["model_in_the_loop"]["proposed"]["lockstep_minus_mil_pct"][i].get<double>(),
+                     0.0);
+    differs_from_chain = differs_from_chain || delayed.sigma_deg[i] != chain.sigma_deg[i];
+  }
+  EXPECT_TRUE(differs_from_chain) << "the one-step delay changed nothing";
+}
+
 TEST(LauncherHost, BadConfigNamesTheKeyAndStartsNothing) {
   const std::string dir = TestDir("bad_config");
   struct Case {

@@ -68,6 +68,26 @@ TEST(PeriodicScheduler, WorkEndingExactlyAtNextReleaseIsNotAnOverrun) {
   EXPECT_EQ(s.stats().overruns, 0u);
 }
 
+TEST(PeriodicScheduler, EndCycleClosesTheCycleSoThatWaitingAfterItIsNotAnOverrun) {
+  FakeClock clock(0);
+  PeriodicScheduler s(clock, {kPeriod, 0});
+  s.Start();
+  s.WaitNextCycle();
+  clock.Advance(400);  // the work of release 0 ends at 400
+  s.EndCycle();
+  clock.Advance(700);  // then idle (waiting for a sample) until 1100, after release 1
+  const Cycle c1 = s.WaitNextCycle();
+  EXPECT_EQ(c1.release_index, 1u);
+  EXPECT_EQ(c1.wake_ns, 1100);
+  clock.Advance(1000);  // release 1's work, not ended early: ends at 2100, after release 2
+  s.WaitNextCycle();
+  s.EndCycle();
+  s.EndCycle();  // nothing open: no-op
+  s.Finish();
+  EXPECT_EQ(s.stats().overruns, 1u);  // release 1's only
+  EXPECT_EQ(s.stats().missed_releases, 0u);
+}
+
 TEST(PeriodicScheduler, StallSkipsReleasesAndCountsEachAgainstTheSchedule) {
   FakeClock clock(0);
   PeriodicScheduler s(clock, {kPeriod, 0});

@@ -24,6 +24,8 @@ const EnumTable<CanEnvironment> kCanEnvironments{{CanEnvironment::kAuto, "auto"}
                                                  {CanEnvironment::kUml, "uml"}};
 const EnumTable<FaultInjection> kFaultInjections{{FaultInjection::kServoEmulator, "servo_emulator"},
                                                  {FaultInjection::kBridge, "bridge"}};
+const EnumTable<Schedule> kSchedules{{Schedule::kChain, "chain"},
+                                     {Schedule::kPipelined, "pipelined"}};
 const EnumTable<Launch> kLaunches{{Launch::kLaunch, "launch"}, {Launch::kExternal, "external"}};
 
 std::string Resolve(const std::string& path, const std::string& config_path) {
@@ -139,6 +141,7 @@ void ReadRealtime(YamlReader rt, const ScenarioConfig& config, bool realtime_mod
   r.lock_memory = rt.Bool("lock_memory", true);
   r.timer_slack_ns = static_cast<long>(rt.IntegerIn("timer_slack_ns", 1, -1, 1000000000));
   r.feedback_timeout_s = rt.NumberIn("feedback_timeout_s", 0.1, 1e-4, 60.0);
+  r.schedule = rt.Enum("schedule", kSchedules, Schedule::kChain);
   ReadRealtimeParticipant(rt.OptionalMap("plant"), true, false, r.plant);
   ReadRealtimeParticipant(rt.OptionalMap("controller"), false, true, r.controller);
   ReadRealtimeParticipant(rt.OptionalMap("bridge"), false, true, r.bridge);
@@ -185,6 +188,9 @@ BenchConfig ParseBenchConfig(const ScenarioConfig& config) {
 
 const char* ToString(FaultInjection injection) {
   return kFaultInjections.Name(injection);
+}
+const char* ToString(Schedule schedule) {
+  return kSchedules.Name(schedule);
 }
 const char* ToString(ActuatorPath path) {
   return kActuatorPaths.Name(path);

@@ -31,6 +31,7 @@ YAML::Node Realtime(const RealtimeConfig& r) {
   n["lock_memory"] = r.lock_memory;
   n["timer_slack_ns"] = r.timer_slack_ns;
   n["feedback_timeout_s"] = r.feedback_timeout_s;
+  n["schedule"] = ToString(r.schedule);
   n["plant"] = RealtimeParticipant(r.plant, true, false);
   n["controller"] = RealtimeParticipant(r.controller, false, true);
   n["bridge"] = RealtimeParticipant(r.bridge, false, true);

@@ -43,8 +43,10 @@ nlohmann::json WriteSummary(const config::RunPlan& plan, const SessionOptions& o
       j["controllers"][bench::ToString(r.controller)]["sigma_deg"] = nullptr;
   }
 
-  // The same scenario, same seed, by the model-in-the-loop runner: what lockstep must reproduce.
-  j["model_in_the_loop"] = report::CompareWithMil(config, results);
+  // The same scenario, same seed, by the model-in-the-loop runner: what lockstep must reproduce
+  // (with the plant's one-step delay on the pipelined schedule).
+  j["schedule"] = bench::ToString(bench.realtime.schedule);
+  j["model_in_the_loop"] = report::CompareWithMil(config, results, bench.realtime.schedule);
   bench::WriteJson(j, options.out_dir + "/summary.json");
   return j;
 }

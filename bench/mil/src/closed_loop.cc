@@ -1,6 +1,7 @@
 #include "hgv/mil/closed_loop.h"
 
 #include <cmath>
+#include <utility>
 
 #include "hgv/actuator/servo_model.h"
 #include "hgv/loop/controller_stepper.h"
@@ -32,6 +33,7 @@ RunResult RunClosedLoop(const ScenarioConfig& config, const RunOptions& options)
 
   plant::StateVector x = config.initial_state.x;
   Eigen::Vector3d deflection = actuators.positions_rad();
+  Eigen::Vector3d answered = deflection;  // pipelined: the positions that answered u_{k-1}
   bool diverged = false;
   double diverged_at_s = -1.0;
   for (long k = 0; k < steps; ++k) {
@@ -50,7 +52,14 @@ RunResult RunClosedLoop(const ScenarioConfig& config, const RunOptions& options)
     const auto positions = [&actuators, &out](double tj, double h) {
       return actuators.Step(out.command_rad, tj, h);
     };
-    if (!plant.Advance(t, positions, x, deflection)) {
+    bool inside = true;
+    if (options.schedule == Schedule::kPipelined) {
+      deflection = std::exchange(answered, actuators.Step(out.command_rad, t, dt_c));
+      inside = plant.AdvanceHeld(t, x, deflection);
+    } else {
+      inside = plant.Advance(t, positions, x, deflection);
+    }
+    if (!inside) {
       diverged = true;
       diverged_at_s = t + dt_c;
       break;

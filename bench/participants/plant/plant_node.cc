@@ -1,5 +1,7 @@
 #include "plant_node.h"
 
+#include <utility>
+
 #include "hgv/config/loop_params.h"
 
 namespace hgv::participants {
@@ -12,6 +14,7 @@ PlantNode::PlantNode(const bench::ScenarioConfig& config, const bench::BenchConf
       actuators_(config.servo, config.faults),
       x_(config.initial_state.x),
       dt_s_(config.steps.control_period_s),
+      pipelined_(bench.realtime.pipelined()),
       rt_(bench.realtime_mode(), bench.realtime, bench.realtime.plant, "plant",
           latency::kSourcePlant, options.latency_log, options.rt_stats),
       node_((rt_.SetUp(), "plant"), bench, options),
@@ -107,6 +110,9 @@ plant::Measurement PlantNode::PublishMeasurement(std::uint64_t k, double t,
   m_msg_.mach(m.air_data.mach);
   m_msg_.V_mps(m.air_data.V_mps);
   m_msg_.gamma_rad(m.air_data.gamma_rad);
+  // Marked before the write (real time only): the DDS hop that follows is the write call plus
+  // the delivery, and the loop starts with it.
+  rt_.MarkNow(k, realtime::LatencyEvent::kPlantPublishesMeasurements);
   if (!measurement_.Write(m_msg_)) {
     throw dds::NodeError("measurement write refused at step " + std::to_string(k));
   }
@@ -127,7 +133,9 @@ void PlantNode::RunSteps(std::uint64_t steps) {
     RecordTrueState(k, t, m, air);
 
     try {
-      deflection_rad_ = AwaitPositions(k, t);
+      const Eigen::Vector3d answer = AwaitPositions(k, t);
+      // Pipelined: step k integrates with the answer of step k-1 (the MIL runner's delay too).
+      deflection_rad_ = pipelined_ ? std::exchange(answered_rad_, answer) : answer;
     } catch (...) {
       FlushRecord(false, false, 0);
       throw;

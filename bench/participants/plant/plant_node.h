@@ -26,9 +26,17 @@ class PlantNode {
  private:
   void RunSteps(std::uint64_t steps);
   // Real-time mode (plant_realtime.cc): step k at release k of a PeriodicScheduler at
-  // bench.realtime.plant.rate_hz; the cycle waits for step k's feedback at most
-  // realtime.feedback_timeout_s, so a loop slower than a period overruns the cycle and is counted.
+  // bench.realtime.plant.rate_hz; the cycle waits for the feedback it integrates with (step k's,
+  // or step k-1's on the pipelined schedule) at most realtime.feedback_timeout_s, so a loop slower
+  // than its budget overruns the cycle and is counted.
   void RunStepsRealtime(std::uint64_t steps);
+  // The answer of `step` (feedback, or on the plant path the command) taken from its reader;
+  // samples of other steps are counted in `stale`. Never blocks.
+  bool TakeAnswer(std::uint64_t step, std::uint64_t& stale);
+  // Waits at most `wait` for it and marks its arrival in the latency log.
+  bool AwaitAnswer(std::uint64_t step, std::chrono::nanoseconds wait, std::uint64_t& stale);
+  // The positions the taken answer of `step` gives.
+  Eigen::Vector3d AnswerPositions(std::uint64_t step);
   // m_k: measured from x_ (with its air data) and published.
   plant::Measurement PublishMeasurement(std::uint64_t k, double t_s, const plant::AirData& air);
   // The positions that act over step k: from the bridge's feedback (CAN path) or from the
@@ -46,7 +54,11 @@ class PlantNode {
   actuator::ActuatorSet actuators_;  // plant path only
   plant::StateVector x_;
   Eigen::Vector3d deflection_rad_ = Eigen::Vector3d::Zero();
+  // Pipelined schedule: the positions that answered step k-1, applied over step k (the start's
+  // positions before the first answer).
+  Eigen::Vector3d answered_rad_ = Eigen::Vector3d::Zero();
   double dt_s_;
+  bool pipelined_;
 
   // Before node_: its set-up (priority, affinity) must precede the DDS participant's threads.
   latency::ParticipantRealtime rt_;

@@ -1,11 +1,16 @@
 // The plant in real-time mode: step k runs at release k of an absolute-deadline scheduler
-// (bench/realtime/periodic_scheduler.h). Within its cycle it publishes m_k, then waits for the
-// feedback of step k at most realtime.feedback_timeout_s and integrates over the step. A loop
-// that takes longer than a period therefore makes this cycle end after the next release: an
-// overrun, and the releases that passed meanwhile are missed releases, both counted against the
-// schedule. The simulation itself never skips a step (the record stays step by step); a missed
-// release delays it instead, and is counted. No feedback at all within the timeout: the last
-// positions are held and the step is counted as feedback_lost.
+// (bench/realtime/periodic_scheduler.h). Within its cycle it publishes m_k and integrates over
+// the step with the feedback of
+//  - step k (schedule chain): it waits for it at most realtime.feedback_timeout_s, so the whole
+//    chain must fit in the period; or
+//  - step k-1 (schedule pipelined, as a real HIL frame): the feedback of step k is collected
+//    after the cycle's work, until just before the next release, and waited for at the next
+//    release if it is later still; the chain has a full period plus the plant's slack.
+// A loop that takes longer than that makes this cycle end after the next release: an overrun, and
+// the releases that passed meanwhile are missed releases, both counted against the schedule. The
+// simulation itself never skips a step (the record stays step by step); a missed release delays
+// it instead, and is counted. No feedback at all within the timeout: the last positions are held
+// and the step is counted as feedback_lost.
 
 #include <cmath>
 
@@ -14,6 +19,45 @@
 #include "plant_node.h"
 
 namespace hgv::participants {
+
+namespace {
+// The pipelined collection stops this long before the next release: the release itself is the
+// scheduler's clock_nanosleep, not a condition-variable timeout.
+constexpr int64_t kCollectMarginNs = 20'000;
+}  // namespace
+
+bool PlantNode::TakeAnswer(std::uint64_t step, std::uint64_t& stale) {
+  if (feedback_) {
+    while (feedback_->Take(fb_msg_)) {
+      if (fb_msg_.stamp().step() == step) return true;
+      ++stale;
+    }
+    return false;
+  }
+  while (command_->Take(cmd_msg_)) {
+    if (cmd_msg_.stamp().step() == step) return true;
+    ++stale;
+  }
+  return false;
+}
+
+bool PlantNode::AwaitAnswer(std::uint64_t step, std::chrono::nanoseconds wait,
+                            std::uint64_t& stale) {
+  int64_t t_rx = 0;
+  const bool got = node_.wakeup().WaitFor(wait, [&] {
+    if (t_rx != 0) return true;
+    if (!TakeAnswer(step, stale)) return false;
+    t_rx = realtime::MonotonicNowNs();
+    return true;
+  });
+  if (got) rt_.Mark(step, realtime::LatencyEvent::kPlantReceivesFeedback, t_rx);
+  return got;
+}
+
+Eigen::Vector3d PlantNode::AnswerPositions(std::uint64_t step) {
+  if (feedback_) return dds::ToVector(fb_msg_.position_rad());
+  return actuators_.Step(dds::ToVector(cmd_msg_.command_rad()), step * dt_s_, dt_s_);
+}
 
 void PlantNode::RunStepsRealtime(std::uint64_t steps) {
   using realtime::LatencyEvent;
@@ -24,6 +68,7 @@ void PlantNode::RunStepsRealtime(std::uint64_t steps) {
   const auto wait = std::chrono::nanoseconds(static_cast<int64_t>(rc.feedback_timeout_s * 1e9));
   std::uint64_t feedback_lost = 0, stale_feedback = 0;
   bool diverged = false;
+  bool have_previous = true;  // pipelined: the answer of step k-1 is in answered_rad_
   std::uint64_t k = 0;
   scheduler.Start();
   for (; k < steps; ++k) {
@@ -33,34 +78,20 @@ void PlantNode::RunStepsRealtime(std::uint64_t steps) {
     }
     const realtime::Cycle c = scheduler.WaitNextCycle();
     rt_.Mark(k, LatencyEvent::kPlantCycleRelease, c.release_ns);
+    if (pipelined_ && !have_previous) {
+      // Before m_k goes out: the answer of k-1 cannot be overwritten by k's in keep-last 1.
+      have_previous = AwaitAnswer(k - 1, wait, stale_feedback);
+      if (have_previous) answered_rad_ = AnswerPositions(k - 1);
+    }
     const double t = k * dt_s_;
     const plant::AirData air = stepper_.AirData(x_);
-    const plant::Measurement m = PublishMeasurement(k, t, air);
-    rt_.MarkNow(k, LatencyEvent::kPlantPublishesMeasurements);
+    const plant::Measurement m = PublishMeasurement(k, t, air);  // marks the publication
     RecordTrueState(k, t, m, air);
-
-    bool have = false;
-    int64_t t_rx = 0;
-    const auto ready = [&] {
-      if (feedback_) {
-        while (!have && feedback_->Take(fb_msg_)) {
-          have = fb_msg_.stamp().step() == k;
-          if (!have) ++stale_feedback;
-        }
-      } else {
-        while (!have && command_->Take(cmd_msg_)) {
-          have = cmd_msg_.stamp().step() == k;
-          if (!have) ++stale_feedback;
-        }
-      }
-      if (have) t_rx = realtime::MonotonicNowNs();
-      return have;
-    };
-    if (node_.wakeup().WaitFor(wait, ready)) {
-      rt_.Mark(k, LatencyEvent::kPlantReceivesFeedback, t_rx);
-      deflection_rad_ = feedback_
-                            ? dds::ToVector(fb_msg_.position_rad())
-                            : actuators_.Step(dds::ToVector(cmd_msg_.command_rad()), t, dt_s_);
+    if (pipelined_) {
+      if (have_previous) deflection_rad_ = answered_rad_;  // else: hold the last positions
+      if (!have_previous) ++feedback_lost;
+    } else if (AwaitAnswer(k, wait, stale_feedback)) {
+      deflection_rad_ = AnswerPositions(k);
     } else {
       ++feedback_lost;  // hold the positions of the last step
     }
@@ -74,10 +105,18 @@ void PlantNode::RunStepsRealtime(std::uint64_t steps) {
       ++k;
       break;
     }
+    if (pipelined_) {
+      scheduler.EndCycle();
+      const int64_t left = scheduler.ReleaseNs(c.release_index + 1) - kCollectMarginNs -
+                           realtime::MonotonicNowNs();
+      have_previous = left > 0 && AwaitAnswer(k, std::chrono::nanoseconds(left), stale_feedback);
+      if (have_previous) answered_rad_ = AnswerPositions(k);
+    }
   }
   scheduler.Finish();
   FlushRecord(true, diverged, k);
   rt_.WriteStats({{"scheduler", latency::SchedulerJson(scheduler)},
+                  {"schedule", bench::ToString(rc.schedule)},
                   {"steps", k},
                   {"feedback_lost", feedback_lost},
                   {"stale_feedback", stale_feedback}});

@@ -42,7 +42,7 @@ void PeriodicScheduler::CountMissed(uint64_t first, uint64_t last_exclusive) {
   stats_.releases += last_exclusive - split;
 }
 
-void PeriodicScheduler::EndCycle(int64_t end_ns) {
+void PeriodicScheduler::CloseCycle(int64_t end_ns) {
   if (!cycle_open_) return;
   cycle_open_ = false;
   if (end_ns > ReleaseNs(current_ + 1)) {
@@ -57,7 +57,7 @@ void PeriodicScheduler::EndCycle(int64_t end_ns) {
 Cycle PeriodicScheduler::WaitNextCycle() {
   if (!started_) throw std::logic_error("PeriodicScheduler: WaitNextCycle before Start");
   const int64_t now = clock_.NowNs();
-  EndCycle(now);
+  CloseCycle(now);
   Cycle c;
   if (now < ReleaseNs(next_)) {
     clock_.SleepUntilNs(ReleaseNs(next_));
@@ -85,8 +85,12 @@ Cycle PeriodicScheduler::WaitNextCycle() {
   return c;
 }
 
+void PeriodicScheduler::EndCycle() {
+  CloseCycle(clock_.NowNs());
+}
+
 void PeriodicScheduler::Finish() {
-  EndCycle(clock_.NowNs());
+  CloseCycle(clock_.NowNs());
 }
 
 }  // namespace hgv::realtime

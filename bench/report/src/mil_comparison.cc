@@ -7,7 +7,8 @@
 namespace hgv::report {
 
 nlohmann::json CompareWithMil(const bench::ScenarioConfig& config,
-                              const std::vector<bench::RunResult>& results) {
+                              const std::vector<bench::RunResult>& results,
+                              bench::Schedule schedule) {
   nlohmann::json mil;
   for (const auto& r : results) {
     if (r.control_steps == 0) continue;
@@ -16,6 +17,7 @@ nlohmann::json CompareWithMil(const bench::ScenarioConfig& config,
     same_steps.duration_s = r.control_steps * config.steps.control_period_s;
     bench::RunOptions o = bench::DefaultRunOptions(same_steps, r.controller);
     o.record_history = false;
+    o.schedule = schedule;
     const bench::RunResult m = bench::RunClosedLoop(same_steps, o);
     nlohmann::json c;
     c["sigma_deg"] = m.sigma_deg;
@@ -24,6 +26,7 @@ nlohmann::json CompareWithMil(const bench::ScenarioConfig& config,
     for (int i = 0; i < 3; ++i)
       diff[i] = 100.0 * (r.sigma_deg[i] - m.sigma_deg[i]) / m.sigma_deg[i];
     c["lockstep_minus_mil_pct"] = diff;
+    c["schedule"] = bench::ToString(schedule);
     mil[bench::ToString(r.controller)] = c;
   }
   return mil;

@@ -6,6 +6,7 @@
 //     lock_memory: true         # mlockall; refused -> warning
 //     timer_slack_ns: 1
 //     feedback_timeout_s: 0.1   # the plant waits this long for a step's feedback, then holds
+//     schedule: chain           # chain | pipelined (below)
 //     plant:      {rate_hz: 1000, fifo_priority: 0, cpus: []}
 //     controller: {fifo_priority: 0, cpus: [], slow_every: 0, slow_us: 0}
 //     bridge:     {fifo_priority: 0, cpus: [], slow_every: 0, slow_us: 0}
@@ -14,6 +15,10 @@
 // and the bridge are triggered by their input sample at that rate and count a step that takes
 // longer than one period as an overrun. slow_every/slow_us make a participant deliberately late:
 // slow_us of busy work on every slow_every-th step.
+// schedule: `chain`: the plant integrates step k with the feedback of step k, which must arrive
+// before release k+1 (the whole chain inside one period). `pipelined`: the plant integrates step k
+// with the feedback of step k-1 (as a real HIL frame does), so the chain has a full period plus
+// the plant's slack; the model-in-the-loop comparison models the same one-step delay.
 
 #include <cstdint>
 #include <string>
@@ -29,11 +34,16 @@ struct RealtimeParticipantConfig {
   double slow_us = 0.0;
 };
 
+enum class Schedule { kChain, kPipelined };
+const char* ToString(Schedule schedule);
+
 struct RealtimeConfig {
   double grace_s = 0.5;
   bool lock_memory = true;
   long timer_slack_ns = 1;
   double feedback_timeout_s = 0.1;
+  Schedule schedule = Schedule::kChain;
+  bool pipelined() const { return schedule == Schedule::kPipelined; }
   RealtimeParticipantConfig plant, controller, bridge, servo_emulator;
 };
 

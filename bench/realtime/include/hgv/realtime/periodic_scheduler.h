@@ -62,6 +62,9 @@ class PeriodicScheduler {
   // Ends the running cycle (its end time is now), sleeps until the next release unless it has
   // passed already, and returns the cycle to run.
   Cycle WaitNextCycle();
+  // Ends the running cycle now (its work is done): the caller may then wait for something else
+  // until the next release without that wait counting as the cycle's (no-op if none is open).
+  void EndCycle();
   // Ends the last cycle so that its overrun is counted; call once when the loop stops.
   void Finish();
 
@@ -73,7 +76,7 @@ class PeriodicScheduler {
 
  private:
   bool InGrace(uint64_t k) const { return ReleaseNs(k) < start_ns_ + config_.grace_ns; }
-  void EndCycle(int64_t end_ns);
+  void CloseCycle(int64_t end_ns);
   void CountMissed(uint64_t first, uint64_t last_exclusive);
 
   Clock& clock_;

@@ -14,9 +14,11 @@
 namespace hgv::report {
 
 // {"<controller>": {"sigma_deg": [3], "compared_steps": n, "lockstep_minus_mil_pct": [3]}} for
-// every run that recorded a step; 100 (bench - MIL) / MIL per channel.
+// every run that recorded a step; 100 (bench - MIL) / MIL per channel. `schedule`: the bench's
+// (bench.realtime.schedule), which the MIL run reproduces (pipelined: its one-step delay).
 nlohmann::json CompareWithMil(const bench::ScenarioConfig& config,
-                              const std::vector<bench::RunResult>& results);
+                              const std::vector<bench::RunResult>& results,
+                              bench::Schedule schedule = bench::Schedule::kChain);
 
 // The table of summary["model_in_the_loop"] (nothing if the summary has none).
 void PrintMilComparison(std::ostream& out, const nlohmann::json& summary);
