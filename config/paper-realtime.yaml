@@ -20,10 +20,14 @@ bench:
     schedule: chain           # chain (feedback of step k before release k+1) | pipelined
     # SCHED_FIFO 1..99 where permitted (refused: a warning, and latency.json says what was in
     # force). On a 2-core machine the whole chain shares CPU 1: in `chain` only one participant
-    # works at a time, so it never needs two cores; a hand-off on one core wakes the receiver
-    # without a cross-core interrupt and on a warm cache, and CPU 0 is left to everything else
-    # (the launcher's recorder, builds). One priority for all: each wakes the next and then
-    # blocks, so none needs to preempt another. Figures: bench/tools/latency/README.md.
+    # is needed at a time, so the chain never needs two cores; a hand-off on one core wakes the
+    # receiver without a cross-core interrupt (expensive on this virtual machine) and on a warm
+    # cache, and CPU 0 is left to everything else (the launcher's recorder, builds). One priority
+    # for all: rising priorities along the chain put every sender's remaining work (record,
+    # heartbeat, middleware acks) in front of the plant, the last receiver, and measured slower.
+    # Three consecutive benchmark runs (load 5.6 to 6.3; chain loop p50 / misses): all on CPU 1
+    # 353 us / 3.0 %; split over both CPUs 466 us / 5.7 %; any CPU 703 us / 12.2 %
+    # (bench/tools/latency/README.md).
     plant: {rate_hz: 1000, fifo_priority: 80, cpus: [1]}
     controller: {fifo_priority: 80, cpus: [1], slow_every: 0, slow_us: 0}
     bridge: {fifo_priority: 80, cpus: [1]}

@@ -3,9 +3,9 @@
 #include <iostream>
 
 #include "hgv/can/bus_factory.h"
+#include "hgv/realtime/host_load.h"
 #include "hgv/report/repo_script.h"
 #include "hgv/report/report.h"
-#include "hgv/realtime/host_load.h"
 #include "hgv/report/run_latency.h"
 #include "run.h"
 

@@ -107,8 +107,8 @@ void PlantNode::RunStepsRealtime(std::uint64_t steps) {
     }
     if (pipelined_) {
       scheduler.EndCycle();
-      const int64_t left = scheduler.ReleaseNs(c.release_index + 1) - kCollectMarginNs -
-                           realtime::MonotonicNowNs();
+      const int64_t left =
+          scheduler.ReleaseNs(c.release_index + 1) - kCollectMarginNs - realtime::MonotonicNowNs();
       have_previous = left > 0 && AwaitAnswer(k, std::chrono::nanoseconds(left), stale_feedback);
       if (have_previous) answered_rad_ = AnswerPositions(k);
     }

@@ -24,8 +24,8 @@ Percentiles OverheadRatio(const Percentiles& loop, const Percentiles& bare) {
     throw std::invalid_argument("overhead ratio: the bare loop is not positive");
   }
   const auto ratio = [](double a, double b) { return b > 0.0 ? a / b : 0.0; };
-  return {loop.p50_us / bare.p50_us, loop.p99_us / bare.p99_us,
-          ratio(loop.p99_9_us, bare.p99_9_us), ratio(loop.max_us, bare.max_us)};
+  return {loop.p50_us / bare.p50_us, loop.p99_us / bare.p99_us, ratio(loop.p99_9_us, bare.p99_9_us),
+          ratio(loop.max_us, bare.max_us)};
 }
 
 Percentiles Scaled(const Percentiles& p, double factor) {
@@ -47,8 +47,7 @@ nlohmann::json ToJson(const Percentiles& p) {
 
 void PrintFiguresHeader(std::ostream& os) {
   char line[160];
-  std::snprintf(line, sizeof line, "  %-40s %9s %9s %9s %9s\n", "", "p50", "p99", "p99.9",
-                "max");
+  std::snprintf(line, sizeof line, "  %-40s %9s %9s %9s %9s\n", "", "p50", "p99", "p99.9", "max");
   os << line;
 }
 

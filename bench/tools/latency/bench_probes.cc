@@ -19,8 +19,8 @@ TimerLoopResult RunTimerLoop(const realtime::RealtimeOptions& options, double ra
   realtime::RealtimeReport setup;
   TimerLoopResult r = RunInRealtimeThread(options, setup, [&] {
     realtime::MonotonicClock clock;
-    realtime::PeriodicScheduler s(clock, {static_cast<int64_t>(1e9 / rate_hz),
-                                          static_cast<int64_t>(grace_s * 1e9)});
+    realtime::PeriodicScheduler s(
+        clock, {static_cast<int64_t>(1e9 / rate_hz), static_cast<int64_t>(grace_s * 1e9)});
     const int64_t end_ns = clock.NowNs() + static_cast<int64_t>((seconds + grace_s) * 1e9);
     s.Start();
     while (s.WaitNextCycle().wake_ns < end_ns) {
@@ -37,7 +37,9 @@ TimerLoopResult RunTimerLoop(const realtime::RealtimeOptions& options, double ra
 
 namespace {
 
-bool DdsperfInstalled() { return access("/usr/bin/ddsperf", X_OK) == 0; }
+bool DdsperfInstalled() {
+  return access("/usr/bin/ddsperf", X_OK) == 0;
+}
 
 // "... 50% 38.212us 90% 52.479us 99% 104.508us max 2006.784us cnt 830": the value after `key`.
 std::optional<double> FieldUs(const std::string& line, const std::string& key) {
@@ -110,6 +112,5 @@ Percentiles PercentilesUs(const realtime::LatencyHistogram& h) {
   return {h.ValueAtPercentile(50) / 1e3, h.ValueAtPercentile(99) / 1e3,
           h.ValueAtPercentile(99.9) / 1e3, static_cast<double>(h.max_ns()) / 1e3};
 }
-
 
 }  // namespace hgv::latency

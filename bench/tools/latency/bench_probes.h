@@ -26,8 +26,8 @@
 namespace hgv::latency {
 
 template <typename F>
-auto RunInRealtimeThread(const realtime::RealtimeOptions& options,
-                         realtime::RealtimeReport& report, F work) {
+auto RunInRealtimeThread(const realtime::RealtimeOptions& options, realtime::RealtimeReport& report,
+                         F work) {
   std::optional<decltype(work())> result;
   std::exception_ptr error;
   std::thread t([&] {

@@ -6,14 +6,14 @@ std::vector<DdsVariant> DdsVariants(bool alternatives) {
   std::vector<DdsVariant> v{
       {kMinimalDdsKey, "minimal WaitSet, loop profiles", "", "measurement", "surface_command",
        DdsWait::kWaitSet},
-      {kBenchEndpointsKey, "bench endpoints, loop profiles", "", "measurement",
-       "surface_command", DdsWait::kListener},
+      {kBenchEndpointsKey, "bench endpoints, loop profiles", "", "measurement", "surface_command",
+       DdsWait::kListener},
   };
   if (!alternatives) return v;
   const auto alt = [&](const std::string& profile, const std::string& what,
                        const std::string& participant = "") {
-    v.push_back({profile, "minimal WaitSet, " + what, participant, profile, profile,
-                 DdsWait::kWaitSet});
+    v.push_back(
+        {profile, "minimal WaitSet, " + what, participant, profile, profile, DdsWait::kWaitSet});
   };
   alt("alt_shm", "SHM transport");
   alt("alt_data_sharing", "data-sharing on");

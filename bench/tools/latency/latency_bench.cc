@@ -23,7 +23,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-Percentiles Us(const realtime::LatencyHistogram& h) { return PercentilesUs(h); }
+Percentiles Us(const realtime::LatencyHistogram& h) {
+  return PercentilesUs(h);
+}
 
 // The scenario for one loop part: the given real-time scenario, one controller, `seconds` long,
 // on `schedule`, its bench files as absolute paths (the copy lives in the output folder).
@@ -74,9 +76,8 @@ nlohmann::json PingJson(const DdsPingResult& r, const DdsVariant& v) {
 int RunPongRole(const LatencyBenchOptions& options) {
   if (options.role == "dds-pong") {
     realtime::RealtimeReport rt;
-    const uint64_t n = RunInRealtimeThread(options.rt, rt, [&] {
-      return RunDdsPong(options.dds, realtime::StopFlag());
-    });
+    const uint64_t n = RunInRealtimeThread(
+        options.rt, rt, [&] { return RunDdsPong(options.dds, realtime::StopFlag()); });
     std::cerr << "dds pong (" << rt.Summary() << "): " << n << " answers\n";
     return 0;
   }
@@ -214,19 +215,19 @@ DdsPingResult LatencyBench::MeasureDdsVariant(const DdsVariant& v, int index) {
 void LatencyBench::MeasureCyclone() {
   std::cout << "Cyclone DDS ddsperf ping-pong (loopback): 10 s at " << rate_hz_ << " Hz\n"
             << std::flush;
-  cyclone_ = RunCyclonePing(options_.out + "/logs", rate_hz_, 10.0,
-                            200 + static_cast<int>(getpid() % 30));
+  cyclone_ =
+      RunCyclonePing(options_.out + "/logs", rate_hz_, 10.0, 200 + static_cast<int>(getpid() % 30));
   if (!cyclone_.ran) {
     std::cout << "  not measured: " << cyclone_.why_not << "\n";
     result_["cyclone"] = {{"ran", false}, {"why_not", cyclone_.why_not}};
     return;
   }
-  result_["cyclone"] = {{"ran", true},
-                        {"rtt_us", {{"p50", cyclone_.p50_us}, {"p99", cyclone_.p99_us},
-                                    {"max", cyclone_.max_us}}},
-                        {"note", "medians of ddsperf's per-second p50 and p99, overall max"},
-                        {"seconds", cyclone_.seconds},
-                        {"loadavg", LoadAverageJson()}};
+  result_["cyclone"] = {
+      {"ran", true},
+      {"rtt_us", {{"p50", cyclone_.p50_us}, {"p99", cyclone_.p99_us}, {"max", cyclone_.max_us}}},
+      {"note", "medians of ddsperf's per-second p50 and p99, overall max"},
+      {"seconds", cyclone_.seconds},
+      {"loadavg", LoadAverageJson()}};
 }
 
 // 4. Bare CAN ping-pong on the bench's backend (bridge end pings, servo end answers).

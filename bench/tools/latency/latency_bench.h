@@ -1,6 +1,7 @@
 #pragma once
 // hil_latency_bench's work (./bench/hil bench latency): on this machine, in one run,
-//  1. the bare timer loop (the scheduler alone, the plant's real-time set-up): the floor for misses;
+//  1. the bare timer loop (the scheduler alone, the plant's real-time set-up): the floor for
+//  misses;
 //  2. the DDS ping-pongs of dds_variants.h: the minimal WaitSet ping-pong on the loop topics'
 //     profiles (the bare DDS), the bench's own endpoints, and the alternative deliveries;
 //  3. Cyclone DDS's ddsperf round trip on the loopback interface (when installed);
@@ -35,7 +36,7 @@ namespace hgv::latency {
 struct LatencyBenchOptions {
   std::string self_exe;  // this program, started again for the pong sides
   std::string config_path = "config/paper-realtime.yaml";
-  std::string out;  // "" : runs/latency-bench-<time>/
+  std::string out;             // "" : runs/latency-bench-<time>/
   double loop_seconds = 30.0;  // each closed loop and the bare timer loop
   uint64_t count = 10000;      // timed pings of each bare ping-pong
   bool skip_loop = false;

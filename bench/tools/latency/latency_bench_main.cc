@@ -33,7 +33,9 @@ int main(int argc, char** argv) {
   app.add_option("--can-spec", o.can_spec, "internal")->group("");
   app.add_option("--ping-profile", o.dds.ping_profile, "internal")->group("");
   app.add_option("--pong-profile", o.dds.pong_profile, "internal")->group("");
-  app.add_option("--wait", wait, "internal")->group("")->check(CLI::IsMember({"listener", "waitset"}));
+  app.add_option("--wait", wait, "internal")
+      ->group("")
+      ->check(CLI::IsMember({"listener", "waitset"}));
   app.add_option("--rt-fifo", o.rt.fifo_priority, "internal")->group("");
   app.add_option("--rt-cpu", o.rt.cpu_affinity, "internal")->group("");
   CLI11_PARSE(app, argc, argv);

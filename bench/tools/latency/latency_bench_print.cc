@@ -49,8 +49,8 @@ void LatencyBench::PrintFigures() const {
   const realtime::SchedulerStats& ts = timer_.stats;
   PrintFiguresRow(std::cout, "bare timer loop, wake-up lateness", PercentilesUs(timer_.lateness));
   std::cout << "    " << Misses(ts.deadline_misses(), ts.releases, ts.overruns, ts.missed_releases)
-            << ", " << timer_.setup.Summary() << ", "
-            << Load(result_["timer_loop"]["loadavg"]) << "\n";
+            << ", " << timer_.setup.Summary() << ", " << Load(result_["timer_loop"]["loadavg"])
+            << "\n";
   const Percentiles cy{cyclone_.p50_us, cyclone_.p99_us, 0.0, cyclone_.max_us};
   std::cout << "DDS round trips (Fast DDS, as each stands for the plant <-> controller):\n";
   for (const DdsVariant& v : variants_) {

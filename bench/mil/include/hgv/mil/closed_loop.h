@@ -22,7 +22,7 @@ struct RunOptions {
   std::uint64_t noise_seed = 1;
   plant::ModelUncertainty uncertainty;  // the plant's dispersions for this run
   bool record_history = true;
-  double history_period_s = 0.01;  // decimation of the recorded time histories
+  double history_period_s = 0.01;        // decimation of the recorded time histories
   Schedule schedule = Schedule::kChain;  // the bench schedule to reproduce
 };
 
