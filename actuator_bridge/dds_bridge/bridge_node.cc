@@ -98,6 +98,27 @@ void BridgeNode::ServeFaultCommands(std::uint64_t step) {
   }
 }
 
+void BridgeNode::PublishFeedback(std::uint64_t k, std::uint32_t run) {
+  const auto& fb = bridge_.Feedback();
+  bool fail_safe = bridge_.state() == can::BridgeState::kFailSafe;
+  for (int i = 0; i < can::kSurfaceCount; ++i) {
+    fb_msg_.position_rad()[i] = fb[i].position_rad;
+    fb_msg_.servo_status()[i] = static_cast<std::uint32_t>(fb[i].heartbeat.state) |
+                                (static_cast<std::uint32_t>(fb[i].heartbeat.fault) << 8) |
+                                (static_cast<std::uint32_t>(fb[i].heartbeat.error_flags) << 16);
+    if (!fb[i].valid) fail_safe = true;
+  }
+  dds::FillStamp(fb_msg_.stamp(), k, k * bridge_.config().timing.command_period_s, run,
+                 feedback_seq_);
+  fb_msg_.frames_rejected(bridge_.Counters().RejectedTotal());
+  fb_msg_.fail_safe(fail_safe);
+  // Marked before the write: the DDS hop that follows is the write call plus the delivery.
+  rt_.MarkNow(k, realtime::LatencyEvent::kBridgePublishesFeedback);
+  if (!feedback_.Write(fb_msg_)) {
+    throw dds::NodeError("actuator_feedback write refused at step " + std::to_string(k));
+  }
+}
+
 void BridgeNode::RunSteps(std::uint64_t steps) {
   const double timeout_s = node_.supervision().step_timeout_s;
   const std::uint32_t run = node_.options().run_id;
@@ -153,23 +174,7 @@ void BridgeNode::RunSteps(std::uint64_t steps) {
       for (int i = 0; i < can::kSurfaceCount; ++i) rx = std::max(rx, fb[i].rx_time_ns);
       if (rx > 0) rt_.Mark(k, realtime::LatencyEvent::kBridgeReceivesFeedback, rx);
     }
-    bool fail_safe = bridge_.state() == can::BridgeState::kFailSafe;
-    for (int i = 0; i < can::kSurfaceCount; ++i) {
-      fb_msg_.position_rad()[i] = fb[i].position_rad;
-      fb_msg_.servo_status()[i] = static_cast<std::uint32_t>(fb[i].heartbeat.state) |
-                                  (static_cast<std::uint32_t>(fb[i].heartbeat.fault) << 8) |
-                                  (static_cast<std::uint32_t>(fb[i].heartbeat.error_flags) << 16);
-      if (!fb[i].valid) fail_safe = true;
-    }
-    dds::FillStamp(fb_msg_.stamp(), k, k * bridge_.config().timing.command_period_s, run,
-                   feedback_seq_);
-    fb_msg_.frames_rejected(bridge_.Counters().RejectedTotal());
-    fb_msg_.fail_safe(fail_safe);
-    // Marked before the write: the DDS hop that follows is the write call plus the delivery.
-    rt_.MarkNow(k, realtime::LatencyEvent::kBridgePublishesFeedback);
-    if (!feedback_.Write(fb_msg_)) {
-      throw dds::NodeError("actuator_feedback write refused at step " + std::to_string(k));
-    }
+    PublishFeedback(k, run);
     rt_.StepDone(k, t_in, realtime::MonotonicNowNs());
     if (node_.BeatDue(dds::NodeState::kRunning)) {
       node_.Beat(dds::NodeState::kRunning, k + 1,

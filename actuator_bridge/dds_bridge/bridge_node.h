@@ -28,6 +28,8 @@ class BridgeNode {
   std::string CanMissing() const;
   // Applies and acknowledges every fault command that arrived (rare: not per step).
   void ServeFaultCommands(std::uint64_t step);
+  // actuator_feedback of step k from the bridge's last CAN feedback (marked before the write).
+  void PublishFeedback(std::uint64_t k, std::uint32_t run);
 
   // Real-time mode: set-up before node_ (its threads inherit it), hops, slow knob, figures.
   latency::ParticipantRealtime rt_;

@@ -13,7 +13,11 @@
     a lost step by the chain's own timeouts. Synchronous publication (the default): write()
     delivers in the caller's thread, no publisher thread hand-off.
   - true_state, observer_estimate: the record. Every sample must reach the recorder (reliable,
-    keep-all); the writer blocks briefly rather than drop a sample.
+    keep-all); the writer blocks briefly rather than drop a sample. Data-sharing off (SHM
+    transport): with Fast DDS's default (automatic: on for these bounded types) the launcher's
+    recorder, which lives across the runs of a session, twice received nothing of the second
+    run of ./bench/hil run config/paper-realtime.yaml (participants at their last step, record
+    at 0); with it off both runs recorded. Not a latency path: the batches travel every 50 steps.
   - fault_command, fault_ack, bench_control: commands and their answers. Reliable and
     transient-local, so a participant that joins late still gets them.
   - heartbeat: keyed by participant; manual-by-topic liveliness asserted by each heartbeat, lease
@@ -239,6 +243,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>5</sec></max_blocking_time></reliability>
         <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_writer>
     <data_reader profile_name="true_state">
@@ -249,6 +254,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
 
@@ -261,6 +267,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>5</sec></max_blocking_time></reliability>
         <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_writer>
     <data_reader profile_name="observer_estimate">
@@ -271,6 +278,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
 

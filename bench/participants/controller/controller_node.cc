@@ -95,13 +95,8 @@ void ControllerNode::RunSteps(std::uint64_t steps, bench::ControllerKind kind) {
 
     dds::FillStamp(u_msg_.stamp(), k, t, run, command_seq_);
     dds::ToArray(out.command_rad, u_msg_.command_rad());
-    rt_.MaybeSlow(k);
-    // Marked before the write: the DDS hop that follows is the write call plus the delivery.
-    rt_.MarkNow(k, realtime::LatencyEvent::kControllerPublishesCommand);
-    if (!command_.Write(u_msg_)) {
-      throw dds::NodeError("surface_command write refused at step " + std::to_string(k));
-    }
-    rt_.StepDone(k, t_in, realtime::MonotonicNowNs());
+    // The record's sample first: after the write the bridge (on the same core in real time) would
+    // wait for it. Its batch goes out after the command.
     dds::FillStamp(e_msg_.stamp(), k, t, run, estimate_seq_);
     dds::ToArray(out.command_rad, e_msg_.command_rad());
     dds::ToArray(out.delta1_hat, e_msg_.delta1_hat());
@@ -111,6 +106,13 @@ void ControllerNode::RunSteps(std::uint64_t steps, bench::ControllerKind kind) {
     dds::ToArray(out.y1, e_msg_.y1_rad());
     e_msg_.non_finite_replaced(out.non_finite_replaced);
     batch_.samples().push_back(e_msg_);  // within the reserved capacity: no allocation
+    rt_.MaybeSlow(k);
+    // Marked before the write: the DDS hop that follows is the write call plus the delivery.
+    rt_.MarkNow(k, realtime::LatencyEvent::kControllerPublishesCommand);
+    if (!command_.Write(u_msg_)) {
+      throw dds::NodeError("surface_command write refused at step " + std::to_string(k));
+    }
+    rt_.StepDone(k, t_in, realtime::MonotonicNowNs());
     if (batch_.samples().size() >= batch_steps_) FlushRecord();
     node_.Beat(dds::NodeState::kRunning, k + 1);
   }

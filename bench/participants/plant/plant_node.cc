@@ -100,8 +100,7 @@ void PlantNode::FlushRecord(bool end_of_run, bool diverged, std::uint64_t end_st
   if (!ok) throw dds::NodeError("true_state write refused at step " + std::to_string(first));
 }
 
-plant::Measurement PlantNode::PublishMeasurement(std::uint64_t k, double t,
-                                                 const plant::AirData& air) {
+void PlantNode::PublishMeasurement(std::uint64_t k, double t, const plant::AirData& air) {
   const plant::Measurement m = stepper_.Measure(x_, air);
   dds::FillStamp(m_msg_.stamp(), k, t, node_.options().run_id, measurement_seq_);
   dds::ToArray(m.attitude_rad, m_msg_.attitude_rad());
@@ -110,13 +109,15 @@ plant::Measurement PlantNode::PublishMeasurement(std::uint64_t k, double t,
   m_msg_.mach(m.air_data.mach);
   m_msg_.V_mps(m.air_data.V_mps);
   m_msg_.gamma_rad(m.air_data.gamma_rad);
+  // The record first: after the write the controller (on the same core in real time) would wait
+  // for it.
+  RecordTrueState(k, t, m, air);
   // Marked before the write (real time only): the DDS hop that follows is the write call plus
   // the delivery, and the loop starts with it.
   rt_.MarkNow(k, realtime::LatencyEvent::kPlantPublishesMeasurements);
   if (!measurement_.Write(m_msg_)) {
     throw dds::NodeError("measurement write refused at step " + std::to_string(k));
   }
-  return m;
 }
 
 void PlantNode::RunSteps(std::uint64_t steps) {
@@ -129,8 +130,7 @@ void PlantNode::RunSteps(std::uint64_t steps) {
     }
     const double t = k * dt_s_;
     const plant::AirData air = stepper_.AirData(x_);
-    const plant::Measurement m = PublishMeasurement(k, t, air);
-    RecordTrueState(k, t, m, air);
+    PublishMeasurement(k, t, air);
 
     try {
       const Eigen::Vector3d answer = AwaitPositions(k, t);

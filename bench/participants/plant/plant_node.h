@@ -37,8 +37,8 @@ class PlantNode {
   bool AwaitAnswer(std::uint64_t step, std::chrono::nanoseconds wait, std::uint64_t& stale);
   // The positions the taken answer of `step` gives.
   Eigen::Vector3d AnswerPositions(std::uint64_t step);
-  // m_k: measured from x_ (with its air data) and published.
-  plant::Measurement PublishMeasurement(std::uint64_t k, double t_s, const plant::AirData& air);
+  // m_k: measured from x_ (with its air data), step k recorded (RecordTrueState), then published.
+  void PublishMeasurement(std::uint64_t k, double t_s, const plant::AirData& air);
   // The positions that act over step k: from the bridge's feedback (CAN path) or from the
   // actuator model run here on the controller's command (plant path).
   Eigen::Vector3d AwaitPositions(std::uint64_t k, double t_s);

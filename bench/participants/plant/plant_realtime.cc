@@ -85,8 +85,7 @@ void PlantNode::RunStepsRealtime(std::uint64_t steps) {
     }
     const double t = k * dt_s_;
     const plant::AirData air = stepper_.AirData(x_);
-    const plant::Measurement m = PublishMeasurement(k, t, air);  // marks the publication
-    RecordTrueState(k, t, m, air);
+    PublishMeasurement(k, t, air);  // records step k, marks the publication
     if (pipelined_) {
       if (have_previous) deflection_rad_ = answered_rad_;  // else: hold the last positions
       if (!have_previous) ++feedback_lost;
