@@ -243,6 +243,7 @@ TEST(RunPlan, BenchSectionHasEveryKey) {
                                     "realtime.lock_memory",
                                     "realtime.timer_slack_ns",
                                     "realtime.feedback_timeout_s",
+                                    "realtime.schedule",
                                     "uml.kernel",
                                     "uml.memory_mb"};
   for (const char* p : {"plant", "controller", "bridge", "servo_emulator"}) {
