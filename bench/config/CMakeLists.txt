@@ -4,6 +4,7 @@
 # hgv_can_cannelloni.
 add_library(hgv_config
   src/yaml_reader.cc
+  src/document_text.cc
   src/fault_reader.cc
   src/scenario_config.cc
   src/bench_config.cc

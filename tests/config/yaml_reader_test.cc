@@ -3,6 +3,8 @@
 // file, the line and the key path.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <fstream>
 #include <string>
 
 #include "hgv/config/enum_table.h"
@@ -94,6 +96,56 @@ TEST(EnumTable, ParsesAndNamesBothWaysAndListsTheChoices) {
   EXPECT_STREQ(kColours.Name(static_cast<Colour>(7)), "?");
   EXPECT_EQ(ErrorOf("c: blue\n", [](YamlReader& r) { r.Enum("c", kColours); }),
             "t.yaml:1: c: must be one of: red, green (got 'blue')");
+}
+
+// RFC 3629: multi-byte characters are text; a lone continuation byte, an overlong form (C0 80 for
+// NUL) and an encoded surrogate (ED A0 80 = U+D800) are not. The position is line:column in bytes.
+TEST(YamlReader, DocumentsMustBeUtf8AndTheBadByteIsNamed) {
+  const auto name_of = [](const std::string& text) {
+    return ErrorOf(text, [](YamlReader& r) { (void)r.String("name"); });
+  };
+  EXPECT_EQ(name_of("name: \"\xCE\x94 \xE2\x82\xAC \xF0\x9F\x9A\x80\"\n"), "");
+  EXPECT_EQ(name_of("a: 1\nname: x\xFFy\n"),
+            "t.yaml:2:8: byte 0xFF is not valid UTF-8 (a config is UTF-8 text)");
+  EXPECT_EQ(name_of("name: \x80\n"),
+            "t.yaml:1:7: byte 0x80 is not valid UTF-8 (a config is UTF-8 text)");
+  EXPECT_EQ(name_of("name: a\xC0\x80\n"),
+            "t.yaml:1:8: byte 0xC0 is not valid UTF-8 (a config is UTF-8 text)");
+  EXPECT_EQ(name_of("name: \xED\xA0\x80\n"),
+            "t.yaml:1:7: byte 0xED is not valid UTF-8 (a config is UTF-8 text)");
+  EXPECT_EQ(name_of("name: \xE2\x82\n"),  // cut short by the newline
+            "t.yaml:1:7: byte 0xE2 is not valid UTF-8 (a config is UTF-8 text)");
+}
+
+// The size is checked before the file is read: a file over 1 MiB never reaches the parser; one
+// just under it (comments) loads.
+TEST(YamlReader, FilesOverOneMebibyteAreRefusedBeforeParsing) {
+  const std::string dir = ::testing::TempDir();
+  const std::string big = dir + "/hgv_big_config.yaml";
+  const std::string line(63, '#');
+  {
+    std::ofstream f(big, std::ios::binary);
+    f << "name: big\n";
+    for (int i = 0; i < (1 << 20) / 64; ++i) f << line << "\n";
+  }
+  std::string error;
+  try {
+    YamlReader::LoadFile(big);
+  } catch (const ConfigError& e) {
+    error = e.what();
+  }
+  EXPECT_EQ(error, big + ": " + std::to_string(10 + (1 << 20)) +
+                       " bytes, more than the 1048576 a config document may have");
+  const std::string fits = dir + "/hgv_fits_config.yaml";
+  {
+    std::ofstream f(fits, std::ios::binary);
+    f << "name: fits\n";
+    for (int i = 0; i < (1 << 20) / 64 - 1; ++i) f << line << "\n";
+  }
+  YamlReader reader = YamlReader::LoadFile(fits);
+  EXPECT_EQ(reader.String("name"), "fits");
+  std::remove(big.c_str());
+  std::remove(fits.c_str());
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "document_text.h"
+
 namespace hgv::config {
 
 namespace {
@@ -122,11 +124,10 @@ YamlReader YamlReader::WithBase(YAML::Node root, const std::string& file, int de
 }
 
 YamlReader YamlReader::LoadFile(const std::string& file, int depth) {
+  const std::string text = ReadDocument(file);
   YAML::Node root;
   try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    throw ConfigError(file + ": cannot open the file");
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw SyntaxError(file, e);
   }
@@ -138,6 +139,7 @@ YamlReader YamlReader::LoadFile(const std::string& file) {
 }
 
 YamlReader YamlReader::Parse(const std::string& text, const std::string& source) {
+  CheckDocumentText(text, source);
   YAML::Node root;
   try {
     root = YAML::Load(text);
