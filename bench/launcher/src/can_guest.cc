@@ -83,10 +83,11 @@ void CanGuest::WriteInit(const config::RunPlan& plan, const std::string& out_dir
     << " dev eth0 && ip link set eth0 up\n"
     << "cd " << ShellQuote(fs::current_path().string()) << "\n";
   if (plan.bench.can.candump) {
-    // Low priority: it records every frame, and a woken candump should not delay the servos; a
-    // receive buffer large enough that it may fall behind without the kernel dropping frames.
+    // Below the servos' priority (a woken candump delayed their answers), but not so far below
+    // that it starves: at nice 19 with an 8 MB buffer the kernel still dropped 22 % of a 20 s
+    // run's frames from its log. The large receive buffer absorbs the time it falls behind.
     f << "DUMP=" << ShellQuote(Absolute(out_dir + "/candump_" + tag + ".log")) << "\n"
-      << "nice -n 19 candump -L -r 8388608 " << iface << " > \"$DUMP\" 2>&1 &\nCANDUMP=$!\n";
+      << "nice -n 10 candump -L -r 67108864 " << iface << " > \"$DUMP\" 2>&1 &\nCANDUMP=$!\n";
   }
   const std::string actuator =
       own_emulator_ ? Quoted(emu) : "/bin/sh -c " + ShellQuote(ActuatorCommandLine(plan, out_dir));
