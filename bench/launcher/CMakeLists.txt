@@ -12,6 +12,7 @@ add_library(hgv_launcher
   src/bench_summary.cc
   src/uml_guest.cc
   src/can_guest.cc
+  src/guest_boot.cc
   src/run_namespace.cc
   src/host_can.cc
   src/launcher_app.cc)

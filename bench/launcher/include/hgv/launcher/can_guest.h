@@ -41,8 +41,7 @@ class CanGuest {
                  const std::vector<std::string>& emulator_argv) const;
 
   bool own_emulator_ = true;
-  std::string kernel_;
-  int memory_mb_ = 0;
+  bench::BenchConfig::Uml uml_;
   std::string init_, stop_, emulator_ready_, gateway_ready_, console_log_;
 };
 
