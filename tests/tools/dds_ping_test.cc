@@ -15,6 +15,16 @@ namespace {
 
 const std::string kQos = std::string(HGV_SOURCE_DIR) + "/config/qos/hgv_qos.xml";
 
+// Runs the ping with `o` against a pong in another thread; *answers: the pings the pong answered.
+DdsPingResult PingAgainstPong(const DdsPingOptions& o, uint64_t* answers) {
+  std::atomic<bool> stop{false};
+  std::thread pong([&] { *answers = RunDdsPong(o, stop); });
+  const DdsPingResult r = RunDdsPing(o);
+  stop = true;
+  pong.join();
+  return r;
+}
+
 TEST(DdsPing, EveryPingIsAnsweredOrCountedLostAndBothDirectionsAreTimed) {
   DdsPingOptions o;
   o.qos_file = kQos;
@@ -23,12 +33,8 @@ TEST(DdsPing, EveryPingIsAnsweredOrCountedLostAndBothDirectionsAreTimed) {
   o.warmup = 20;
   o.rate_hz = 1000.0;
   o.timeout_s = 1.0;
-  std::atomic<bool> stop{false};
   uint64_t answers = 0;
-  std::thread pong([&] { answers = RunDdsPong(o, stop); });
-  const DdsPingResult r = RunDdsPing(o);
-  stop = true;
-  pong.join();
+  const DdsPingResult r = PingAgainstPong(o, &answers);
   EXPECT_EQ(r.sent, o.count);
   EXPECT_EQ(r.rtt.count() + r.lost, r.sent);
   EXPECT_GT(r.rtt.count(), 0u);
@@ -54,12 +60,8 @@ TEST(DdsPing, WaitSetPingPongOnANamedProfileAccountsForEveryPingToo) {
   o.timeout_s = 1.0;
   o.wait = DdsWait::kWaitSet;
   o.ping_profile = o.pong_profile = "alt_shm";
-  std::atomic<bool> stop{false};
   uint64_t answers = 0;
-  std::thread pong([&] { answers = RunDdsPong(o, stop); });
-  const DdsPingResult r = RunDdsPing(o);
-  stop = true;
-  pong.join();
+  const DdsPingResult r = PingAgainstPong(o, &answers);
   EXPECT_EQ(r.sent, o.count);
   EXPECT_EQ(r.rtt.count() + r.lost, r.sent);
   EXPECT_GT(r.rtt.count(), 0u);
