@@ -1,6 +1,7 @@
 # Real-time loop utilities and latency statistics (std + nlohmann_json; no DDS, no CAN): the
 # scheduler, process set-up, the latency log and its statistics, a participant's figures file.
 add_library(hgv_realtime
+  src/atomic_file.cc
   src/clock.cc
   src/periodic_scheduler.cc
   src/process_setup.cc

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <regex>
 
 #include <nlohmann/json.hpp>
 
@@ -301,6 +302,35 @@ TEST(LauncherHost, SilentParticipantEndsTheRunNamingIt) {
   EXPECT_NE(r.output.find("participant 'plant' fell silent"), std::string::npos) << r.output;
   ExpectPartialRecord(dir + "/out", "plant");
   EXPECT_NE(kill(victim, 0), 0) << "the stopped plant was left behind";
+}
+
+// alpha 89.5 deg pitching up at 900 deg/s passes 90 deg within the first 1 ms step. The plant
+// stops there; the controller then waits for a measurement that never comes. The launcher must
+// say so at once (not wait out the 600 s step timeout and call it a stall), keep the record, mark
+// the summary incomplete and exit with the divergence's own code, as the MIL runner does.
+TEST(LauncherHost, ADivergenceAtTheFirstStepIsReportedAtOnceWithItsOwnExitCode) {
+  const std::string dir = TestDir("diverged");
+  std::string text = PaperVariant(
+      20.0, "[proposed]", BenchSection(kPlantPath + "  supervision: {step_timeout_s: 600}\n"));
+  text = std::regex_replace(text, std::regex("\n  alpha_deg: 2.0"), "\n  alpha_deg: 89.5");
+  text = std::regex_replace(text, std::regex("\n  q_degps: 0.0"), "\n  q_degps: 900.0");
+  const std::string config = dir + "/scenario.yaml";
+  WriteText(config, text);
+  const LauncherRun r = RunLauncher(config, dir + "/out");
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("DIVERGED: proposed left the envelope at t = 0.001 s (|alpha| > 90 deg)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("stalled"), std::string::npos) << r.output;
+  const nlohmann::json s = Summary(dir + "/out");
+  EXPECT_FALSE(s["complete"].get<bool>());
+  const auto& c = s["controllers"]["proposed"];
+  EXPECT_TRUE(c["diverged"].get<bool>());
+  EXPECT_DOUBLE_EQ(c["diverged_at_s"].get<double>(), 0.001);
+  EXPECT_EQ(c["diverged_reason"], "|alpha| > 90 deg");
+  EXPECT_EQ(c["control_steps"].get<std::uint64_t>(), 1u);
+  // The model-in-the-loop runner diverges at the same instant.
+  EXPECT_DOUBLE_EQ(s["model_in_the_loop"]["proposed"]["diverged_at_s"].get<double>(), 0.001);
 }
 
 TEST(LauncherHost, CtrlCStopsEverythingAndKeepsTheRecord) {

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "hgv/loop/plant_stepper.h"
@@ -45,6 +46,28 @@ TEST(Envelope, EdgesAreInsideAndJustBeyondIsDiverged) {
   plant::StateVector x = x0;
   x[plant::kGamma] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_TRUE(Diverged(x));
+}
+
+// The report names the limit broken, one per state checked, and nothing inside the envelope.
+TEST(Envelope, ViolationNamesTheLimitBroken) {
+  const plant::StateVector x0 = PaperInitialState();
+  EXPECT_EQ(EnvelopeViolation(x0), nullptr);
+  struct Case {
+    int index;
+    double value;
+    std::string reason;
+  };
+  for (const Case& c : {Case{plant::kAlpha, 1.6, "|alpha| > 90 deg"},
+                        Case{plant::kBeta, -1.6, "|beta| > 90 deg"},
+                        Case{plant::kMu, 3.2, "|mu| > 180 deg"}, Case{plant::kH, -1.0, "altitude < 0 m"},
+                        Case{plant::kV, 50.0, "V < 100 m/s"},
+                        Case{plant::kQ, std::numeric_limits<double>::infinity(),
+                             "a state is not finite"}}) {
+    plant::StateVector x = x0;
+    x[c.index] = c.value;
+    ASSERT_NE(EnvelopeViolation(x), nullptr) << c.reason;
+    EXPECT_EQ(std::string(EnvelopeViolation(x)), c.reason);
+  }
 }
 
 TEST(PlantStepper, OneStepIsRk4OnTheModelsDerivatives) {

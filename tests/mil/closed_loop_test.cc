@@ -4,6 +4,7 @@
 
 #include "hgv/mil/closed_loop.h"
 #include "hgv/mil/monte_carlo.h"
+#include "hgv/units.h"
 
 namespace hgv::bench {
 namespace {
@@ -29,6 +30,22 @@ TEST(ClosedLoop, ProposedBeatsComparisonInEveryChannel) {
   const HistorySample& late = p.history[1200];
   EXPECT_NEAR(late.t_s, 12.0, 1e-9);
   EXPECT_NEAR(late.fault_gain[0], 0.4, 1e-12);
+}
+
+// Pitching up at 900 deg/s from alpha = 89.5 deg: within the first 1 ms step alpha passes
+// 89.5 + 0.9 = 90.4 deg (the rate hardly changes in 1 ms), beyond the 90 deg limit. The run must
+// stop there, at t = one control period, and say which limit it broke.
+TEST(ClosedLoop, ADivergenceAtTheFirstStepStopsTheRunAndNamesTheLimit) {
+  ScenarioConfig c = Paper();
+  c.initial_state.x[plant::kAlpha] = 89.5 * kDegToRad;
+  c.initial_state.x[plant::kQ] = 900.0 * kDegToRad;
+  RunOptions o = DefaultRunOptions(c, ControllerKind::kProposed);
+  o.record_history = false;
+  const RunResult r = RunClosedLoop(c, o);
+  ASSERT_TRUE(r.diverged);
+  EXPECT_DOUBLE_EQ(r.diverged_at_s, c.steps.control_period_s);
+  EXPECT_EQ(r.control_steps, 1u);
+  EXPECT_EQ(r.diverged_reason, "|alpha| > 90 deg");
 }
 
 TEST(ClosedLoop, SameSeedSameResultOtherSeedOtherNoise) {

@@ -35,3 +35,7 @@ add_dependencies(latency_tools_test hgv_latency_report)
 hgv_add_test(slowed_loop_test LABEL integration
   SOURCES slowed_loop_test.cc
   LIBS hgv_realtime)
+
+hgv_add_test(atomic_file_test LABEL unit
+  SOURCES atomic_file_test.cc
+  LIBS hgv_realtime)

@@ -15,3 +15,10 @@ if(TARGET hgv_dds_ping)
     LIBS hgv_dds_ping)
   target_compile_definitions(dds_ping_test PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# hil_cli sim as a script runs it: exit codes and the divergence line.
+hgv_add_test(hil_cli_test LABEL integration
+  SOURCES hil_cli_test.cc)
+target_compile_definitions(hil_cli_test PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           HGV_CLI="$<TARGET_FILE:hil_cli>")
+add_dependencies(hil_cli_test hil_cli)

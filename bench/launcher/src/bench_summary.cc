@@ -4,6 +4,7 @@
 #include "hgv/launcher/host_can.h"
 #include "hgv/report/mil_comparison.h"
 #include "hgv/report/report.h"
+#include "run.h"
 
 namespace hgv::launcher {
 
@@ -44,7 +45,11 @@ nlohmann::json WriteSummary(const config::RunPlan& plan, const SessionOptions& o
     j["controllers"][bench::ToString(s.controller)]["bench"] = r;
     if (!s.error.empty()) complete = false;
   }
+  // Complete means every planned step ran: a diverged or cut-short run never is.
+  const std::uint64_t planned = PlannedSteps(config);
+  for (const auto& r : results) complete = complete && !r.diverged && r.control_steps == planned;
   j["complete"] = complete;
+  j["planned_steps"] = planned;
   for (const auto& r : results) {
     if (r.control_steps == 0)
       j["controllers"][bench::ToString(r.controller)]["sigma_deg"] = nullptr;

@@ -30,6 +30,7 @@ void Recorder::BeginRun(std::uint32_t run_id, bench::ControllerKind kind) {
   end_seen_ = false;
   end_step_ = 0;
   diverged_ = false;
+  diverged_reason_.clear();
   record_.emplace(kind, loop::RecordParams{dt_s_, bench_.record.history_period_s, true}, 0);
   saturation_.emplace(config_.servo, dt_s_, position_resolution_rad_);
 }
@@ -83,6 +84,7 @@ void Recorder::Poll() {
       end_seen_ = true;
       end_step_ = xb.end_step();
       diverged_ = xb.diverged();
+      diverged_reason_ = xb.diverged_reason();
     }
   }
   msg::ObserverEstimateBatch eb;
@@ -131,7 +133,10 @@ void Recorder::Join() {
 
 bench::RunResult Recorder::Result() const {
   if (!record_) return bench::RunResult{};
-  return record_->Result(saturation_->record(), diverged_, diverged_ ? end_step_ * dt_s_ : -1.0);
+  bench::RunResult r =
+      record_->Result(saturation_->record(), diverged_, diverged_ ? end_step_ * dt_s_ : -1.0);
+  r.diverged_reason = diverged_reason_;
+  return r;
 }
 
 }  // namespace hgv::launcher

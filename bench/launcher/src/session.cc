@@ -11,6 +11,7 @@
 #include "hgv/launcher/fault_commander.h"
 #include "hgv/launcher/host_can.h"
 #include "hgv/launcher/recorder.h"
+#include "hgv/report/exit_code.h"
 #include "hgv/report/mil_comparison.h"
 #include "hgv/report/report.h"
 #include "hgv/units.h"
@@ -144,8 +145,12 @@ int RunSession(const config::RunPlan& plan, const SessionOptions& options) {
   report::PrintMilComparison(std::cout, summary);
   if (error.empty()) DrawRunFigures(options.out_dir);
   std::cout << "results in " << options.out_dir << "/\n";
-  if (interrupted) return 130;
-  return error.empty() ? 0 : 1;
+  if (interrupted) return report::kExitInterrupted;
+  if (!error.empty()) return report::kExitRunFailed;
+  for (const bench::RunResult& r : results) {
+    if (r.diverged) return report::kExitDiverged;
+  }
+  return report::kExitComplete;
 }
 
 }  // namespace hgv::launcher

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "hgv/realtime/stop_signal.h"
+#include "hgv/report/report.h"
 #include "run.h"
 
 namespace hgv::launcher {
@@ -172,6 +173,10 @@ std::string Run::Supervise(const std::string& tag, std::uint64_t steps) {
   while (true) {
     recorder_.Poll();
     if (recorder_.complete()) return "";
+    if (recorder_.diverged()) {
+      std::cout << bench::DivergenceLine(recorder_.Result()) << "\n" << std::flush;
+      return "";
+    }
     if (StopRequested()) return "interrupted at step " + std::to_string(recorder_.steps_recorded());
     std::string error = CheckHealth(true);
     if (!error.empty()) return error;
@@ -189,7 +194,8 @@ std::string Run::Supervise(const std::string& tag, std::uint64_t steps) {
                 << static_cast<int>(Seconds(now - t_start)) << " s\n"
                 << std::flush;
     }
-    recorder_.wakeup().WaitFor(std::chrono::milliseconds(50), [&] { return recorder_.complete(); });
+    recorder_.wakeup().WaitFor(std::chrono::milliseconds(50),
+                               [&] { return recorder_.complete() || recorder_.diverged(); });
   }
 }
 

@@ -6,10 +6,18 @@
 
 namespace hgv::loop {
 
+const char* EnvelopeViolation(const plant::StateVector& x) {
+  if (!x.allFinite()) return "a state is not finite";
+  if (std::abs(x[plant::kAlpha]) > 0.5 * kPi) return "|alpha| > 90 deg";
+  if (std::abs(x[plant::kBeta]) > 0.5 * kPi) return "|beta| > 90 deg";
+  if (std::abs(x[plant::kMu]) > kPi) return "|mu| > 180 deg";
+  if (x[plant::kH] < 0.0) return "altitude < 0 m";
+  if (x[plant::kV] < kMinEnvelopeSpeed_mps) return "V < 100 m/s";
+  return nullptr;
+}
+
 bool Diverged(const plant::StateVector& x) {
-  if (!x.allFinite()) return true;
-  return std::abs(x[plant::kAlpha]) > 0.5 * kPi || std::abs(x[plant::kBeta]) > 0.5 * kPi ||
-         std::abs(x[plant::kMu]) > kPi || x[plant::kH] < 0.0 || x[plant::kV] < 100.0;
+  return EnvelopeViolation(x) != nullptr;
 }
 
 PlantStepper::PlantStepper(const PlantParams& params)

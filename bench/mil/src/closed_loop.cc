@@ -65,7 +65,9 @@ RunResult RunClosedLoop(const ScenarioConfig& config, const RunOptions& options)
       break;
     }
   }
-  return record.Result(actuators.saturation(), diverged, diverged_at_s);
+  RunResult result = record.Result(actuators.saturation(), diverged, diverged_at_s);
+  if (diverged) result.diverged_reason = loop::EnvelopeViolation(x);
+  return result;
 }
 
 }  // namespace hgv::bench

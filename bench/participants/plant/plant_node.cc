@@ -95,6 +95,9 @@ void PlantNode::FlushRecord(bool end_of_run, bool diverged, std::uint64_t end_st
   batch_.end_of_run(end_of_run);
   batch_.diverged(diverged);
   batch_.end_step(end_step);
+  // The state that left the envelope is x_ itself: the loop stops right after it.
+  const char* reason = diverged ? loop::EnvelopeViolation(x_) : nullptr;
+  batch_.diverged_reason(reason != nullptr ? reason : "");
   const bool ok = true_state_.Write(batch_);
   batch_.samples().clear();
   if (!ok) throw dds::NodeError("true_state write refused at step " + std::to_string(first));

@@ -4,6 +4,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "hgv/realtime/atomic_file.h"
+
 namespace hgv::realtime {
 namespace {
 
@@ -62,10 +64,9 @@ nlohmann::json LatencyJson(const LatencyRecorder& recorder, const std::optional<
 }
 
 void WriteJsonFile(const std::string& path, const nlohmann::json& j) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write '" + path + "'");
-  out << j.dump(2) << "\n";
-  if (!out) throw std::runtime_error("write to '" + path + "' failed");
+  // Strings that are not UTF-8 are replaced (U+FFFD), not thrown about after the run: the record
+  // is kept whatever a name holds.
+  WriteFileAtomically(path, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 nlohmann::json HistogramBuckets(const LatencyHistogram& h) {

@@ -23,10 +23,15 @@ nlohmann::json CompareWithMil(const bench::ScenarioConfig& config,
     c["sigma_deg"] = m.sigma_deg;
     c["compared_steps"] = r.control_steps;
     std::array<double, 3> diff{};
-    for (int i = 0; i < 3; ++i)
-      diff[i] = 100.0 * (r.sigma_deg[i] - m.sigma_deg[i]) / m.sigma_deg[i];
+    // Equal is 0 % even where both are 0 (a run that diverged at once): 0/0 is not a difference.
+    for (int i = 0; i < 3; ++i) {
+      diff[i] = r.sigma_deg[i] == m.sigma_deg[i]
+                    ? 0.0
+                    : 100.0 * (r.sigma_deg[i] - m.sigma_deg[i]) / m.sigma_deg[i];
+    }
     c["lockstep_minus_mil_pct"] = diff;
     c["schedule"] = bench::ToString(schedule);
+    c["diverged_at_s"] = m.diverged ? nlohmann::json(m.diverged_at_s) : nlohmann::json();
     mil[bench::ToString(r.controller)] = c;
   }
   return mil;

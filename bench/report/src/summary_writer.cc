@@ -1,9 +1,11 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 #include "hgv/actuator/fault_profile.h"
+#include "hgv/realtime/latency_report.h"
 #include "hgv/report/report.h"
 
 namespace hgv::bench {
@@ -51,6 +53,7 @@ nlohmann::json ControllerJson(const RunResult& r) {
   j["saturation_s"] = sat;
   j["diverged"] = r.diverged;
   j["diverged_at_s"] = Num(r.diverged ? r.diverged_at_s : NAN);
+  j["diverged_reason"] = r.diverged ? nlohmann::json(r.diverged_reason) : nlohmann::json();
   j["simulated_s"] = r.simulated_s;
   j["control_steps"] = r.control_steps;
   j["non_finite_replaced"] = r.non_finite_replaced;
@@ -95,12 +98,21 @@ nlohmann::json SummaryJson(const ScenarioConfig& config, const std::vector<RunRe
 }
 
 void WriteJson(const nlohmann::json& j, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error(path + ": cannot open for writing");
-  out << std::setw(2) << j << "\n";
-  out.flush();
-  if (!out) throw std::runtime_error(path + ": write failed");
+  realtime::WriteJsonFile(path, j);
 }
+
+namespace {
+
+// A diverged run has no sigma worth a number: its cells say so instead of a small, flattering one.
+std::string SigmaCell(const RunResult* r, int channel) {
+  char cell[16];
+  if (r == nullptr) return "      nan";
+  if (r->diverged) return " diverged";
+  std::snprintf(cell, sizeof cell, "%9.4f", r->sigma_deg[channel]);
+  return cell;
+}
+
+}  // namespace
 
 void PrintSigmaTable(std::ostream& out, const std::vector<RunResult>& results) {
   const RunResult* p = Find(results, ControllerKind::kProposed);
@@ -108,21 +120,27 @@ void PrintSigmaTable(std::ostream& out, const std::vector<RunResult>& results) {
   out << "sigma (eq. 44, deg)   baseline    proposed   improvement |  paper: baseline proposed "
          "improvement\n";
   std::array<double, 3> imp{NAN, NAN, NAN};
-  if (p && b) imp = ImprovementPct(p->sigma_deg, b->sigma_deg);
+  if (p && b && !p->diverged && !b->diverged) imp = ImprovementPct(p->sigma_deg, b->sigma_deg);
   char line[200];
   for (int i = 0; i < 3; ++i) {
-    std::snprintf(line, sizeof line, "sigma_%d (%-5s)    %9.4f   %9.4f   %9.2f %%  |  %7.2f  %7.2f   %7.2f %%\n",
-                  i + 1, kChannels[i], b ? b->sigma_deg[i] : NAN, p ? p->sigma_deg[i] : NAN, imp[i],
+    std::snprintf(line, sizeof line,
+                  "sigma_%d (%-5s)    %s   %s   %9.2f %%  |  %7.2f  %7.2f   %7.2f %%\n", i + 1,
+                  kChannels[i], SigmaCell(b, i).c_str(), SigmaCell(p, i).c_str(), imp[i],
                   PaperFigures::kBaselineSigmaDeg[i], PaperFigures::kProposedSigmaDeg[i],
                   PaperFigures::kImprovementPct[i]);
     out << line;
   }
   for (const auto& r : results) {
-    if (r.diverged) {
-      out << "WARNING: " << ToString(r.controller) << " left the envelope at t = " << r.diverged_at_s
-          << " s; its sigma covers only the run up to there\n";
-    }
+    if (r.diverged) out << DivergenceLine(r) << "\n";
   }
+}
+
+std::string DivergenceLine(const RunResult& r) {
+  std::ostringstream line;
+  line << "DIVERGED: " << ToString(r.controller) << " left the envelope at t = " << r.diverged_at_s
+       << " s" << (r.diverged_reason.empty() ? "" : " (" + r.diverged_reason + ")")
+       << "; no sigma (summary.json keeps the one up to there)";
+  return line.str();
 }
 
 void PrintMonteCarloTable(std::ostream& out, const MonteCarloSummary& mc) {

@@ -5,6 +5,7 @@
 
 #include "sim_command.h"
 #include "hgv/config/scenario_config.h"
+#include "hgv/report/exit_code.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"HGV fault-tolerant flight control HIL bench"};
@@ -20,9 +21,9 @@ int main(int argc, char** argv) {
     return action ? action() : 1;
   } catch (const hgv::bench::ConfigError& e) {
     std::cerr << "config error: " << e.what() << "\n";
-    return 2;
+    return hgv::report::kExitConfigError;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return 1;
+    return hgv::report::kExitRunFailed;
   }
 }

@@ -8,6 +8,7 @@
 #include "hgv/config/scenario_config.h"
 #include "hgv/mil/closed_loop.h"
 #include "hgv/mil/monte_carlo.h"
+#include "hgv/report/exit_code.h"
 #include "hgv/report/repo_script.h"
 #include "hgv/report/report.h"
 #include "hgv/report/run_folder.h"
@@ -41,9 +42,14 @@ int RunSim(const SimArgs& args) {
 
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<RunResult> results;
+  bool diverged = false;
   for (ControllerKind kind : config.controllers) {
     results.push_back(RunClosedLoop(config, DefaultRunOptions(config, kind)));
     WriteHistoryCsv(results.back(), dir + "/history_" + ToString(kind) + ".csv");
+    if (results.back().diverged) {
+      diverged = true;
+      std::cerr << DivergenceLine(results.back()) << "\n" << std::flush;
+    }
   }
   const double single_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -73,7 +79,7 @@ int RunSim(const SimArgs& args) {
   std::cout << "results in " << dir << "/ (summary.json, history_*.csv"
             << (args.monte_carlo > 0 ? ", monte_carlo.csv" : "") << (args.plots ? ", *.png" : "")
             << ")\n";
-  return 0;
+  return diverged ? report::kExitDiverged : report::kExitComplete;
 }
 
 }  // namespace

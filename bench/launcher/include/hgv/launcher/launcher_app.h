@@ -23,8 +23,8 @@ class LauncherApp {
  public:
   explicit LauncherApp(LauncherOptions options) : options_(std::move(options)) {}
 
-  // The exit code: 0 complete, 1 a run failed, 2 the config is wrong (nothing was started),
-  // 130 interrupted.
+  // The exit code (hgv/report/exit_code.h): 0 complete, 1 a run failed, 2 the config is wrong
+  // (nothing was started), 3 a run diverged, 130 interrupted.
   int Run();
 
  private:

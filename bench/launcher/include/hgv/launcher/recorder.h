@@ -54,6 +54,9 @@ class Recorder {
   std::uint64_t steps_recorded() const { return joined_; }
   // The plant reported its end of run and every step before it is joined.
   bool complete() const { return end_seen_ && joined_ >= end_step_; }
+  // The plant said its state left the envelope: the controller waits for a measurement that will
+  // not come, so the run is stopped at once instead of waiting for the step timeout.
+  bool diverged() const { return end_seen_ && diverged_; }
   // The record so far, as the model-in-the-loop runner reports it.
   bench::RunResult Result() const;
 
@@ -89,6 +92,7 @@ class Recorder {
   bool end_seen_ = false;
   std::uint64_t end_step_ = 0;
   bool diverged_ = false;
+  std::string diverged_reason_;
   // The run's record and its saturation measured from the fed-back positions (the servos are on
   // the other side of CAN); set by BeginRun.
   std::optional<loop::RunRecorder> record_;

@@ -23,6 +23,10 @@ namespace hgv::loop {
 // Outside this envelope the model (and the aero fits) mean nothing: the run is stopped and marked
 // diverged. Non-finite, |alpha| or |beta| > 90 deg, |mu| > 180 deg, H < 0 or V < 100 m/s.
 bool Diverged(const plant::StateVector& x);
+// The first limit x breaks, as text for the report ("|alpha| > 90 deg"), or nullptr if inside.
+// Static strings: the loop may call it without allocating.
+const char* EnvelopeViolation(const plant::StateVector& x);
+inline constexpr double kMinEnvelopeSpeed_mps = 100.0;
 
 // Parameters of the plant side (value type; the state x is the caller's).
 struct PlantParams {

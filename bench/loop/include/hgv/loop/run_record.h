@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -38,6 +39,7 @@ struct RunResult {
   std::array<actuator::SaturationRecord, 3> saturation{};
   bool diverged = false;  // state left the model's envelope; sigma then covers up to there
   double diverged_at_s = -1.0;
+  std::string diverged_reason;  // the envelope limit broken (EnvelopeViolation), "" if none
   double simulated_s = 0.0;
   std::uint64_t control_steps = 0;
   std::uint32_t non_finite_replaced = 0;

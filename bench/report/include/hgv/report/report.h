@@ -26,6 +26,9 @@ void WriteJson(const nlohmann::json& j, const std::string& path);
 
 // The sigma table of both controllers, side by side with the paper's.
 void PrintSigmaTable(std::ostream& out, const std::vector<RunResult>& results);
+// "DIVERGED: proposed left the envelope at t = 0.002 s (|alpha| > 90 deg); ...": said at once
+// when a run diverges, and under the sigma table.
+std::string DivergenceLine(const RunResult& r);
 void PrintMonteCarloTable(std::ostream& out, const MonteCarloSummary& mc);
 
 }  // namespace hgv::bench

@@ -1,0 +1,79 @@
+// hil_cli sim end to end, as a script sees it: the exit code tells a complete run (0), a wrong
+// config (2) and a run that left the envelope (3, with the "DIVERGED ... at t" line) apart.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <regex>
+#include <string>
+
+#include "support/files.h"
+
+namespace hgv::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int exit_code = -1;
+  std::string output;
+};
+
+CliRun Sim(const std::string& config, const std::string& out) {
+  const std::string log = out + ".log";
+  const std::string command = std::string(HGV_CLI) + " sim '" + config + "' --out '" + out +
+                              "' --no-plots >'" + log + "' 2>&1";
+  const int status = std::system(command.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadText(log)};
+}
+
+std::string Dir(const std::string& name) {
+  const std::string dir = (fs::temp_directory_path() / ("hgv_cli_" + name)).string();
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string Paper() { return ReadText(std::string(HGV_SOURCE_DIR) + "/config/paper.yaml"); }
+
+TEST(HilCliSim, ACompleteRunExitsZero) {
+  const std::string dir = Dir("complete");
+  WriteText(dir + "/s.yaml", std::regex_replace(Paper(), std::regex("\n  duration_s: [^\n]*"),
+                                                "\n  duration_s: 0.5"));
+  const CliRun r = Sim(dir + "/s.yaml", dir + "/out");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("DIVERGED"), std::string::npos) << r.output;
+}
+
+TEST(HilCliSim, ADivergedRunSaysWhenAndExitsThree) {
+  const std::string dir = Dir("diverged");
+  std::string text = std::regex_replace(Paper(), std::regex("\n  alpha_deg: 2.0"),
+                                        "\n  alpha_deg: 89.5");
+  text = std::regex_replace(text, std::regex("\n  q_degps: 0.0"), "\n  q_degps: 900.0");
+  WriteText(dir + "/s.yaml", text);
+  const CliRun r = Sim(dir + "/s.yaml", dir + "/out");
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  for (const char* kind : {"proposed", "baseline"}) {
+    EXPECT_NE(r.output.find(std::string("DIVERGED: ") + kind +
+                            " left the envelope at t = 0.001 s (|alpha| > 90 deg)"),
+              std::string::npos)
+        << r.output;
+  }
+  // No flattering 0.0000 in the table for a run that did not fly.
+  EXPECT_EQ(r.output.find("0.0000"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(dir + "/out/summary.json"));
+}
+
+TEST(HilCliSim, AWrongConfigExitsTwoNamingTheKey) {
+  const std::string dir = Dir("wrong");
+  WriteText(dir + "/s.yaml", std::regex_replace(Paper(), std::regex("\n  V_mps: [^\n]*"),
+                                                "\n  V_mps: -5"));
+  const CliRun r = Sim(dir + "/s.yaml", dir + "/out");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("initial_state.V_mps"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace hgv::test
