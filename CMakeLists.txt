@@ -36,6 +36,27 @@ if(HGV_LINKER_WORKS)
   add_link_options("-fuse-ld=${HGV_LINKER}")
 endif()
 
+# Sanitizer builds (issue 12), each in its own build folder (./bench/hil test --sanitize KIND):
+# address = AddressSanitizer + UndefinedBehaviorSanitizer, thread = ThreadSanitizer. Any report
+# fails the test that caused it (UBSan does not recover). -O1 keeps the suite's run time sane
+# while the stack traces stay readable.
+set(HGV_SANITIZE "" CACHE STRING "Sanitizer build: '' (none), address (ASan+UBSan) or thread")
+set_property(CACHE HGV_SANITIZE PROPERTY STRINGS "" address thread)
+if(HGV_SANITIZE STREQUAL "address")
+  set(HGV_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+elseif(HGV_SANITIZE STREQUAL "thread")
+  set(HGV_SANITIZE_FLAGS -fsanitize=thread)
+elseif(NOT HGV_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "HGV_SANITIZE must be address, thread or empty, got '${HGV_SANITIZE}'")
+endif()
+if(HGV_SANITIZE_FLAGS)
+  add_compile_options(${HGV_SANITIZE_FLAGS} -fno-omit-frame-pointer -g1)
+  add_link_options(${HGV_SANITIZE_FLAGS})
+  foreach(config RELEASE RELWITHDEBINFO MINSIZEREL)
+    string(REGEX REPLACE "-O[0-3s]" "-O1" CMAKE_CXX_FLAGS_${config} "${CMAKE_CXX_FLAGS_${config}}")
+  endforeach()
+endif()
+
 option(HGV_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HGV_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(HGV_BUILD_DDS "Build the Fast DDS participants" ON)
@@ -53,7 +74,12 @@ add_subdirectory(actuator_bridge)
 # Everything with I/O.
 add_subdirectory(bench)
 
+option(HGV_FUZZ "Build the libFuzzer targets (needs clang; ./bench/hil fuzz)" OFF)
 if(HGV_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# The fuzz targets' replays are part of the suite; their libFuzzer builds need only the libraries.
+if(HGV_BUILD_TESTS OR HGV_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

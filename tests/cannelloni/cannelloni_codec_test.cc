@@ -160,6 +160,15 @@ TEST(CannelloniCodec, MalformedDatagramsYieldNoFramesAndTheirReason) {
       {"trailing bytes",
        {0x02, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x01, 0x23, 0x00, 0xEE},
        DecodeError::kTrailingBytes},
+      // The fuzz target's first finding (tests/fuzz/corpus/cannelloni_datagram/
+      // sff_id_bit_18): 0x00040181 without the EFF flag was masked to 0x181 and delivered as a
+      // frame of 0x181; 0x00040210 would have passed as the aileron servo's feedback (0x210).
+      {"standard frame with bit 18 of the identifier",
+       {0x02, 0x00, 0x07, 0x00, 0x01, 0x00, 0x04, 0x02, 0x10, 0x02, 0x10, 0x20},
+       DecodeError::kReservedIdBits},
+      {"standard frame with bit 11",
+       {0x02, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x08, 0x00, 0x00},
+       DecodeError::kReservedIdBits},
   };
   for (const Malformed& c : cases) {
     DecodeStatus st;

@@ -1,5 +1,5 @@
 hgv_add_test(scenario_config_test LABEL unit
-  SOURCES scenario_config_test.cc
+  SOURCES scenario_config_test.cc scenario_bounds_test.cc
   LIBS hgv_config)
 target_compile_definitions(scenario_config_test PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

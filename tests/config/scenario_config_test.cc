@@ -90,7 +90,7 @@ TEST(ScenarioConfig, GainsViolatingCondition23AreRejected) {
 
 TEST(ScenarioConfig, NonPositiveStepIsRejected) {
   ExpectRejected(Edit("  plant_step_s: 0.001", "  plant_step_s: 0.0"),
-                 {"steps.plant_step_s", "> 0"});
+                 {"steps.plant_step_s", "must be in [1e-06, 0.1]"});
   ExpectRejected(Edit("  control_period_s: 0.001", "  control_period_s: -0.002"),
                  {"steps.control_period_s"});
   ExpectRejected(Edit("  control_period_s: 0.001", "  control_period_s: 0.0015"),
@@ -159,7 +159,7 @@ TEST(ScenarioConfig, ExtendsErrorsNameTheFileThatHoldsTheValue) {
   std::string e = ErrorExtending("vehicle:\n  mass_kgg: 600\n");
   EXPECT_NE(e.find("t.yaml:3: vehicle.mass_kgg: unknown key"), std::string::npos) << e;
   e = ErrorExtending("vehicle:\n  mass_kg: -1\n");
-  EXPECT_NE(e.find("t.yaml:3: vehicle.mass_kg: must be > 0"), std::string::npos) << e;
+  EXPECT_NE(e.find("t.yaml:3: vehicle.mass_kg: must be in [1, 1e+07]"), std::string::npos) << e;
   // A value missing from both names the key; a base that does not exist names the base.
   e = ErrorExtending("faults: {aileron: {mode: stuck}}\n");
   EXPECT_NE(e.find("faults.aileron.t_start_s: missing"), std::string::npos) << e;

@@ -69,9 +69,11 @@ TEST(YamlReader, ErrorsNameFileLineAndKeyPath) {
 TEST(YamlReader, RejectsDuplicateKeysAtAnyDepth) {
   // yaml-cpp keeps both entries and answers with the first: the bad 7 would hide behind 0.5.
   EXPECT_EQ(ErrorOf("g: {start: 0.5, start: 7}\n", [](YamlReader& r) { r.Map("g"); }),
-            "t.yaml:1: g.start: duplicate key (YAML would silently keep only one)");
+            "t.yaml:1: g.start: duplicate key (first at line 1; YAML would silently keep only "
+            "one)");
+  // Both lines are named: the second where the error points, the first in the message.
   EXPECT_EQ(ErrorOf("a: 1\nb: 2\na: 3\n", [](YamlReader&) {}),
-            "t.yaml:3: a: duplicate key (YAML would silently keep only one)");
+            "t.yaml:3: a: duplicate key (first at line 1; YAML would silently keep only one)");
 }
 
 TEST(YamlReader, NumbersMustBeFiniteAndIntegersWhole) {

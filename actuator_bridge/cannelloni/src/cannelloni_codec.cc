@@ -1,5 +1,6 @@
 #include "hgv/can/cannelloni_codec.h"
 
+#include <cstdio>
 #include <stdexcept>
 
 namespace hgv::can::cannelloni {
@@ -39,6 +40,8 @@ const char* DecodeErrorName(DecodeError e) {
       return "truncated_frame_header";
     case DecodeError::kLengthTooLong:
       return "length_too_long";
+    case DecodeError::kReservedIdBits:
+      return "reserved_id_bits";
     case DecodeError::kTruncatedData:
       return "truncated_data";
     case DecodeError::kTrailingBytes:
@@ -83,6 +86,15 @@ DecodeStatus WalkDatagram(const uint8_t* bytes, size_t size, void (*visit)(const
     w.canfd = (bytes[off + 4] & kCanFdLenFlag) != 0;
     w.len = static_cast<uint8_t>(bytes[off + 4] & ~kCanFdLenFlag);
     off += kFrameHeaderBytes;
+    // A standard frame's identifier is 11 bits. Bits 11..28 set without the EFF flag are not an
+    // identifier any bus carries: masking them off would make 0x40181 alias the servo at 0x181
+    // (found by the cannelloni_datagram fuzz target).
+    if ((w.raw_id & kEffFlag) == 0 && (w.raw_id & kEffMask & ~kSffMask) != 0) {
+      char id[16];
+      std::snprintf(id, sizeof id, "0x%X", static_cast<unsigned>(w.raw_id & kEffMask));
+      return Fail(s, DecodeError::kReservedIdBits,
+                  where() + ": standard (11-bit) frame with identifier bits " + id);
+    }
     const uint8_t max_len = w.canfd ? kCanFdMaxLen : 8;
     if (w.len > max_len) {
       return Fail(s, DecodeError::kLengthTooLong,

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 
 #include "document_text.h"
 
@@ -51,13 +52,15 @@ YAML::Node Lookup(const YAML::Node& map, const std::string& key) {
 
 void RejectDuplicateKeys(const YAML::Node& map, const std::string& file, const std::string& path) {
   if (!map.IsMap()) return;
-  std::set<std::string> seen;
+  std::map<std::string, YAML::Node> seen;
   for (const auto& entry : map) {
     const std::string key = entry.first.Scalar();
-    if (!seen.insert(key).second) {
+    const auto [first, inserted] = seen.emplace(key, entry.first);
+    if (!inserted) {
       throw ConfigError(Location(file, entry.first) + ": " +
-                        (path.empty() ? key : path + "." + key) +
-                        ": duplicate key (YAML would silently keep only one)");
+                        (path.empty() ? key : path + "." + key) + ": duplicate key (first at line " +
+                        std::to_string(first->second.Mark().line + 1) +
+                        "; YAML would silently keep only one)");
     }
   }
 }
@@ -307,6 +310,16 @@ double YamlReader::NumberIn(const std::string& key, double fallback, double min,
   const double value = Number(key, fallback);
   if (value < min || value > max) {
     Fail(key, "must be in [" + Shortest(min) + ", " + Shortest(max) + "], got " + Shortest(value));
+  }
+  return value;
+}
+
+double YamlReader::BoundedNumber(const std::string& key, double min, double max,
+                                 const std::string& what) {
+  const double value = Number(key);
+  if (value < min || value > max) {
+    Fail(key, "must be in [" + Shortest(min) + ", " + Shortest(max) + "] (" + what + "), got " +
+                  Shortest(value));
   }
   return value;
 }

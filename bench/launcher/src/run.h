@@ -54,7 +54,7 @@ class Run {
   void WaitGuestReady();  // split placement: throws what is missing, or that it was interrupted
   std::string CheckHealth(bool running);
   bool StopRequested();
-  void StopAll();
+  void StopAll(bool failed);
   std::string InjectFaults(std::uint32_t run_id, RunStats& stats);
   // Supervision (supervisor.cc): each returns "" when all is well, else what went wrong.
   std::string WaitReady(Clock::time_point t0);

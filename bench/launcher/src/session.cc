@@ -51,7 +51,12 @@ std::string Run::Execute(std::uint32_t run_id, bench::ControllerKind kind, RunSt
     error = Supervise(tag, steps);
   }
   stats.run_s = Seconds(Clock::now() - t_start);
-  StopAll();
+  // Said before the stop, which may wait for a participant that is stuck because of this error:
+  // a death is on screen within the supervisor's poll (50 ms), not after the others' shutdown.
+  if (!error.empty()) {
+    std::cerr << "error: " << tag << " run: " << error << "\n" << std::flush;
+  }
+  StopAll(!error.empty());
   recorder_.Poll();
   stats.steps = recorder_.steps_recorded();
   stats.deadline_misses = recorder_.deadline_misses();
@@ -128,8 +133,7 @@ int RunSession(const config::RunPlan& plan, const SessionOptions& options) {
     bench::WriteHistoryCsv(results.back(),
                            options.out_dir + "/history_" + bench::ToString(kind) + ".csv");
     if (!error.empty()) {
-      std::cerr << "error: " << bench::ToString(kind) << " run: " << error << "\n"
-                << "the record so far (" << results.back().control_steps << " steps) is kept in "
+      std::cerr << "the record so far (" << results.back().control_steps << " steps) is kept in "
                 << options.out_dir << "\n";
     }
   }

@@ -49,12 +49,15 @@ std::string Run::CheckHealth(bool running) {
   return "";
 }
 
-void Run::StopAll() {
+void Run::StopAll(bool failed) {
   recorder_.SendStop();
   // DDS nodes leave on the stop command; the rest (servo emulator, candump) on SIGTERM; the
   // split placement's guest on its stop file, so that it stops its servos, gateway and candump.
+  // After a failure a node may be stuck on what failed (the bridge on a dead servo's feedback):
+  // it gets 2 s to flush its record, not 10.
+  const std::chrono::milliseconds dds_grace(failed ? 2000 : 10000);
   for (auto& p : parts_) {
-    if (p.process && p.dds) p.process->WaitExit(std::chrono::milliseconds(10000));
+    if (p.process && p.dds) p.process->WaitExit(dds_grace);
   }
   if (guest_) guest_->RequestStop();
   for (auto& p : parts_) {

@@ -12,7 +12,7 @@ const char* EnvelopeViolation(const plant::StateVector& x) {
   if (std::abs(x[plant::kBeta]) > 0.5 * kPi) return "|beta| > 90 deg";
   if (std::abs(x[plant::kMu]) > kPi) return "|mu| > 180 deg";
   if (x[plant::kH] < 0.0) return "altitude < 0 m";
-  if (x[plant::kV] < kMinEnvelopeSpeed_mps) return "V < 100 m/s";
+  if (x[plant::kV] < plant::kEnvelopeMinSpeed_mps) return "V < 100 m/s";
   return nullptr;
 }
 

@@ -24,6 +24,10 @@ enum StateIndex : int {
 
 using StateVector = Eigen::Matrix<double, kStateSize, 1>;
 
+// Below this speed the model (its hypersonic aero fits) means nothing: the envelope's floor, for
+// the loop's divergence check and the config's initial state alike.
+inline constexpr double kEnvelopeMinSpeed_mps = 100.0;
+
 // Value type: the true state of the vehicle.
 struct PlantState {
   StateVector x = StateVector::Zero();

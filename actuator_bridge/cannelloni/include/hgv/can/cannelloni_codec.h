@@ -43,6 +43,7 @@ enum class DecodeError {
   kWrongOpCode,           // not DATA
   kTruncatedFrameHeader,  // count says more frames than the bytes hold
   kLengthTooLong,         // classical len > 8 or CAN FD len > 64
+  kReservedIdBits,        // a standard (11-bit) frame with identifier bits above bit 10 set
   kTruncatedData,         // data runs past the end
   kTrailingBytes,         // bytes left after `count` frames
 };

@@ -50,6 +50,9 @@ class YamlReader {
   double Number(const std::string& key, double fallback);
   double PositiveNumber(const std::string& key, double fallback);
   double NumberIn(const std::string& key, double fallback, double min, double max);
+  // Required, in [min, max]; `what` says what the bound protects ("a vehicle's mass, kg"), so the
+  // message reads "must be in [1, 1e+07] (a vehicle's mass, kg), got 1e-300".
+  double BoundedNumber(const std::string& key, double min, double max, const std::string& what);
   std::int64_t Integer(const std::string& key, std::int64_t fallback);
   std::int64_t IntegerIn(const std::string& key, std::int64_t fallback, std::int64_t min,
                          std::int64_t max);

@@ -39,7 +39,13 @@ class TopicWriter {
                      "' (inconsistent QoS?)");
     }
   }
-  ~TopicWriter() { participant_.publisher()->delete_datawriter(writer_); }
+  // A reliable writer deleted with samples its readers have not acknowledged drops them: the last
+  // record batch a node writes as it stops (after a divergence, a stop, an error) would be lost.
+  // Bounded, so that a reader that died costs at most half a second.
+  ~TopicWriter() {
+    writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 500000000u));
+    participant_.publisher()->delete_datawriter(writer_);
+  }
   TopicWriter(const TopicWriter&) = delete;
   TopicWriter& operator=(const TopicWriter&) = delete;
 

@@ -26,7 +26,6 @@ bool Diverged(const plant::StateVector& x);
 // The first limit x breaks, as text for the report ("|alpha| > 90 deg"), or nullptr if inside.
 // Static strings: the loop may call it without allocating.
 const char* EnvelopeViolation(const plant::StateVector& x);
-inline constexpr double kMinEnvelopeSpeed_mps = 100.0;
 
 // Parameters of the plant side (value type; the state x is the caller's).
 struct PlantParams {
