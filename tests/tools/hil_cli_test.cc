@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <regex>
 #include <string>
+#include <utility>
 
 #include "support/files.h"
 
@@ -36,24 +37,28 @@ std::string Dir(const std::string& name) {
   return dir;
 }
 
-std::string Paper() { return ReadText(std::string(HGV_SOURCE_DIR) + "/config/paper.yaml"); }
+// hil_cli sim on config/paper.yaml with each (line pattern, replacement) applied, in its own folder
+// `name`.
+CliRun SimEdited(const std::string& name,
+                 std::initializer_list<std::pair<std::string, std::string>> edits) {
+  const std::string dir = Dir(name);
+  std::string text = ReadText(std::string(HGV_SOURCE_DIR) + "/config/paper.yaml");
+  for (const auto& [pattern, replacement] : edits) {
+    text = std::regex_replace(text, std::regex("\n  " + pattern), "\n  " + replacement);
+  }
+  WriteText(dir + "/s.yaml", text);
+  return Sim(dir + "/s.yaml", dir + "/out");
+}
 
 TEST(HilCliSim, ACompleteRunExitsZero) {
-  const std::string dir = Dir("complete");
-  WriteText(dir + "/s.yaml", std::regex_replace(Paper(), std::regex("\n  duration_s: [^\n]*"),
-                                                "\n  duration_s: 0.5"));
-  const CliRun r = Sim(dir + "/s.yaml", dir + "/out");
+  const CliRun r = SimEdited("complete", {{"duration_s: [^\n]*", "duration_s: 0.5"}});
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output.find("DIVERGED"), std::string::npos) << r.output;
 }
 
 TEST(HilCliSim, ADivergedRunSaysWhenAndExitsThree) {
-  const std::string dir = Dir("diverged");
-  std::string text = std::regex_replace(Paper(), std::regex("\n  alpha_deg: 2.0"),
-                                        "\n  alpha_deg: 89.5");
-  text = std::regex_replace(text, std::regex("\n  q_degps: 0.0"), "\n  q_degps: 900.0");
-  WriteText(dir + "/s.yaml", text);
-  const CliRun r = Sim(dir + "/s.yaml", dir + "/out");
+  const CliRun r = SimEdited("diverged", {{"alpha_deg: 2.0", "alpha_deg: 89.5"},
+                                          {"q_degps: 0.0", "q_degps: 900.0"}});
   EXPECT_EQ(r.exit_code, 3) << r.output;
   for (const char* kind : {"proposed", "baseline"}) {
     EXPECT_NE(r.output.find(std::string("DIVERGED: ") + kind +
@@ -63,14 +68,11 @@ TEST(HilCliSim, ADivergedRunSaysWhenAndExitsThree) {
   }
   // No flattering 0.0000 in the table for a run that did not fly.
   EXPECT_EQ(r.output.find("0.0000"), std::string::npos) << r.output;
-  EXPECT_TRUE(fs::exists(dir + "/out/summary.json"));
+  EXPECT_TRUE(fs::exists(fs::temp_directory_path() / "hgv_cli_diverged/out/summary.json"));
 }
 
 TEST(HilCliSim, AWrongConfigExitsTwoNamingTheKey) {
-  const std::string dir = Dir("wrong");
-  WriteText(dir + "/s.yaml", std::regex_replace(Paper(), std::regex("\n  V_mps: [^\n]*"),
-                                                "\n  V_mps: -5"));
-  const CliRun r = Sim(dir + "/s.yaml", dir + "/out");
+  const CliRun r = SimEdited("wrong", {{"V_mps: [^\n]*", "V_mps: -5"}});
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("initial_state.V_mps"), std::string::npos) << r.output;
 }
