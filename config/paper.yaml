@@ -87,8 +87,9 @@ controller:                   # shared by both controllers: the comparison is fa
   k1: 4.0
   k2: 4.0
   r2: 0.8
-  r1_rule: paper              # paper: r1 = 2 r2/(2 - r2) as printed; homogeneous: r1 = r2/(2 - r2),
-                              # the exponent for which (37) is homogeneous, hence finite-time
+  r1_rule: homogeneous        # homogeneous: r1 = r2/(2 - r2), the exponent for which (37) is
+                              # homogeneous, hence finite-time (NOTES.md erratum 13); paper:
+                              # r1 = 2 r2/(2 - r2) as printed, accepted only for r2 < 2/3 (r1 < 1)
   eta1: 2.0
   eta2: 0.5
   r3: 0.8

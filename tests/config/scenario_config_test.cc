@@ -58,6 +58,7 @@ TEST(ScenarioConfig, PaperFileCarriesNotesDefaults) {
   EXPECT_NEAR(c.faults[2].bias_rad.end_value, -10.0 * kDeg, 1e-12);
   EXPECT_NEAR(c.noise.attitude_std_rad, 0.1 * kDeg, 1e-15);
   EXPECT_DOUBLE_EQ(c.gains.r2, 0.8);
+  EXPECT_EQ(c.gains.r1_rule, control::R1Rule::kHomogeneous);  // NOTES.md erratum 13
   EXPECT_DOUBLE_EQ(c.gains.observer.l6, 4.0);
   ASSERT_EQ(c.reference.channel[0].size(), 4u);
   EXPECT_NEAR(c.reference.channel[0][1].value_rad, 10.0 * kDeg, 1e-15);
@@ -127,6 +128,15 @@ std::string ErrorExtending(const std::string& differences) {
     return e.what();
   }
   return "";
+}
+
+TEST(ScenarioConfig, PaperExponentRuleNeedsR2BelowTwoThirds) {
+  // r2 = 0.8 by the printed rule: r1 = 1.6/1.2 = 1.333, outside the proof of (34).
+  ExpectRejected(Edit("  r1_rule: homogeneous", "  r1_rule: paper"),
+                 {"test.yaml", "controller.r1_rule = paper", "r1 = 2 r2/(2 - r2) = 1.33", "0 < r1 < 1"});
+  // r2 = 0.6: r1 = 1.2/1.4 = 0.857, accepted.
+  const ScenarioConfig c = Extending("controller: {r1_rule: paper, r2: 0.6}\n");
+  EXPECT_NEAR(c.gains.r1(), 6.0 / 7.0, 1e-15);
 }
 
 TEST(ScenarioConfig, ExtendsMergesMappingsAndReplacesListsAndScalars) {

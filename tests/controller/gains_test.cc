@@ -30,7 +30,35 @@ TEST(ValidateGains, DefaultsPass) {
   EXPECT_LT(4.0 * g.observer.L1, g.observer.l3);
   EXPECT_LT(4.0 * g.observer.L2, g.observer.l6);
   EXPECT_NO_THROW(ValidateGains(g));
-  EXPECT_DOUBLE_EQ(g.r1(), 2.0 * 0.8 / 1.2);  // the paper's r1 = 2 r2/(2 - r2) = 1.333
+  // The homogeneous rule by default (NOTES.md erratum 13): r1 = r2/(2 - r2) = 0.8/1.2 = 2/3.
+  EXPECT_EQ(g.r1_rule, R1Rule::kHomogeneous);
+  EXPECT_NEAR(g.r1(), 2.0 / 3.0, 1e-15);
+}
+
+TEST(ValidateGains, R1RulesByHand) {
+  ControllerGains g;
+  g.r2 = 0.5;  // homogeneous: 0.5/1.5 = 1/3; paper: 1/1.5 = 2/3
+  EXPECT_NEAR(g.r1(), 1.0 / 3.0, 1e-15);
+  g.r1_rule = R1Rule::kPaper;
+  EXPECT_NEAR(g.r1(), 2.0 / 3.0, 1e-15);
+  EXPECT_EQ(Rejection(g), "");
+  g.r2 = 0.6;  // paper: 1.2/1.4 = 6/7, still inside (0, 1)
+  EXPECT_NEAR(g.r1(), 6.0 / 7.0, 1e-15);
+  EXPECT_EQ(Rejection(g), "");
+}
+
+TEST(ValidateGains, PaperRuleOutsideTheProofIsRejectedNamingTheRule) {
+  ControllerGains g;
+  g.r1_rule = R1Rule::kPaper;  // r2 = 0.8: r1 = 1.6/1.2 = 4/3 > 1
+  const std::string msg = Rejection(g, "scenario.controller");
+  EXPECT_NE(msg.find("scenario.controller.r1_rule = paper"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("r1 = 2 r2/(2 - r2) = 1.333333333"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("0 < r1 < 1"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("r2 < 2/3"), std::string::npos) << msg;
+  g.r2 = 0.7;  // just above 2/3: r1 = 1.4/1.3 = 1.077
+  EXPECT_NE(Rejection(g).find("r1 = 2 r2/(2 - r2) = 1.076923"), std::string::npos) << Rejection(g);
+  g.r1_rule = R1Rule::kHomogeneous;  // r1 = 0.7/1.3 = 0.538
+  EXPECT_EQ(Rejection(g), "");
 }
 
 struct Violation {

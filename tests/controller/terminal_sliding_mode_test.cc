@@ -95,7 +95,8 @@ TEST(TerminalSlidingMode, HomogeneousExponentsConvergeInFiniteTime) {
 TEST(TerminalSlidingMode, PaperExponentR1AboveOneDecaysOnlyAlgebraically) {
   // The paper's r1 = 2 r2/(2 - r2) = 1.333 > 1: on S = 0, y2 ~ |y1|^(r1/r2) = |y1|^(5/3), so
   // ||y1|| ~ t^(-3/2): the manifold is reached but y1 is not removed in finite time.
-  ControllerGains g;  // defaults: R1Rule::kPaper
+  ControllerGains g;
+  g.r1_rule = R1Rule::kPaper;  // not a valid gain set (ValidateGains), which the law does not need
   ASSERT_NEAR(g.r1(), 4.0 / 3.0, 1e-15);
   const Trace paper = Simulate(g, 1e-4, 20.0, 3);
   Print("paper r1", paper);

@@ -45,8 +45,8 @@ struct DifferentiatorGains {
 // Exponent r1 of the manifold (29). The paper prints r1 = 2 r2/(2 - r2) (> 1 for r2 > 2/3), but the
 // reduced dynamics (37) are homogeneous of negative degree, hence finite-time stable, only for
 // r1 = r2/(2 - r2) (Bhat and Bernstein 2005); with the paper's r1 the tracking error on S = 0
-// decays algebraically, not in finite time. The paper's rule is the default so that results compare
-// with it.
+// decays algebraically, not in finite time, and the proof of (34) needs 0 < r1 < 1 as well: the
+// homogeneous rule is the default; the printed one stays available for r2 < 2/3 (NOTES.md item 13).
 enum class R1Rule {
   kPaper,        // r1 = 2 r2 / (2 - r2)
   kHomogeneous,  // r1 = r2 / (2 - r2)
@@ -54,7 +54,7 @@ enum class R1Rule {
 
 struct ControllerGains {
   double k1 = 4.0, k2 = 4.0;
-  double r2 = 0.8;  // r1 = 2 r2 / (2 - r2)
+  double r2 = 0.8;  // r1 from r1_rule
   double eta1 = 2.0, eta2 = 0.5;
   double r3 = 0.8;
   ObserverGains observer;
@@ -62,13 +62,14 @@ struct ControllerGains {
   Dz2Source dz2_source = Dz2Source::kFixedTimeDifferentiator;
   // false: the comparison "FTC without fixed-time observer" (z2 = z4 = dz2/dt = 0, NOTES.md).
   bool use_observer = true;
-  R1Rule r1_rule = R1Rule::kPaper;
+  R1Rule r1_rule = R1Rule::kHomogeneous;
 
   double r1() const { return (r1_rule == R1Rule::kPaper ? 2.0 : 1.0) * r2 / (2.0 - r2); }
 };
 
 // Throws std::invalid_argument naming the offending gain if condition (23) or the ranges of
-// (29)-(30) are violated (k > 0, 0 < r2, r3 < 1, p > 1, ...). `where` prefixes the message
+// (29)-(30) are violated (k > 0, 0 < r1, r2, r3 < 1, p > 1, ...); an r1 outside (0, 1) is
+// reported against r1_rule, the key that chose it. `where` prefixes the message
 // (e.g. the config path "controller.observer").
 void ValidateGains(const ControllerGains& gains, const std::string& where = "controller");
 
