@@ -195,10 +195,9 @@ const ControllerOutput& FtcController::Step(const ControllerInput& input, double
   }
 
   // a and b of (18); alpha_dot and beta_dot for dg1/dt from x1' = g1 x2 + Delta_1 (eq. (16)).
-  const Eigen::Vector3d x1_dot = g1 * x2 + z2;
-  const Eigen::Matrix3d g1_dot = NominalModel::G1Dot(x1[1], x1[2], x1_dot[1], x1_dot[2]);
-  const Eigen::Vector3d a = g1_dot * x2 + g1 * model_.F2(x1, x2, in_.air_data) - ref.x1d_ddot;
-  const Eigen::Matrix3d b = g1 * model_.G2(in_.air_data, x1[1]);
+  const NominalModel::Known known = model_.KnownDynamics(x1, x2, in_.air_data, g1 * x2 + z2);
+  const Eigen::Vector3d a = known.a0 - ref.x1d_ddot;
+  const Eigen::Matrix3d& b = known.b;
 
   // Manifold (29) and law (30).
   const TerminalSlidingMode::Terms tsm = law_.Evaluate(y1, y2 + z2);

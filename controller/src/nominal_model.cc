@@ -50,18 +50,42 @@ Eigen::Vector3d NominalModel::F2(const Eigen::Vector3d& x1, const Eigen::Vector3
   const double alpha_deg =
       std::clamp(x1[1] * kRadToDeg, validity_.alpha_min_deg, validity_.alpha_max_deg);
   const plant::AeroTerms t = plant::WingedConeTerms(mach, alpha_deg);
+  const plant::ZeroDeflectionMoments zero = plant::WingedConeZeroDeflectionMoments(mach, alpha_deg);
   const double beta = x1[2];
   const double p = x2[0], q = x2[1], r = x2[2];
   const double b = params_.span_m, c = params_.chord_m;
   const double two_v = 2.0 * air.V_mps;
   const double qs = air.dynamic_pressure_Pa * params_.ref_area_m2;
-  const double Cl = t.Clb * beta + t.Clp * p * b / two_v;
-  const double Cm = t.Cma + t.Cmq * q * c / two_v;
-  const double Cn = t.Cnb * beta + t.Cnr * r * b / two_v;
+  const double Cl = zero.Cl0 + t.Clb * beta + t.Clp * p * b / two_v;
+  const double Cm = zero.Cm0 + t.Cma + t.Cmq * q * c / two_v;
+  const double Cn = zero.Cn0 + t.Cnb * beta + t.Cnr * r * b / two_v;
   const double Ixx = params_.Ixx_kgm2, Iyy = params_.Iyy_kgm2, Izz = params_.Izz_kgm2;
   return Eigen::Vector3d((qs * b * Cl + (Iyy - Izz) * q * r) / Ixx,
                          (qs * c * Cm + (Izz - Ixx) * p * r) / Iyy,
                          (qs * b * Cn + (Ixx - Iyy) * p * q) / Izz);
+}
+
+NominalModel::Known NominalModel::KnownDynamics(const Eigen::Vector3d& x1,
+                                               const Eigen::Vector3d& x2,
+                                               const plant::AirData& air,
+                                               const Eigen::Vector3d& x1_dot) const {
+  const Eigen::Matrix3d g1 = G1(x1[1], x1[2]);
+  const Eigen::Matrix3d g1_dot = G1Dot(x1[1], x1[2], x1_dot[1], x1_dot[2]);
+  return {g1_dot * x2 + g1 * F2(x1, x2, air), g1 * G2(air, x1[1])};
+}
+
+Eigen::Vector3d NominalModel::Delta1(const Eigen::Vector3d& x1, const Eigen::Vector3d& x2,
+                                     const Eigen::Vector3d& x1_dot) {
+  return x1_dot - G1(x1[1], x1[2]) * x2;
+}
+
+Eigen::Vector3d NominalModel::Delta3(const Eigen::Vector3d& x1, const Eigen::Vector3d& x2,
+                                     const plant::AirData& air, const Eigen::Vector3d& x1_dot,
+                                     const Eigen::Vector3d& x2_dot,
+                                     const Eigen::Vector3d& u) const {
+  const Known k = KnownDynamics(x1, x2, air, x1_dot);
+  const Eigen::Matrix3d g1_dot = G1Dot(x1[1], x1[2], x1_dot[1], x1_dot[2]);
+  return G1(x1[1], x1[2]) * x2_dot + g1_dot * x2 - k.a0 - k.b * u;
 }
 
 }  // namespace hgv::control

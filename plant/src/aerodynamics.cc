@@ -99,6 +99,13 @@ double WingedConeClDaPerDeg(double M, double a) {
   return 2.0 * (1.170E-04 + 2.794E-08 * a * M);
 }
 
+ZeroDeflectionMoments WingedConeZeroDeflectionMoments(double M, double a) {
+  const ElevonTerms elevon = WingedConeElevon(M, a, 0.0);  // RE = LE = 0
+  const RudderTerms rudder = WingedConeRudder(M, a, 0.0);
+  // C_l has no surface term but Cl_da da, zero at da = 0.
+  return {0.0, 2.0 * elevon.Cm_e, rudder.Cn_r};
+}
+
 AeroCoefficients WingedConeCoefficients(double mach, double alpha_rad, double beta_rad,
                                         const Eigen::Vector3d& body_rates_radps, double V_mps,
                                         double span_m, double chord_m,

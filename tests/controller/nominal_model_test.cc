@@ -10,6 +10,8 @@
 
 #include "hgv/controller/ftc_controller.h"
 #include "hgv/plant/aerodynamics.h"
+#include "hgv/plant/hgv_model.h"
+#include "hgv/plant/state.h"
 #include "hgv/units.h"
 
 namespace hgv::control {
@@ -97,13 +99,31 @@ TEST_F(NominalModelAero, G2MatchesEq13AndTheNotesValues) {
   EXPECT_NEAR(model.G2(half, alpha)(1, 1), 0.5 * g2(1, 1), 1e-12);
 }
 
-TEST_F(NominalModelAero, F2AtRestIsThePitchMomentOfCma) {
-  // beta = p = q = r = 0 leaves f_q = Q S c Cma / Iyy; NOTES.md check value Cma = +0.00231.
+TEST_F(NominalModelAero, F2AtRestIsThePitchMomentAtZeroDeflection) {
+  // beta = p = q = r = 0 leaves f_q = Q S c (Cma + 2 Cm_e(0)) / Iyy (NOTES.md item 15). By hand at
+  // M 9.94, alpha 2 deg: Cm_e(0) = -5.67e-5 - 6.59e-5 (2) - 1.51e-6 (9.94) - 4.46e-6 (2)(9.94)
+  // = -2.921742e-4, so 2 Cm_e(0) = -5.843484e-4, 25 % of Cma = +0.00230966 (NOTES.md check value).
+  const double cm = 0.00230966 - 5.843484e-4;
   const Eigen::Vector3d f2 =
       model.F2(Eigen::Vector3d(0.0, alpha, 0.0), Eigen::Vector3d::Zero(), air);
   EXPECT_EQ(f2[0], 0.0);
   EXPECT_EQ(f2[2], 0.0);
-  EXPECT_NEAR(f2[1], 82.8e3 * 0.5024 * 0.8 * 0.00231 / 247.26, 0.01 * 0.31);
+  EXPECT_NEAR(f2[1], 82.8e3 * 0.5024 * 0.8 * cm / 247.26, 1e-5 * 0.24);
+}
+
+TEST_F(NominalModelAero, F2AtRestIsThePlantsPitchAccelerationAtZeroDeflection) {
+  // A second computation: the plant's own q_dot for the nominal vehicle with every surface at 0.
+  const plant::HgvModel plant_model(vehicle, plant::ModelUncertainty{});
+  plant::StateVector x = plant::StateVector::Zero();
+  x[plant::kH] = 30000.0;
+  x[plant::kV] = 3000.0;
+  for (double alpha_deg : {2.0, 4.0, 6.0}) {
+    x[plant::kAlpha] = alpha_deg * kDegToRad;
+    const plant::AirData a = plant_model.ComputeAirData(x);
+    const double q_dot = plant_model.Derivatives(x, Eigen::Vector3d::Zero())[plant::kQ];
+    const Eigen::Vector3d f2 = model.F2(x.segment<3>(plant::kMu), Eigen::Vector3d::Zero(), a);
+    EXPECT_NEAR(f2[1], q_dot, 1e-14) << alpha_deg;
+  }
 }
 
 TEST_F(NominalModelAero, F2WithSideslipAndRatesMatchesEq11) {
@@ -115,7 +135,9 @@ TEST_F(NominalModelAero, F2WithSideslipAndRatesMatchesEq11) {
   const double qsb = 82.8e3 * 0.5024 * b;
   const double fp = qsb * (Clb * beta + Clp * p * b / (2 * V)) / 65.12;
   // Iyy = Izz: no gyroscopic roll term, but (Izz - Ixx) p r and (Ixx - Iyy) p q remain.
-  const double fq = (qsb * (Cma + Cmq * q * c / (2 * V)) + (247.26 - 65.12) * p * r) / 247.26;
+  const double Cm0 = -5.843484e-4;  // 2 Cm_e(0), by hand in F2AtRestIsThePitchMomentAtZeroDeflection
+  const double fq =
+      (qsb * (Cm0 + Cma + Cmq * q * c / (2 * V)) + (247.26 - 65.12) * p * r) / 247.26;
   const double fr =
       (qsb * (Cnb * beta + Cnr * r * b / (2 * V)) + (65.12 - 247.26) * p * q) / 247.26;
   const Eigen::Vector3d f2 =

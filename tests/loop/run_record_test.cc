@@ -1,6 +1,6 @@
 // The run record against hand computation: sigma of eq. (44) on a short series, the history's
-// decimation, the measured saturation at its tolerance edges, and Delta_3 "true" on the nominal
-// vehicle at rest (nothing the nominal model does not explain: zero).
+// decimation, the measured saturation at its tolerance edges, and the "true" Delta_1, Delta_3 against
+// the controller's nominal model (a perfect model leaves no Delta_3).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -80,20 +80,51 @@ TEST(MeasuredSaturation, UnquantizedPositionsHaveNoTolerance) {
   EXPECT_EQ(sat.record()[0].rate_limited_s, 0.0);
 }
 
-TEST(Delta3Truth, ZeroOnTheNominalVehicleWithNoDeflection) {
+// A perfect model (the plant flies the nominal vehicle), no faults, the surfaces where commanded:
+// everything in the motion is explained by the controller's nominal model, so Delta_3 is zero to
+// round-off, including at alpha 6 deg, where the zero-deflection elevon moment 2 Cm_e(0) is 40
+// times Cma (a nominal f2 without it leaves ~0.1 rad/s^2 there), and with sideslip, rates and
+// commands on all three surfaces (the fits are linear in each deflection).
+TEST(DeltaTruth, PerfectModelWithoutFaultsLeavesNoDelta3) {
   const plant::HgvModel truth(plant::VehicleParams{}, plant::ModelUncertainty{});
-  const Delta3Truth delta3(truth, plant::VehicleParams{}, plant::AeroValidity{});
-  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
-  EXPECT_EQ(delta3.Evaluate(PaperInitialState(), zero, zero), zero);
+  const DeltaTruth deltas(truth, plant::VehicleParams{}, plant::AeroValidity{});
+  for (double alpha_deg : {2.0, 4.0, 6.0, 10.0}) {
+    plant::StateVector x = PaperInitialState();
+    x[plant::kAlpha] = alpha_deg * kDegToRad;
+    x[plant::kMu] = 0.1;
+    x[plant::kBeta] = 0.5 * kDegToRad;
+    x[plant::kP] = 0.05;
+    x[plant::kQ] = -0.02;
+    x[plant::kR] = 0.03;
+    const Eigen::Vector3d u(1.5 * kDegToRad, -4.0 * kDegToRad, 2.0 * kDegToRad);
+    const Eigen::Vector3d d3 = deltas.Evaluate(x, u, u).delta3;
+    // The terms that cancel are of order g2 u ~ 0.3 rad/s^2: round-off is ~1e-16 of that.
+    EXPECT_LT(d3.norm(), 1e-13) << "alpha " << alpha_deg << " deg: " << d3.transpose();
+  }
 }
 
-TEST(Delta3Truth, AScaledRollMomentIsSeenThroughG1) {
+TEST(DeltaTruth, Delta1IsThePlantsF1) {
+  // Delta_1 = x1_dot - g1 x2 (16) against the plant's own f1 of eq. (7), computed separately.
+  plant::ModelUncertainty u;
+  u.mass_factor = 0.8;
+  const plant::HgvModel truth(plant::VehicleParams{}, u);
+  const DeltaTruth deltas(truth, plant::VehicleParams{}, plant::AeroValidity{});
+  plant::StateVector x = PaperInitialState();
+  x[plant::kBeta] = 1.0 * kDegToRad;
+  x[plant::kP] = 0.04;
+  const Eigen::Vector3d d(0.01, -0.05, 0.02);
+  const Eigen::Vector3d expected = truth.TrueDelta1(x, d);
+  const Eigen::Vector3d got = deltas.Evaluate(x, d, d).delta1;
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(got[i], expected[i], 1e-14) << i;
+}
+
+TEST(DeltaTruth, AScaledRollMomentIsSeenThroughG1) {
   // Only C_l perturbed: x2_dot differs in p only, so Delta_3 = g1 [dp_dot, 0, 0]^T.
   plant::ModelUncertainty u;
   u.Cl_factor = 1.2;
   const plant::HgvModel truth(plant::VehicleParams{}, u);
   const plant::HgvModel nominal(plant::VehicleParams{}, plant::ModelUncertainty{});
-  const Delta3Truth delta3(truth, plant::VehicleParams{}, plant::AeroValidity{});
+  const DeltaTruth deltas(truth, plant::VehicleParams{}, plant::AeroValidity{});
   plant::StateVector x = PaperInitialState();
   x[plant::kBeta] = 1.0 * kDegToRad;  // a sideslip gives a roll moment C_l(beta)
   const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
@@ -103,7 +134,7 @@ TEST(Delta3Truth, AScaledRollMomentIsSeenThroughG1) {
   // taken from the nominal model rather than retyped: its own test checks it against (9).
   const Eigen::Vector3d expected =
       control::NominalModel::G1(x[plant::kAlpha], x[plant::kBeta]).col(0) * dp;
-  const Eigen::Vector3d got = delta3.Evaluate(x, zero, zero);
+  const Eigen::Vector3d got = deltas.Evaluate(x, zero, zero).delta3;
   for (int i = 0; i < 3; ++i)
     EXPECT_NEAR(got[i], expected[i], 1e-12 * (1.0 + std::abs(expected[i])));
 }

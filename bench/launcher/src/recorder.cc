@@ -11,7 +11,7 @@ Recorder::Recorder(const bench::ScenarioConfig& config, const bench::BenchConfig
     : config_(config),
       bench_(bench),
       truth_(config.vehicle, config.uncertainty, config.aero_validity),
-      delta3_(truth_, config.vehicle, config.aero_validity),
+      deltas_(truth_, config.vehicle, config.aero_validity),
       dt_s_(config.steps.control_period_s),
       position_resolution_rad_(position_resolution_rad),
       participant_(bench.dds.qos_profiles, bench.dds.participant_profile, domain_id, "launcher"),
@@ -114,14 +114,13 @@ void Recorder::Join() {
       s.x1_measured_rad = dds::ToVector(xs.attitude_measured_rad());
       s.command_rad = dds::ToVector(es.command_rad());
       s.delta1_hat = dds::ToVector(es.delta1_hat());
-      s.delta1_true = dds::ToVector(xs.delta1_true());
       s.delta3_hat = dds::ToVector(es.delta3_hat());
       s.sliding_S = dds::ToVector(es.sliding_S());
       for (int i = 0; i < 3; ++i) {
         // The fault the servos applied over the previous step (as the MIL runner records it).
         s.fault[i] = actuator::Evaluate(config_.faults[i], k > 0 ? s.t_s - dt_s_ : 0.0);
       }
-      record_->AddHistory(s, truth_, delta3_);
+      record_->AddHistory(s, truth_, deltas_);
     }
     pending_x_.erase(xi);
     pending_e_.erase(ei);

@@ -7,22 +7,19 @@
 
 namespace hgv::loop {
 
-Delta3Truth::Delta3Truth(const plant::HgvModel& truth, const plant::VehicleParams& nominal,
-                         const plant::AeroValidity& validity)
-    : truth_(truth),
-      nominal_plant_(nominal, plant::ModelUncertainty{}, validity),
-      nominal_controller_(nominal, validity) {}
+DeltaTruth::DeltaTruth(const plant::HgvModel& truth, const plant::VehicleParams& nominal,
+                       const plant::AeroValidity& validity)
+    : truth_(truth), nominal_(nominal, validity) {}
 
-Eigen::Vector3d Delta3Truth::Evaluate(const plant::StateVector& x,
-                                      const Eigen::Vector3d& deflection_rad,
-                                      const Eigen::Vector3d& command_rad) const {
-  const Eigen::Vector3d x2_dot_true = truth_.Derivatives(x, deflection_rad).segment<3>(plant::kP);
-  const Eigen::Vector3d x2_dot_nominal =
-      nominal_plant_.Derivatives(x, Eigen::Vector3d::Zero()).segment<3>(plant::kP);
+DeltaTruth::Deltas DeltaTruth::Evaluate(const plant::StateVector& x,
+                                        const Eigen::Vector3d& deflection_rad,
+                                        const Eigen::Vector3d& command_rad) const {
+  const plant::StateVector dx = truth_.Derivatives(x, deflection_rad);
+  const Eigen::Vector3d x1 = x.segment<3>(plant::kMu), x2 = x.segment<3>(plant::kP);
+  const Eigen::Vector3d x1_dot = dx.segment<3>(plant::kMu);
   const plant::AirData air = truth_.ComputeAirData(x);
-  const Eigen::Matrix3d g2 = nominal_controller_.G2(air, x[plant::kAlpha]);
-  const Eigen::Matrix3d g1 = control::NominalModel::G1(x[plant::kAlpha], x[plant::kBeta]);
-  return g1 * (x2_dot_true - x2_dot_nominal - g2 * command_rad);
+  return {control::NominalModel::Delta1(x1, x2, x1_dot),
+          nominal_.Delta3(x1, x2, air, x1_dot, dx.segment<3>(plant::kP), command_rad)};
 }
 
 MeasuredSaturation::MeasuredSaturation(const actuator::ServoParams& servo, double control_period_s,
@@ -66,7 +63,7 @@ void RunRecorder::AddStep(const Eigen::Vector3d& x1_true_rad, const Eigen::Vecto
 }
 
 void RunRecorder::AddHistory(const StepSignals& in, const plant::HgvModel& truth,
-                             const Delta3Truth& delta3) {
+                             const DeltaTruth& deltas) {
   bench::HistorySample s;
   s.t_s = in.t_s;
   s.x1_true = in.x.segment<3>(plant::kMu);
@@ -76,9 +73,10 @@ void RunRecorder::AddHistory(const StepSignals& in, const plant::HgvModel& truth
   s.command_rad = in.command_rad;
   s.deflection_rad = in.deflection_rad;
   s.delta1_hat = in.delta1_hat;
-  s.delta1_true = in.delta1_true;
   s.delta3_hat = in.delta3_hat;
-  s.delta3_true = delta3.Evaluate(in.x, in.deflection_rad, in.command_rad);
+  const DeltaTruth::Deltas truth_deltas = deltas.Evaluate(in.x, in.deflection_rad, in.command_rad);
+  s.delta1_true = truth_deltas.delta1;
+  s.delta3_true = truth_deltas.delta3;
   s.sliding_S = in.sliding_S;
   for (int i = 0; i < 3; ++i) {
     s.fault_gain[i] = in.fault[i].gain;

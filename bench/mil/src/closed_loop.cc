@@ -21,7 +21,7 @@ RunOptions DefaultRunOptions(const ScenarioConfig& config, ControllerKind contro
 RunResult RunClosedLoop(const ScenarioConfig& config, const RunOptions& options) {
   loop::PlantStepper plant(PlantParamsOf(config, options.noise_seed, options.uncertainty));
   loop::ControllerStepper controller(ControllerParamsOf(config), options.controller);
-  const loop::Delta3Truth delta3(plant.truth(), config.vehicle, config.aero_validity);
+  const loop::DeltaTruth deltas(plant.truth(), config.vehicle, config.aero_validity);
   actuator::ActuatorSet actuators(config.servo, config.faults);
   actuators.Reset(Eigen::Vector3d::Zero());
 
@@ -45,9 +45,9 @@ RunResult RunClosedLoop(const ScenarioConfig& config, const RunOptions& options)
                    plant.AeroClamped(x, air, deflection), out.non_finite_replaced);
     if (record.HistoryDue(static_cast<std::uint64_t>(k))) {
       record.AddHistory({t, x, controller.x1d(), m.attitude_rad, out.command_rad, deflection,
-                         out.delta1_hat, plant.truth().TrueDelta1(x, deflection), out.delta3_hat,
-                         out.sliding_S, actuators.applied_faults()},
-                        plant.truth(), delta3);
+                         out.delta1_hat, out.delta3_hat, out.sliding_S,
+                         actuators.applied_faults()},
+                        plant.truth(), deltas);
     }
     const auto positions = [&actuators, &out](double tj, double h) {
       return actuators.Step(out.command_rad, tj, h);

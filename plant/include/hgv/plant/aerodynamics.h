@@ -37,6 +37,15 @@ struct RudderTerms {
 RudderTerms WingedConeRudder(double mach, double alpha_deg, double deflection_deg);
 double WingedConeClDaPerDeg(double mach, double alpha_deg);
 
+// The moment coefficients the surfaces give at zero deflection (all three at 0 deg): C_l, C_m, C_n
+// of structure (5) less their beta, damping and deflection-proportional parts. Only the elevons
+// have one (2 Cm_e(0)); the rudder's and the aileron's vanish at zero. A known nominal term that
+// eq. (11), read literally, leaves out (NOTES.md item 15). Unclamped, like WingedConeTerms.
+struct ZeroDeflectionMoments {
+  double Cl0, Cm0, Cn0;
+};
+ZeroDeflectionMoments WingedConeZeroDeflectionMoments(double mach, double alpha_deg);
+
 // Total coefficients of structure (5).
 struct AeroCoefficients {
   double CL, CD, CY, Cl, Cm, Cn;

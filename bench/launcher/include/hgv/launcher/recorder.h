@@ -68,7 +68,7 @@ class Recorder {
   const bench::ScenarioConfig& config_;
   const bench::BenchConfig& bench_;
   plant::HgvModel truth_;
-  loop::Delta3Truth delta3_;
+  loop::DeltaTruth deltas_;
   double dt_s_;
   std::array<double, 3> position_resolution_rad_;
 

@@ -49,22 +49,26 @@ struct RunResult {
 
 namespace hgv::loop {
 
-// Delta_3 "as the observer sees it", for the plots: the part of dx2/dt the nominal model does not
-// explain, mapped by g1 (Delta_3 = g1 Delta_2, eqs. (16)-(18)): model mismatch, actuator faults and
-// the actuator lag together:
-//   Delta_3 = g1(alpha, beta) (x2_dot_true(x, d) - x2_dot_nominal(x, 0) - g2(air, alpha) u)
-class Delta3Truth {
+// Delta_1 and Delta_3 "as the observers see them", for the histories and plots: what the
+// controller's own nominal model (control::NominalModel, the functions its law uses) does not
+// explain of the true motion, at the true state and air data:
+//   Delta_1 = x1_dot_true - g1 x2                                       (16)
+//   Delta_3 = g1 x2_dot_true + dg1/dt x2 - (dg1/dt x2 + g1 f2) - g1 g2 u  (17)-(18)
+// i.e. model mismatch, actuator faults and the actuator lag (d differs from u) together.
+class DeltaTruth {
  public:
   // truth: the model the plant flies; nominal: the vehicle the controller knows.
-  Delta3Truth(const plant::HgvModel& truth, const plant::VehicleParams& nominal,
-              const plant::AeroValidity& validity);
-  Eigen::Vector3d Evaluate(const plant::StateVector& x, const Eigen::Vector3d& deflection_rad,
-                           const Eigen::Vector3d& command_rad) const;
+  DeltaTruth(const plant::HgvModel& truth, const plant::VehicleParams& nominal,
+             const plant::AeroValidity& validity);
+  struct Deltas {
+    Eigen::Vector3d delta1, delta3;
+  };
+  Deltas Evaluate(const plant::StateVector& x, const Eigen::Vector3d& deflection_rad,
+                  const Eigen::Vector3d& command_rad) const;
 
  private:
   const plant::HgvModel& truth_;
-  plant::HgvModel nominal_plant_;
-  control::NominalModel nominal_controller_;
+  control::NominalModel nominal_;
 };
 
 // What one control step shows, wherever it was measured (in process, or joined from DDS).
@@ -72,7 +76,7 @@ struct StepSignals {
   double t_s = 0.0;
   plant::StateVector x;  // true state x_k
   Eigen::Vector3d x1d_rad, x1_measured_rad, command_rad, deflection_rad;
-  Eigen::Vector3d delta1_hat, delta1_true, delta3_hat, sliding_S;
+  Eigen::Vector3d delta1_hat, delta3_hat, sliding_S;
   std::array<actuator::AppliedFault, 3> fault{};  // as the servos applied it over the last step
 };
 
@@ -113,7 +117,7 @@ class RunRecorder {
   bool HistoryDue(std::uint64_t k) const {
     return params_.record_history && static_cast<long>(k) % record_every_ == 0;
   }
-  void AddHistory(const StepSignals& s, const plant::HgvModel& truth, const Delta3Truth& delta3);
+  void AddHistory(const StepSignals& s, const plant::HgvModel& truth, const DeltaTruth& deltas);
 
   std::uint64_t control_steps() const { return result_.control_steps; }
   // The record so far, with the saturation and the end of the run as the caller saw them.
