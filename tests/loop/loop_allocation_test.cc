@@ -44,7 +44,7 @@ TEST(LoopAllocation, PlantAndControllerStepsAndTheRecordAllocateNothing) {
       const plant::AirData air = plant.AirData(x);
       const plant::Measurement m = plant.Measure(x, air);
       const control::ControllerOutput& out = controller.Step(k, m);
-      record.AddStep(x.segment<3>(plant::kMu), controller.x1d(),
+      record.AddStep(x.segment<3>(plant::kMu), controller.x1d(), out.command_rad,
                      plant.AeroClamped(x, air, deflection), out.non_finite_replaced);
       saturation.Add(k, deflection);
       inside = plant.Advance(

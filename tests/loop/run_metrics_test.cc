@@ -26,6 +26,28 @@ TEST(Sigma, SineHasRmsAmplitudeOverRootTwo) {
   EXPECT_EQ(acc.samples(), n);
 }
 
+TEST(Chatter, AlternatingCommandByHand) {
+  // u = 0, +1, -1, +1 deg on the aileron: differences +1, -2, +2 deg; RMS sqrt(9/3) = sqrt(3),
+  // total variation 5 deg over 0.5 s = 10 deg/s. A constant elevator has none.
+  ChatterAccumulator acc;
+  const double deg = kPi / 180.0;
+  for (double a : {0.0, 1.0, -1.0, 1.0}) acc.Add(Eigen::Vector3d(a * deg, 3.0 * deg, 0.0));
+  EXPECT_NEAR(acc.RmsStepDeg()[0], std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR(acc.TotalVariationDegps(0.5)[0], 10.0, 1e-12);
+  EXPECT_EQ(acc.RmsStepDeg()[1], 0.0);
+  EXPECT_EQ(acc.TotalVariationDegps(0.5)[2], 0.0);
+}
+
+TEST(RmsError, ByHand) {
+  RmsErrorAccumulator acc;
+  acc.Add(Eigen::Vector3d(1.0, 0.0, 2.0), Eigen::Vector3d(0.0, 0.0, 2.0));
+  acc.Add(Eigen::Vector3d(0.0, 3.0, 2.0), Eigen::Vector3d(1.0, -1.0, 2.0));
+  EXPECT_NEAR(acc.Rms()[0], 1.0, 1e-15);             // errors 1, -1
+  EXPECT_NEAR(acc.Rms()[1], std::sqrt(8.0), 1e-15);  // errors 0, 4
+  EXPECT_EQ(acc.Rms()[2], 0.0);
+  EXPECT_EQ(acc.samples(), 2);
+}
+
 TEST(Improvement, MatchesPaperArithmetic) {
   // The paper: 0.77 -> 0.45 deg is a 41.56 % improvement.
   const auto pct = ImprovementPct({0.45, 0.31, 0.26}, {0.77, 0.59, 0.51});

@@ -15,9 +15,13 @@ namespace {
 TEST(RunRecorder, SigmaOfAHandSeries) {
   RunRecorder record(bench::ControllerKind::kBaseline, {0.001, 0.01, false}, 3);
   const Eigen::Vector3d x1d(0.1, 0.2, 0.0);
-  record.AddStep(x1d + Eigen::Vector3d(0.01, 0.02, 0.0), x1d, false, 0);
-  record.AddStep(x1d + Eigen::Vector3d(-0.03, 0.0, 0.0), x1d, true, 2);
-  const bench::RunResult r = record.Result({}, false, -1.0);
+  // Commands: the aileron steps +1 deg, the elevator -2 deg, the rudder holds.
+  const Eigen::Vector3d u0(0.0, 0.0, 0.01), u1(kDegToRad, -2.0 * kDegToRad, 0.01);
+  record.AddStep(x1d + Eigen::Vector3d(0.01, 0.02, 0.0), x1d, u0, false, 0);
+  record.AddStep(x1d + Eigen::Vector3d(-0.03, 0.0, 0.0), x1d, u1, true, 2);
+  std::array<actuator::SaturationRecord, 3> sat{};
+  sat[1].rate_limited_s = 0.001;  // one of the two steps
+  const bench::RunResult r = record.Result(sat, false, -1.0);
   // sigma_i = sqrt(mean e_i^2) in degrees.
   EXPECT_NEAR(r.sigma_deg[0], std::sqrt((1e-4 + 9e-4) / 2.0) * kRadToDeg, 1e-12);
   EXPECT_NEAR(r.sigma_deg[1], std::sqrt(4e-4 / 2.0) * kRadToDeg, 1e-12);
@@ -29,14 +33,46 @@ TEST(RunRecorder, SigmaOfAHandSeries) {
   EXPECT_EQ(r.non_finite_replaced, 2u);
   EXPECT_FALSE(r.diverged);
   EXPECT_TRUE(r.history.empty());
+  // One difference: RMS = |step|; total variation |step| over 2 ms.
+  EXPECT_NEAR(r.effort.chatter_rms_deg[0], 1.0, 1e-12);
+  EXPECT_NEAR(r.effort.chatter_rms_deg[1], 2.0, 1e-12);
+  EXPECT_EQ(r.effort.chatter_rms_deg[2], 0.0);
+  EXPECT_NEAR(r.effort.total_variation_degps[1], 2.0 / 0.002, 1e-9);
+  EXPECT_DOUBLE_EQ(r.effort.rate_limited_fraction[1], 0.5);
+  EXPECT_EQ(r.effort.rate_limited_fraction[0], 0.0);
 }
 
-TEST(RunRecorder, HistoryEveryHistoryPeriod) {
-  const RunRecorder on(bench::ControllerKind::kProposed, {0.001, 0.01, true}, 100);
-  const RunRecorder off(bench::ControllerKind::kProposed, {0.001, 0.01, false}, 100);
+TEST(RunRecorder, SampleEveryHistoryPeriodHistoryOnlyWhenRecorded) {
+  RunRecorder on(bench::ControllerKind::kProposed, {0.001, 0.01, true}, 100);
+  RunRecorder off(bench::ControllerKind::kProposed, {0.001, 0.01, false}, 100);
   for (std::uint64_t k = 0; k < 30; ++k) {
-    EXPECT_EQ(on.HistoryDue(k), k % 10 == 0) << k;
-    EXPECT_FALSE(off.HistoryDue(k));
+    EXPECT_EQ(on.SampleDue(k), k % 10 == 0) << k;
+    EXPECT_EQ(off.SampleDue(k), k % 10 == 0) << k;
+  }
+  // The observer errors against the truth: on a perfect model, z2 = Delta_1 + (0.1, 0, 0) and
+  // z4 = (0, -0.2, 0) off a zero Delta_3 give RMS errors 0.1 and 0.2 in those channels.
+  const plant::HgvModel truth(plant::VehicleParams{}, plant::ModelUncertainty{});
+  const DeltaTruth deltas(truth, plant::VehicleParams{}, plant::AeroValidity{});
+  StepSignals s;
+  s.x = PaperInitialState();
+  s.x1d_rad = s.x1_measured_rad = s.command_rad = s.deflection_rad = Eigen::Vector3d::Zero();
+  s.delta1_hat = deltas.Evaluate(s.x, s.deflection_rad, s.command_rad).delta1 +
+                 Eigen::Vector3d(0.1, 0.0, 0.0);
+  s.delta3_hat = Eigen::Vector3d(0.0, -0.2, 0.0);
+  s.sliding_S = Eigen::Vector3d::Zero();
+  for (RunRecorder* r : {&on, &off}) {
+    r->AddSample(s, truth, deltas);
+    r->AddSample(s, truth, deltas);
+  }
+  const bench::RunResult a = on.Result({}, false, -1.0), b = off.Result({}, false, -1.0);
+  EXPECT_EQ(a.history.size(), 2u);
+  EXPECT_TRUE(b.history.empty());
+  for (const bench::RunResult* r : {&a, &b}) {
+    EXPECT_EQ(r->observer.samples, 2);
+    EXPECT_NEAR(r->observer.z2_rms_error_radps[0], 0.1, 1e-12);
+    EXPECT_NEAR(r->observer.z2_rms_error_radps[1], 0.0, 1e-12);
+    EXPECT_NEAR(r->observer.z4_rms_error_radps2[1], 0.2, 1e-12);
+    EXPECT_NEAR(r->observer.z4_rms_error_radps2[0], 0.0, 1e-12);
   }
 }
 

@@ -107,12 +107,12 @@ void Recorder::Join() {
     for (int i = 0; i < plant::kStateSize; ++i) s.x[i] = xs.x()[i];
     s.x1d_rad = dds::ToVector(es.x1d_rad());
     s.deflection_rad = dds::ToVector(xs.deflection_rad());
-    record_->AddStep(s.x.segment<3>(plant::kMu), s.x1d_rad, xs.aero_clamped(),
+    s.command_rad = dds::ToVector(es.command_rad());
+    record_->AddStep(s.x.segment<3>(plant::kMu), s.x1d_rad, s.command_rad, xs.aero_clamped(),
                      es.non_finite_replaced());
     saturation_->Add(k, s.deflection_rad);
-    if (record_->HistoryDue(k)) {
+    if (record_->SampleDue(k)) {
       s.x1_measured_rad = dds::ToVector(xs.attitude_measured_rad());
-      s.command_rad = dds::ToVector(es.command_rad());
       s.delta1_hat = dds::ToVector(es.delta1_hat());
       s.delta3_hat = dds::ToVector(es.delta3_hat());
       s.sliding_S = dds::ToVector(es.sliding_S());
@@ -120,7 +120,7 @@ void Recorder::Join() {
         // The fault the servos applied over the previous step (as the MIL runner records it).
         s.fault[i] = actuator::Evaluate(config_.faults[i], k > 0 ? s.t_s - dt_s_ : 0.0);
       }
-      record_->AddHistory(s, truth_, deltas_);
+      record_->AddSample(s, truth_, deltas_);
     }
     pending_x_.erase(xi);
     pending_e_.erase(ei);

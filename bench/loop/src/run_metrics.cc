@@ -22,6 +22,42 @@ std::array<double, 3> SigmaAccumulator::SigmaDeg() const {
   return s;
 }
 
+void RmsErrorAccumulator::Add(const Eigen::Vector3d& estimate, const Eigen::Vector3d& truth) {
+  const Eigen::Vector3d e = estimate - truth;
+  sum_sq_ += e.cwiseProduct(e);
+  ++n_;
+}
+
+std::array<double, 3> RmsErrorAccumulator::Rms() const {
+  std::array<double, 3> r{};
+  for (int i = 0; i < 3; ++i) r[i] = n_ > 0 ? std::sqrt(sum_sq_[i] / n_) : 0.0;
+  return r;
+}
+
+void ChatterAccumulator::Add(const Eigen::Vector3d& u) {
+  if (started_) {
+    const Eigen::Vector3d d = u - previous_;
+    sum_sq_ += d.cwiseProduct(d);
+    sum_abs_ += d.cwiseAbs();
+    ++differences_;
+  }
+  previous_ = u;
+  started_ = true;
+}
+
+std::array<double, 3> ChatterAccumulator::RmsStepDeg() const {
+  std::array<double, 3> r{};
+  for (int i = 0; i < 3; ++i)
+    r[i] = differences_ > 0 ? std::sqrt(sum_sq_[i] / differences_) * kRadToDeg : 0.0;
+  return r;
+}
+
+std::array<double, 3> ChatterAccumulator::TotalVariationDegps(double duration_s) const {
+  std::array<double, 3> r{};
+  for (int i = 0; i < 3; ++i) r[i] = duration_s > 0.0 ? sum_abs_[i] * kRadToDeg / duration_s : 0.0;
+  return r;
+}
+
 std::array<double, 3> ImprovementPct(const std::array<double, 3>& proposed,
                                      const std::array<double, 3>& baseline) {
   std::array<double, 3> pct{};

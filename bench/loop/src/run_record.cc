@@ -55,15 +55,21 @@ RunRecorder::RunRecorder(bench::ControllerKind kind, const RecordParams& params,
 }
 
 void RunRecorder::AddStep(const Eigen::Vector3d& x1_true_rad, const Eigen::Vector3d& x1d_rad,
-                          bool aero_clamped, std::uint32_t non_finite_replaced) {
+                          const Eigen::Vector3d& command_rad, bool aero_clamped,
+                          std::uint32_t non_finite_replaced) {
   sigma_.Add(x1_true_rad - x1d_rad);
+  chatter_.Add(command_rad);
   if (aero_clamped) ++result_.aero_clamped_steps;
   result_.non_finite_replaced = non_finite_replaced;
   ++result_.control_steps;
 }
 
-void RunRecorder::AddHistory(const StepSignals& in, const plant::HgvModel& truth,
-                             const DeltaTruth& deltas) {
+void RunRecorder::AddSample(const StepSignals& in, const plant::HgvModel& truth,
+                            const DeltaTruth& deltas) {
+  const DeltaTruth::Deltas truth_deltas = deltas.Evaluate(in.x, in.deflection_rad, in.command_rad);
+  z2_error_.Add(in.delta1_hat, truth_deltas.delta1);
+  z4_error_.Add(in.delta3_hat, truth_deltas.delta3);
+  if (!params_.record_history) return;
   bench::HistorySample s;
   s.t_s = in.t_s;
   s.x1_true = in.x.segment<3>(plant::kMu);
@@ -74,7 +80,6 @@ void RunRecorder::AddHistory(const StepSignals& in, const plant::HgvModel& truth
   s.deflection_rad = in.deflection_rad;
   s.delta1_hat = in.delta1_hat;
   s.delta3_hat = in.delta3_hat;
-  const DeltaTruth::Deltas truth_deltas = deltas.Evaluate(in.x, in.deflection_rad, in.command_rad);
   s.delta1_true = truth_deltas.delta1;
   s.delta3_true = truth_deltas.delta3;
   s.sliding_S = in.sliding_S;
@@ -96,6 +101,13 @@ bench::RunResult RunRecorder::Result(const std::array<actuator::SaturationRecord
   r.sigma_deg = sigma_.SigmaDeg();
   r.saturation = saturation;
   r.simulated_s = r.control_steps * params_.control_period_s;
+  r.observer = {z2_error_.Rms(), z4_error_.Rms(), z2_error_.samples()};
+  r.effort.chatter_rms_deg = chatter_.RmsStepDeg();
+  r.effort.total_variation_degps = chatter_.TotalVariationDegps(r.simulated_s);
+  for (int i = 0; i < 3; ++i) {
+    r.effort.rate_limited_fraction[i] =
+        r.simulated_s > 0.0 ? saturation[i].rate_limited_s / r.simulated_s : 0.0;
+  }
   r.diverged = diverged;
   r.diverged_at_s = diverged_at_s;
   return r;

@@ -41,10 +41,10 @@ RunResult RunClosedLoop(const ScenarioConfig& config, const RunOptions& options)
     const plant::AirData air = plant.AirData(x);
     const plant::Measurement m = plant.Measure(x, air);
     const control::ControllerOutput& out = controller.Step(static_cast<std::uint64_t>(k), m);
-    record.AddStep(x.segment<3>(plant::kMu), controller.x1d(),
+    record.AddStep(x.segment<3>(plant::kMu), controller.x1d(), out.command_rad,
                    plant.AeroClamped(x, air, deflection), out.non_finite_replaced);
-    if (record.HistoryDue(static_cast<std::uint64_t>(k))) {
-      record.AddHistory({t, x, controller.x1d(), m.attitude_rad, out.command_rad, deflection,
+    if (record.SampleDue(static_cast<std::uint64_t>(k))) {
+      record.AddSample({t, x, controller.x1d(), m.attitude_rad, out.command_rad, deflection,
                          out.delta1_hat, out.delta3_hat, out.sliding_S,
                          actuators.applied_faults()},
                         plant.truth(), deltas);

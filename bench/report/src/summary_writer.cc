@@ -35,6 +35,41 @@ const RunResult* Find(const std::vector<RunResult>& results, ControllerKind kind
   return nullptr;
 }
 
+// Observer errors per channel and command effort per surface, baseline then proposed.
+void PrintEffortTable(std::ostream& out, const RunResult* b, const RunResult* p) {
+  char line[200];
+  out << "observer RMS error        baseline (z = 0)      proposed       [mu, alpha, beta]\n";
+  for (int i = 0; i < 3; ++i) {
+    std::snprintf(line, sizeof line, "  z2 - Delta_1 %-5s    %10.3e rad/s    %10.3e rad/s\n",
+                  kChannels[i], b ? b->observer.z2_rms_error_radps[i] : NAN,
+                  p ? p->observer.z2_rms_error_radps[i] : NAN);
+    out << line;
+  }
+  for (int i = 0; i < 3; ++i) {
+    std::snprintf(line, sizeof line, "  z4 - Delta_3 %-5s    %10.3e rad/s2   %10.3e rad/s2\n",
+                  kChannels[i], b ? b->observer.z4_rms_error_radps2[i] : NAN,
+                  p ? p->observer.z4_rms_error_radps2[i] : NAN);
+    out << line;
+  }
+  out << "command effort (chatter: RMS of the command's change per control period, deg; TV: total "
+         "variation, deg/s)\n"
+         "  surface      baseline: chatter        TV  rate-lim  |  proposed: chatter        TV  "
+         "rate-lim\n";
+  for (int i = 0; i < 3; ++i) {
+    const auto cell = [i](const RunResult* r, int what) -> double {
+      if (!r) return NAN;
+      return what == 0 ? r->effort.chatter_rms_deg[i]
+                       : what == 1 ? r->effort.total_variation_degps[i]
+                                   : 100.0 * r->effort.rate_limited_fraction[i];
+    };
+    std::snprintf(line, sizeof line,
+                  "  %-9s  %19.4f  %8.1f  %6.2f %%  |  %17.4f  %8.1f  %6.2f %%\n",
+                  actuator::SurfaceName(i), cell(b, 0), cell(b, 1), cell(b, 2), cell(p, 0),
+                  cell(p, 1), cell(p, 2));
+    out << line;
+  }
+}
+
 }  // namespace
 
 nlohmann::json ControllerJson(const RunResult& r) {
@@ -49,6 +84,15 @@ nlohmann::json ControllerJson(const RunResult& r) {
                                                         : r.saturation[i].first_saturation_s)}};
   }
   j["saturation_s"] = sat;
+  // Observer quality (channels mu, alpha, beta) and command effort (surfaces aileron, elevator,
+  // rudder): NOTES.md item 15's comparison of estimate and truth.
+  j["observer"] = {{"z2_rms_error_radps", Array3(r.observer.z2_rms_error_radps)},
+                   {"z4_rms_error_radps2", Array3(r.observer.z4_rms_error_radps2)},
+                   {"samples", r.observer.samples}};
+  j["command_effort"] = {{"surfaces", {"aileron", "elevator", "rudder"}},
+                         {"chatter_rms_deg", Array3(r.effort.chatter_rms_deg)},
+                         {"total_variation_degps", Array3(r.effort.total_variation_degps)},
+                         {"rate_limited_fraction", Array3(r.effort.rate_limited_fraction)}};
   j["diverged"] = r.diverged;
   j["diverged_at_s"] = Num(r.diverged ? r.diverged_at_s : NAN);
   j["simulated_s"] = r.simulated_s;
@@ -117,6 +161,7 @@ void PrintSigmaTable(std::ostream& out, const std::vector<RunResult>& results) {
                   PaperFigures::kImprovementPct[i]);
     out << line;
   }
+  PrintEffortTable(out, b, p);
   for (const auto& r : results) {
     if (r.diverged) {
       out << "WARNING: " << ToString(r.controller) << " left the envelope at t = " << r.diverged_at_s

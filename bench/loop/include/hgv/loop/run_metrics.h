@@ -21,6 +21,35 @@ class SigmaAccumulator {
   long n_ = 0;
 };
 
+// RMS of an estimate's error per component, e.g. z2 - Delta_1 (no unit conversion).
+class RmsErrorAccumulator {
+ public:
+  void Add(const Eigen::Vector3d& estimate, const Eigen::Vector3d& truth);
+  std::array<double, 3> Rms() const;
+  long samples() const { return n_; }
+
+ private:
+  Eigen::Vector3d sum_sq_ = Eigen::Vector3d::Zero();
+  long n_ = 0;
+};
+
+// Command chatter per surface, from the command of every control period in order: the RMS of
+// u_k - u_{k-1} (deg per control period) and the total variation sum |u_k - u_{k-1}| per second of
+// run (deg/s). What wears hydraulic actuators, which a sigma does not show.
+class ChatterAccumulator {
+ public:
+  void Add(const Eigen::Vector3d& command_rad);
+  std::array<double, 3> RmsStepDeg() const;
+  // Over `duration_s` (the run's simulated time).
+  std::array<double, 3> TotalVariationDegps(double duration_s) const;
+
+ private:
+  Eigen::Vector3d previous_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d sum_sq_ = Eigen::Vector3d::Zero(), sum_abs_ = Eigen::Vector3d::Zero();
+  long differences_ = 0;
+  bool started_ = false;
+};
+
 // 100 (1 - proposed / baseline) per channel: the paper's "improved rate".
 std::array<double, 3> ImprovementPct(const std::array<double, 3>& proposed,
                                      const std::array<double, 3>& baseline);

@@ -32,6 +32,22 @@ struct HistorySample {
   double altitude_m, V_mps, mach, dynamic_pressure_Pa;
 };
 
+// How well z2, z4 track the true Delta_1, Delta_3 (DeltaTruth), per channel [mu, alpha, beta], on
+// the history instants (every history period, recorded or not). For the baseline (z = 0) this is
+// the RMS of Delta itself.
+struct ObserverQuality {
+  std::array<double, 3> z2_rms_error_radps{};   // z2 - Delta_1
+  std::array<double, 3> z4_rms_error_radps2{};  // z4 - Delta_3
+  long samples = 0;
+};
+
+// The commands' chatter per surface [aileron, elevator, rudder] and the servos' rate-limited share.
+struct CommandEffort {
+  std::array<double, 3> chatter_rms_deg{};        // RMS of u_k - u_{k-1}, deg per control period
+  std::array<double, 3> total_variation_degps{};  // sum |u_k - u_{k-1}| / run time
+  std::array<double, 3> rate_limited_fraction{};  // rate-limited time / run time
+};
+
 struct RunResult {
   ControllerKind controller;
   std::array<double, 3> sigma_deg{};  // eq. (44): [mu, alpha, beta]
@@ -42,6 +58,8 @@ struct RunResult {
   std::uint64_t control_steps = 0;
   std::uint32_t non_finite_replaced = 0;
   std::uint64_t aero_clamped_steps = 0;  // control steps in which the aero fits clamped an input
+  ObserverQuality observer;
+  CommandEffort effort;
   std::vector<HistorySample> history;
 };
 
@@ -110,14 +128,15 @@ class RunRecorder {
  public:
   RunRecorder(bench::ControllerKind kind, const RecordParams& params, std::uint64_t planned_steps);
 
-  // Every control step, in order: its term of eq. (44) and its counters.
+  // Every control step, in order: its term of eq. (44), its command (chatter) and its counters.
   void AddStep(const Eigen::Vector3d& x1_true_rad, const Eigen::Vector3d& x1d_rad,
-               bool aero_clamped, std::uint32_t non_finite_replaced);
-  // Whether step k goes into the history (then call AddHistory).
-  bool HistoryDue(std::uint64_t k) const {
-    return params_.record_history && static_cast<long>(k) % record_every_ == 0;
-  }
-  void AddHistory(const StepSignals& s, const plant::HgvModel& truth, const DeltaTruth& deltas);
+               const Eigen::Vector3d& command_rad, bool aero_clamped,
+               std::uint32_t non_finite_replaced);
+  // Whether step k is a history instant (then call AddSample): every history period, whether the
+  // history is recorded or not, since the observer-quality figures are sampled there.
+  bool SampleDue(std::uint64_t k) const { return static_cast<long>(k) % record_every_ == 0; }
+  // The observer errors at this instant, and the history sample when the history is recorded.
+  void AddSample(const StepSignals& s, const plant::HgvModel& truth, const DeltaTruth& deltas);
 
   std::uint64_t control_steps() const { return result_.control_steps; }
   // The record so far, with the saturation and the end of the run as the caller saw them.
@@ -128,6 +147,8 @@ class RunRecorder {
   RecordParams params_;
   long record_every_;
   bench::SigmaAccumulator sigma_;
+  bench::RmsErrorAccumulator z2_error_, z4_error_;
+  bench::ChatterAccumulator chatter_;
   bench::RunResult result_;
 };
 
