@@ -117,7 +117,8 @@ controller:                   # shared by both controllers: the comparison is fa
 
 controllers: [proposed, baseline]
 
-monte_carlo:                  # --monte-carlo N draws each factor uniformly in its range
+monte_carlo:                  # the headline: paired runs, each factor drawn uniformly in its range
+  runs: 200                   # the default report's count (--monte-carlo N overrides, 0 skips)
   dispersion:
     Cl_factor: [0.8, 1.2]
     Cm_factor: [0.8, 1.2]

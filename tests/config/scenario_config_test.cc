@@ -64,6 +64,12 @@ TEST(ScenarioConfig, PaperFileCarriesNotesDefaults) {
   EXPECT_NEAR(c.reference.channel[0][1].value_rad, 10.0 * kDeg, 1e-15);
   ASSERT_EQ(c.controllers.size(), 2u);
   EXPECT_DOUBLE_EQ(c.monte_carlo.Iyy.min, 0.8);
+  EXPECT_EQ(c.monte_carlo.runs, 200);  // the headline's paired runs (issue 13: at least 200)
+}
+
+TEST(ScenarioConfig, MonteCarloRunsAreCounted) {
+  ExpectRejected(Edit("  runs: 200", "  runs: 0"), {"monte_carlo.runs", "1..100000"});
+  ExpectRejected(Edit("  runs: 200", "  runs: -3"), {"monte_carlo.runs"});
 }
 
 TEST(ScenarioConfig, MissingKeyIsNamed) {

@@ -48,6 +48,29 @@ TEST(RmsError, ByHand) {
   EXPECT_EQ(acc.samples(), 2);
 }
 
+TEST(Bootstrap, MedianIntervalMatchesTheAsymptoticStandardError) {
+  // The sample's quantiles of U(0, 1), (i + 1/2)/n: the median's standard error is
+  // 1 / (2 f(m) sqrt(n)) = 1/(2 sqrt(400)) = 0.025 (f = 1), so a 95 % interval is about
+  // 0.5 +- 1.96 (0.025) = [0.451, 0.549]; the bootstrap's own spread is a few per cent of that.
+  std::vector<double> v;
+  const int n = 400;
+  for (int i = 0; i < n; ++i) v.push_back((i + 0.5) / n);
+  const Interval ci = BootstrapMedianCi(v, 0.95, 4000, 42);
+  EXPECT_NEAR(ci.low, 0.451, 0.008);
+  EXPECT_NEAR(ci.high, 0.549, 0.008);
+  // Seeded: the same seed gives the same interval, another seed a slightly different one.
+  const Interval again = BootstrapMedianCi(v, 0.95, 4000, 42);
+  EXPECT_EQ(ci.low, again.low);
+  EXPECT_EQ(ci.high, again.high);
+  const Interval other = BootstrapMedianCi(v, 0.95, 4000, 43);
+  EXPECT_TRUE(other.low != ci.low || other.high != ci.high);
+  // A constant sample has no spread.
+  const Interval flat = BootstrapMedianCi(std::vector<double>(50, 3.0), 0.95, 100, 1);
+  EXPECT_EQ(flat.low, 3.0);
+  EXPECT_EQ(flat.high, 3.0);
+  EXPECT_TRUE(std::isnan(BootstrapMedianCi({}, 0.95, 100, 1).low));
+}
+
 TEST(Improvement, MatchesPaperArithmetic) {
   // The paper: 0.77 -> 0.45 deg is a 41.56 % improvement.
   const auto pct = ImprovementPct({0.45, 0.31, 0.26}, {0.77, 0.59, 0.51});

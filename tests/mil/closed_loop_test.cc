@@ -2,6 +2,8 @@
 // channel), reproducibility, and the Monte Carlo's independence from the thread count.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "hgv/mil/closed_loop.h"
 #include "hgv/mil/monte_carlo.h"
 
@@ -69,12 +71,41 @@ TEST(MonteCarlo, ResultDoesNotDependOnThreadCount) {
       EXPECT_EQ(one.runs[i].baseline.sigma_deg[ch], two.runs[i].baseline.sigma_deg[ch]);
     }
   }
+  // The bootstrap interval is seeded from the Monte Carlo seed, not from the schedule of threads,
+  // and holds the median.
+  for (int ch = 0; ch < 3; ++ch) {
+    EXPECT_EQ(one.improvement_median_ci_pct[ch].low, two.improvement_median_ci_pct[ch].low);
+    EXPECT_EQ(one.improvement_median_ci_pct[ch].high, two.improvement_median_ci_pct[ch].high);
+    EXPECT_LE(one.improvement_median_ci_pct[ch].low, one.improvement_median_pct[ch]);
+    EXPECT_GE(one.improvement_median_ci_pct[ch].high, one.improvement_median_pct[ch]);
+  }
   // Each run draws its own dispersions inside the configured [0.8, 1.2].
   EXPECT_NE(one.runs[0].uncertainty.Cm_factor, one.runs[1].uncertainty.Cm_factor);
   for (const auto& run : one.runs) {
     EXPECT_GE(run.uncertainty.mass_factor, 0.8);
     EXPECT_LE(run.uncertainty.mass_factor, 1.2);
   }
+}
+
+// paper-attitude.yaml: its single run's factors do not cancel in the moment equations, so the
+// attitude dynamics differ from the nominal: the baseline's sigma moves against paper.yaml's.
+TEST(ClosedLoop, AttitudeScenarioDisturbsTheMomentEquations) {
+  const ScenarioConfig c =
+      LoadScenarioConfig(std::string(HGV_SOURCE_DIR) + "/config/paper-attitude.yaml");
+  EXPECT_EQ(c.name, "paper-attitude");
+  const plant::ModelUncertainty& u = c.uncertainty;
+  EXPECT_GT(std::abs(u.Cm_factor / u.Iyy_factor - 1.0), 0.2);  // 0.8/1.15
+  EXPECT_DOUBLE_EQ(c.monte_carlo.Ixx.min, 0.7);
+  ScenarioConfig shorter = c, paper = Paper();
+  shorter.duration_s = paper.duration_s = 6.0;
+  RunOptions o = DefaultRunOptions(shorter, ControllerKind::kBaseline);
+  o.record_history = false;
+  const RunResult disturbed = RunClosedLoop(shorter, o);
+  RunOptions op = DefaultRunOptions(paper, ControllerKind::kBaseline);
+  op.record_history = false;
+  const RunResult cancelling = RunClosedLoop(paper, op);
+  ASSERT_FALSE(disturbed.diverged);
+  EXPECT_GT(std::abs(disturbed.sigma_deg[1] / cancelling.sigma_deg[1] - 1.0), 0.01);
 }
 
 }  // namespace

@@ -182,6 +182,9 @@ DispersionRange ReadRange(YamlReader& m, const std::string& key) {
 }
 
 void ReadMonteCarlo(YamlReader m, MonteCarloConfig& mc) {
+  const std::uint64_t runs = m.Unsigned("runs");
+  if (runs < 1 || runs > 100000) m.Fail("runs", "must be in 1..100000");
+  mc.runs = static_cast<int>(runs);
   YamlReader d = m.Map("dispersion");
   mc.Cl = ReadRange(d, "Cl_factor");
   mc.Cm = ReadRange(d, "Cm_factor");

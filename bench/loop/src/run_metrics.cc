@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <random>
 
 #include "hgv/units.h"
 
@@ -75,6 +76,20 @@ double Percentile(std::vector<double> v, double fraction) {
   const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
   const std::size_t hi = std::min(lo + 1, v.size() - 1);
   return v[lo] + (pos - lo) * (v[hi] - v[lo]);
+}
+
+Interval BootstrapMedianCi(const std::vector<double>& v, double level, int resamples,
+                           std::uint64_t seed) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (v.empty() || resamples < 1) return {nan, nan};
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<std::size_t> pick(0, v.size() - 1);
+  std::vector<double> resample(v.size()), medians(static_cast<std::size_t>(resamples));
+  for (double& m : medians) {
+    for (double& x : resample) x = v[pick(rng)];
+    m = Percentile(resample, 0.5);
+  }
+  return {Percentile(medians, 0.5 * (1.0 - level)), Percentile(medians, 0.5 * (1.0 + level))};
 }
 
 Distribution Describe(std::vector<double> v) {

@@ -88,13 +88,42 @@ def plot_histories(folder, runs):
             save(fig, folder, "observer_" + which + ".png")
 
 
+def median_ci(folder):
+    """The 95 % bootstrap interval of the median improvement per channel, from summary.json."""
+    import json
+    try:
+        with open(os.path.join(folder, "summary.json")) as f:
+            imp = json.load(f)["monte_carlo"]["improvement_pct"]
+        return imp["median"], imp["median_ci95"]
+    except (OSError, KeyError, ValueError):
+        return None, None
+
+
 def plot_monte_carlo(folder, mc):
-    fig, axes = plt.subplots(1, 3, figsize=(11, 4))
+    """Both controllers' sigma distributions (top) and the paired improvement (bottom)."""
+    fig, axes = plt.subplots(2, 3, figsize=(12, 7))
+    median, ci = median_ci(folder)
     for i, ch in enumerate(CHANNELS):
-        data = [mc["baseline_" + ch + "_deg"], mc["proposed_" + ch + "_deg"]]
-        axes[i].boxplot(data, labels=["baseline", "proposed"], showmeans=True)
-        axes[i].set_title("sigma_%d (%s) [deg]" % (i + 1, ch))
-        axes[i].grid(True, alpha=0.3)
+        base, prop = mc["baseline_" + ch + "_deg"], mc["proposed_" + ch + "_deg"]
+        hi = max(max(base), max(prop))
+        bins = [hi * k / 40.0 for k in range(41)]
+        ax = axes[0][i]
+        ax.hist(base, bins=bins, alpha=0.55, color=STYLE["baseline"]["color"], label=LABEL["baseline"])
+        ax.hist(prop, bins=bins, alpha=0.55, color=STYLE["proposed"]["color"], label=LABEL["proposed"])
+        ax.set_title("sigma_%d (%s) [deg]" % (i + 1, ch))
+        ax.set_ylabel("runs")
+        ax.grid(True, alpha=0.3)
+        imp = [100.0 * (1.0 - p / b) if b > 0 else float("nan") for p, b in zip(prop, base)]
+        ax = axes[1][i]
+        ax.hist(imp, bins=40, color="tab:gray")
+        if median is not None:
+            ax.axvline(median[i], color="k", lw=1.5, label="median %.1f %%" % median[i])
+            ax.axvspan(ci[0][i], ci[1][i], color="tab:green", alpha=0.3,
+                       label="95 %% CI [%.1f, %.1f]" % (ci[0][i], ci[1][i]))
+            ax.legend(loc="upper left", fontsize=7)
+        ax.set_xlabel("improvement 100 (1 - proposed/baseline) [%]")
+        ax.grid(True, alpha=0.3)
+    axes[0][0].legend(loc="best", fontsize=7)
     fig.suptitle("Monte Carlo: %d paired runs" % len(mc["run"]))
     save(fig, folder, "monte_carlo_sigma.png")
 

@@ -110,6 +110,13 @@ nlohmann::json MonteCarloJson(const MonteCarloSummary& mc, std::uint64_t seed) {
   j["proposed"]["sigma_deg"] = DistributionJson(mc.proposed_sigma);
   j["baseline"]["sigma_deg"] = DistributionJson(mc.baseline_sigma);
   j["improvement_pct"]["median"] = Array3(mc.improvement_median_pct);
+  const auto& ci = mc.improvement_median_ci_pct;
+  j["improvement_pct"]["median_ci95"] = nlohmann::json::array(
+      {Array3({ci[0].low, ci[1].low, ci[2].low}), Array3({ci[0].high, ci[1].high, ci[2].high})});
+  j["improvement_pct"]["ci"] = {{"level", kConfidenceLevel},
+                                {"method", "percentile bootstrap of the median"},
+                                {"resamples", kBootstrapResamples},
+                                {"layout", "[[low mu, alpha, beta], [high mu, alpha, beta]]"}};
   j["improvement_pct"]["min"] = Array3(mc.improvement_min_pct);
   j["improvement_pct"]["max"] = Array3(mc.improvement_max_pct);
   j["win_fraction"] = Array3(mc.win_fraction);
@@ -172,18 +179,24 @@ void PrintSigmaTable(std::ostream& out, const std::vector<RunResult>& results) {
 
 void PrintMonteCarloTable(std::ostream& out, const MonteCarloSummary& mc) {
   char line[240];
-  out << "Monte Carlo, " << mc.runs.size() << " paired runs (sigma in deg)\n";
-  out << "channel   baseline median/p95    proposed median/p95   improvement median [min, max]   "
+  out << "Monte Carlo, " << mc.runs.size()
+      << " paired runs (the headline; sigma in deg; improvement per run, 95 % bootstrap CI of its "
+         "median)\n";
+  out << "channel   baseline median/p95    proposed median/p95   median improvement [95 % CI]   "
          "proposed wins\n";
   for (int i = 0; i < 3; ++i) {
     std::snprintf(line, sizeof line,
-                  "%-7s   %7.4f / %7.4f     %7.4f / %7.4f     %7.2f %% [%7.2f, %7.2f]        %5.1f %%\n",
+                  "%-7s   %7.4f / %7.4f     %7.4f / %7.4f     %7.2f %% [%6.2f, %6.2f]       %6.3f\n",
                   kChannels[i], mc.baseline_sigma[i].median, mc.baseline_sigma[i].p95,
                   mc.proposed_sigma[i].median, mc.proposed_sigma[i].p95,
-                  mc.improvement_median_pct[i], mc.improvement_min_pct[i],
-                  mc.improvement_max_pct[i], 100.0 * mc.win_fraction[i]);
+                  mc.improvement_median_pct[i], mc.improvement_median_ci_pct[i].low,
+                  mc.improvement_median_ci_pct[i].high, mc.win_fraction[i]);
     out << line;
   }
+  std::snprintf(line, sizeof line, "improvement over the runs: min %.1f / %.1f / %.1f %%, max %.1f / %.1f / %.1f %%\n",
+                mc.improvement_min_pct[0], mc.improvement_min_pct[1], mc.improvement_min_pct[2],
+                mc.improvement_max_pct[0], mc.improvement_max_pct[1], mc.improvement_max_pct[2]);
+  out << line;
   if (mc.diverged_runs > 0) out << "WARNING: " << mc.diverged_runs << " runs left the envelope\n";
 }
 

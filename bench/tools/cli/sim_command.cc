@@ -19,7 +19,7 @@ namespace {
 struct SimArgs {
   std::string config = "config/paper.yaml";
   std::string out;
-  int monte_carlo = 0;
+  int monte_carlo = -1;  // -1: the scenario's monte_carlo.runs
   std::uint64_t seed = 1;
   int threads = 0;
   bool plots = true;
@@ -50,28 +50,30 @@ int RunSim(const SimArgs& args) {
 
   nlohmann::json summary = SummaryJson(config, results, "model-in-the-loop");
   std::cout << "scenario " << config.name << " (" << args.config << "), " << config.duration_s
-            << " s, noise seed " << config.seed << ", model-in-the-loop\n";
+            << " s, model-in-the-loop\none run, noise seed " << config.seed
+            << " (one draw of the noise: judge on the Monte Carlo below)\n";
   PrintSigmaTable(std::cout, results);
 
-  if (args.monte_carlo > 0) {
+  const int mc_runs = args.monte_carlo >= 0 ? args.monte_carlo : config.monte_carlo.runs;
+  if (mc_runs > 0) {
     const int threads =
         args.threads > 0 ? args.threads : std::max(1u, std::thread::hardware_concurrency());
     const auto t1 = std::chrono::steady_clock::now();
-    const MonteCarloSummary mc = RunMonteCarlo(config, args.monte_carlo, args.seed, threads);
+    const MonteCarloSummary mc = RunMonteCarlo(config, mc_runs, args.seed, threads);
     const double mc_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     summary["monte_carlo"] = MonteCarloJson(mc, args.seed);
     WriteMonteCarloCsv(mc, dir + "/monte_carlo.csv");
     std::cout << "\n";
     PrintMonteCarloTable(std::cout, mc);
-    std::cout << "(" << args.monte_carlo << " x 2 runs in " << mc_s << " s on " << threads
+    std::cout << "(" << mc_runs << " x 2 runs in " << mc_s << " s on " << threads
               << " threads)\n";
   }
   summary["wall_time_single_runs_s"] = single_s;
   WriteJson(summary, dir + "/summary.json");
   if (args.plots) DrawFigures(dir);
   std::cout << "results in " << dir << "/ (summary.json, history_*.csv"
-            << (args.monte_carlo > 0 ? ", monte_carlo.csv" : "") << (args.plots ? ", *.png" : "")
+            << (mc_runs > 0 ? ", monte_carlo.csv" : "") << (args.plots ? ", *.png" : "")
             << ")\n";
   return 0;
 }
@@ -84,8 +86,9 @@ void AddSimCommand(CLI::App& app, std::function<int()>& action) {
       "sim", "model-in-the-loop: both controllers on one scenario, sigma table, figures");
   sim->add_option("config", args->config, "scenario YAML")->check(CLI::ExistingFile);
   sim->add_option("--out", args->out, "output folder (default runs/<scenario>-<time>/)");
-  sim->add_option("--monte-carlo", args->monte_carlo, "number of paired Monte Carlo runs")
-      ->check(CLI::Range(1, 100000));
+  sim->add_option("--monte-carlo", args->monte_carlo,
+                  "paired Monte Carlo runs (default: the scenario's monte_carlo.runs; 0: none)")
+      ->check(CLI::Range(0, 100000));
   sim->add_option("--seed", args->seed, "Monte Carlo master seed");
   sim->add_option("--threads", args->threads, "Monte Carlo worker threads (default: all cores)")
       ->check(CLI::Range(1, 256));

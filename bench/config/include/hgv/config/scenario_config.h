@@ -36,6 +36,7 @@ struct DispersionRange {
   double max = 1.0;
 };
 struct MonteCarloConfig {
+  int runs = 200;  // paired runs of the default report (the headline), >= 1
   DispersionRange Cl, Cm, Cn, Ixx, Iyy, Izz, mass;
 };
 

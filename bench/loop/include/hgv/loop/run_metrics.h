@@ -2,6 +2,7 @@
 // The paper's tracking index (44) and the comparison statistics reported beside it.
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Core>
@@ -57,6 +58,15 @@ std::array<double, 3> ImprovementPct(const std::array<double, 3>& proposed,
 struct Distribution {
   double mean, median, p95, worst;
 };
+// Percentile bootstrap confidence interval of a sample's median: `resamples` resamples with
+// replacement drawn from a generator seeded with `seed` (reproducible), the (1 - level)/2 and
+// (1 + level)/2 percentiles of their medians. NaN for an empty sample.
+struct Interval {
+  double low, high;
+};
+Interval BootstrapMedianCi(const std::vector<double>& values, double level, int resamples,
+                           std::uint64_t seed);
+
 // Linear-interpolated percentiles of a sample (worst = max).
 Distribution Describe(std::vector<double> values);
 double Percentile(std::vector<double> values, double fraction);

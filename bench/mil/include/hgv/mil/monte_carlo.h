@@ -22,10 +22,16 @@ struct MonteCarloSummary {
   std::vector<MonteCarloRun> runs;
   std::array<Distribution, 3> proposed_sigma, baseline_sigma;
   std::array<double, 3> improvement_median_pct;
+  // 95 % percentile-bootstrap interval of the median improvement (kBootstrapResamples resamples,
+  // seeded from the Monte Carlo seed: the same seed gives the same interval).
+  std::array<Interval, 3> improvement_median_ci_pct;
   std::array<double, 3> improvement_min_pct, improvement_max_pct;
   std::array<double, 3> win_fraction;  // share of runs with proposed sigma < baseline sigma
   int diverged_runs = 0;
 };
+
+constexpr int kBootstrapResamples = 2000;
+constexpr double kConfidenceLevel = 0.95;
 
 // The draw of run `index` (deterministic in (seed, index)).
 MonteCarloRun DrawRun(const MonteCarloConfig& dispersion, std::uint64_t seed, int index);
