@@ -1,6 +1,6 @@
 #include "hgv/controller/fixed_time_observer.h"
 
-#include "hgv/controller/vector_ops.h"
+#include <cmath>
 
 namespace hgv::control {
 
@@ -17,9 +17,19 @@ void FixedTimeObserver::SetState(const Eigen::Vector3d& s_hat, const Eigen::Vect
 Eigen::Vector3d FixedTimeObserver::Rates(const Eigen::Vector3d& s,
                                          const Eigen::Vector3d& known_rate,
                                          Eigen::Vector3d* s_hat_rate) const {
+  // sig(e, 1/2) = e/||e||^(1/2), sig(e, p) = ||e||^(p-1) e and e/||e|| from one norm: the
+  // observers run several substeps per control period, and pow was a fifth of a whole run.
   const Eigen::Vector3d e = s_hat_ - s;
-  *s_hat_rate = -gains_.la * Sig(e, 0.5) - gains_.lb * Sig(e, gains_.p) + delta_hat_ + known_rate;
-  return -gains_.lc * Unit(e);
+  const double n = e.norm();
+  if (!(n > 0.0)) {  // x/||x|| = 0 at x = 0 (NOTES.md item 8)
+    *s_hat_rate = delta_hat_ + known_rate;
+    return Eigen::Vector3d::Zero();
+  }
+  const double root = std::sqrt(n);
+  const double inv_root = 1.0 / root;
+  const double high = gains_.p == 1.5 ? root : std::pow(n, gains_.p - 1.0);  // ||e||^(p-1)
+  *s_hat_rate = (-gains_.la * inv_root - gains_.lb * high) * e + delta_hat_ + known_rate;
+  return (-gains_.lc * inv_root * inv_root) * e;
 }
 
 void FixedTimeObserver::Step(const Eigen::Vector3d& s, const Eigen::Vector3d& known_rate,

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <Eigen/LU>
+#include <Eigen/LU>  // Matrix3d::inverse
 
 namespace hgv::control {
 namespace {
@@ -143,9 +143,13 @@ Eigen::Vector3d FtcController::Dz2Estimate(const Eigen::Vector3d& z2,
 // u = -b^-1 v (law (30)); the last command is held when b is singular or u not finite.
 Eigen::Vector3d FtcController::SolveCommand(const Eigen::Matrix3d& b, const Eigen::Vector3d& v) {
   Eigen::Vector3d u = last_command_;
-  const Eigen::PartialPivLU<Eigen::Matrix3d> lu(b);
-  if (b.allFinite() && lu.rcond() > kMinRcond) {
-    u = -lu.solve(v);
+  // 3x3: the cofactor inverse and the exact 1-norm reciprocal condition number cost less than an
+  // LU with its condition estimate (which was a twentieth of a whole run).
+  const Eigen::Matrix3d inverse = b.inverse();
+  const double rcond = 1.0 / (b.cwiseAbs().colwise().sum().maxCoeff() *
+                              inverse.cwiseAbs().colwise().sum().maxCoeff());
+  if (b.allFinite() && inverse.allFinite() && rcond > kMinRcond) {
+    u = -(inverse * v);
     if (!u.allFinite()) {
       u = last_command_;
       ++out_.non_finite_replaced;

@@ -28,7 +28,34 @@ double ClampInto(double value, double lo, double hi, bool* clamped) {
   return c;
 }
 
+// Mach, alpha and each surface (RE, LE, rudder) clamped to the fits' validity, in the fits' units.
+struct FitInputs {
+  double M, a, re, le, dr;
+  bool clamped;
+};
+
+FitInputs ClampedInputs(double mach, double alpha_rad, const Eigen::Vector3d& deflection_rad,
+                        const AeroValidity& validity) {
+  FitInputs in{};
+  in.clamped = false;
+  in.M = ClampInto(mach, validity.mach_min, validity.mach_max, &in.clamped);
+  in.a = ClampInto(alpha_rad * kRadToDeg, validity.alpha_min_deg, validity.alpha_max_deg,
+                   &in.clamped);
+  const double da_deg = deflection_rad[0] * kRadToDeg;
+  const double de_deg = deflection_rad[1] * kRadToDeg;
+  const double dmax = validity.deflection_max_deg;
+  in.re = ClampInto(de_deg + da_deg, -dmax, dmax, &in.clamped);
+  in.le = ClampInto(de_deg - da_deg, -dmax, dmax, &in.clamped);
+  in.dr = ClampInto(deflection_rad[2] * kRadToDeg, -dmax, dmax, &in.clamped);
+  return in;
+}
+
 }  // namespace
+
+bool WingedConeInputsClamped(double mach, double alpha_rad, const Eigen::Vector3d& deflection_rad,
+                             const AeroValidity& validity) {
+  return ClampedInputs(mach, alpha_rad, deflection_rad, validity).clamped;
+}
 
 // Term by term as NOTES.md prints the fits; (aM)^2 is (alpha*M)^2 and so on.
 AeroTerms WingedConeTerms(double M, double a) {
@@ -126,16 +153,8 @@ AeroCoefficients WingedConeCoefficients(double mach, double alpha_rad, double be
                                 std::to_string(V_mps));
   }
 
-  bool clamped = false;
-  const double M = ClampInto(mach, validity.mach_min, validity.mach_max, &clamped);
-  const double a =
-      ClampInto(alpha_rad * kRadToDeg, validity.alpha_min_deg, validity.alpha_max_deg, &clamped);
-  const double da_deg = deflection_rad[0] * kRadToDeg;
-  const double de_deg = deflection_rad[1] * kRadToDeg;
-  const double dmax = validity.deflection_max_deg;
-  const double re = ClampInto(de_deg + da_deg, -dmax, dmax, &clamped);
-  const double le = ClampInto(de_deg - da_deg, -dmax, dmax, &clamped);
-  const double dr = ClampInto(deflection_rad[2] * kRadToDeg, -dmax, dmax, &clamped);
+  const FitInputs in = ClampedInputs(mach, alpha_rad, deflection_rad, validity);
+  const double M = in.M, a = in.a, re = in.re, le = in.le, dr = in.dr;
   // The aileron moment follows what the elevons achieve once clamped.
   const double da_achieved = 0.5 * (re - le);
 
@@ -155,7 +174,7 @@ AeroCoefficients WingedConeCoefficients(double mach, double alpha_rad, double be
   c.Cl = t.Clb * beta_rad + WingedConeClDaPerDeg(M, a) * da_achieved + t.Clp * p_hat;
   c.Cm = t.Cma + right.Cm_e + left.Cm_e + t.Cmq * q_hat;
   c.Cn = t.Cnb * beta_rad + rudder.Cn_r + t.Cnr * r_hat;
-  c.clamped = clamped;
+  c.clamped = in.clamped;
   return c;
 }
 

@@ -50,7 +50,8 @@ void ValidateValidity(const AeroValidity& v) {
   }
 }
 
-void ValidateState(const StateVector& x, const Eigen::Vector3d& deflection_rad) {
+void ValidateState(const StateVector& x, const Eigen::Vector3d& deflection_rad, double cos_beta,
+                   double cos_gamma) {
   for (int i = 0; i < kStateSize; ++i) {
     if (!std::isfinite(x[i])) {
       throw std::domain_error(std::string("HgvModel: state ") + StateName(i) + " is not finite");
@@ -64,14 +65,43 @@ void ValidateState(const StateVector& x, const Eigen::Vector3d& deflection_rad) 
   if (x[kV] <= 0.0) {
     throw std::domain_error("HgvModel: state V_mps must be > 0, got " + std::to_string(x[kV]));
   }
-  if (std::abs(std::cos(x[kBeta])) < kMinCos) {
+  if (std::abs(cos_beta) < kMinCos) {
     throw std::domain_error("HgvModel: state beta is at +-90 deg (" + std::to_string(x[kBeta]) +
                             " rad)");
   }
-  if (std::abs(std::cos(x[kGamma])) < kMinCos) {
+  if (std::abs(cos_gamma) < kMinCos) {
     throw std::domain_error("HgvModel: state gamma is at +-90 deg (" + std::to_string(x[kGamma]) +
                             " rad)");
   }
+}
+
+// The sines and cosines every evaluation needs, each computed once (sincos): trigonometry was a
+// fifth of a whole run when each term called its own.
+struct Trig {
+  double sin_gamma, cos_gamma, sin_mu, cos_mu, sin_alpha, cos_alpha, sin_beta, cos_beta;
+  double tan_beta, tan_gamma;
+};
+
+Trig TrigOf(const StateVector& x) {
+  Trig t{};
+  t.sin_gamma = std::sin(x[kGamma]);
+  t.cos_gamma = std::cos(x[kGamma]);
+  t.sin_mu = std::sin(x[kMu]);
+  t.cos_mu = std::cos(x[kMu]);
+  t.sin_alpha = std::sin(x[kAlpha]);
+  t.cos_alpha = std::cos(x[kAlpha]);
+  t.sin_beta = std::sin(x[kBeta]);
+  t.cos_beta = std::cos(x[kBeta]);
+  t.tan_beta = t.sin_beta / t.cos_beta;
+  t.tan_gamma = t.sin_gamma / t.cos_gamma;
+  return t;
+}
+
+// Non-finite entries first: the trigonometry of a NaN is NaN and would pass the |cos| checks.
+Trig ValidatedTrig(const StateVector& x, const Eigen::Vector3d& deflection_rad) {
+  const Trig t = TrigOf(x);
+  ValidateState(x, deflection_rad, t.cos_beta, t.cos_gamma);
+  return t;
 }
 
 }  // namespace
@@ -104,17 +134,14 @@ AeroCoefficients ScaledCoefficients(const StateVector& x, const Eigen::Vector3d&
 
 // f1 of eq. (7), f_beta without cos(beta) as in eq. (3) (NOTES.md item 3).
 Eigen::Vector3d F1(const StateVector& x, const VehicleParams& p, double Q,
-                   const AeroCoefficients& c) {
-  const double V = x[kV], gamma = x[kGamma], mu = x[kMu], beta = x[kBeta];
+                   const AeroCoefficients& c, const Trig& t) {
+  const double V = x[kV];
   const double m = p.mass_kg, g = p.gravity_mps2, QS = Q * p.ref_area_m2;
-  const double tan_beta = std::tan(beta), tan_gamma = std::tan(gamma);
-  const double cos_gamma = std::cos(gamma);
-  const double sin_mu = std::sin(mu), cos_mu = std::cos(mu);
-  const double f_mu = QS * c.CL / (m * V) * (tan_gamma * sin_mu + tan_beta) +
-                      QS * c.CY / (m * V) * tan_gamma * cos_mu -
-                      g / V * cos_gamma * cos_mu * tan_beta;
-  const double f_alpha = (m * g * cos_gamma * cos_mu - QS * c.CL) / (m * V * std::cos(beta));
-  const double f_beta = (QS * c.CY + m * g * cos_gamma * sin_mu) / (m * V);
+  const double f_mu = QS * c.CL / (m * V) * (t.tan_gamma * t.sin_mu + t.tan_beta) +
+                      QS * c.CY / (m * V) * t.tan_gamma * t.cos_mu -
+                      g / V * t.cos_gamma * t.cos_mu * t.tan_beta;
+  const double f_alpha = (m * g * t.cos_gamma * t.cos_mu - QS * c.CL) / (m * V * t.cos_beta);
+  const double f_beta = (QS * c.CY + m * g * t.cos_gamma * t.sin_mu) / (m * V);
   return Eigen::Vector3d(f_mu, f_alpha, f_beta);
 }
 
@@ -122,43 +149,38 @@ Eigen::Vector3d F1(const StateVector& x, const VehicleParams& p, double Q,
 
 AeroCoefficients HgvModel::Coefficients(const StateVector& x,
                                         const Eigen::Vector3d& deflection_rad) const {
-  ValidateState(x, deflection_rad);
+  ValidatedTrig(x, deflection_rad);
   return ScaledCoefficients(x, deflection_rad, ComputeAirData(x), params_, uncertainty_, validity_);
 }
 
 StateVector HgvModel::Derivatives(const StateVector& x,
                                   const Eigen::Vector3d& deflection_rad) const {
-  ValidateState(x, deflection_rad);
+  const Trig t = ValidatedTrig(x, deflection_rad);
   const AirData air = ComputeAirData(x);
   const AeroCoefficients c =
       ScaledCoefficients(x, deflection_rad, air, params_, uncertainty_, validity_);
 
   const VehicleParams& P = params_;
-  const double V = x[kV], gamma = x[kGamma], chi = x[kChi], mu = x[kMu];
-  const double alpha = x[kAlpha], beta = x[kBeta];
+  const double V = x[kV], chi = x[kChi];
   const double p = x[kP], q = x[kQ], r = x[kR];
   const double m = P.mass_kg, g = P.gravity_mps2;
   const double QS = air.dynamic_pressure_Pa * P.ref_area_m2;
-  const double cos_gamma = std::cos(gamma), sin_gamma = std::sin(gamma);
-  const double sin_mu = std::sin(mu), cos_mu = std::cos(mu);
-  const double sin_alpha = std::sin(alpha), cos_alpha = std::cos(alpha);
-  const double cos_beta = std::cos(beta), tan_beta = std::tan(beta);
 
   StateVector dx;
   // Eq. (1); H = -z.
-  dx[kX] = V * cos_gamma * std::cos(chi);
-  dx[kY] = V * cos_gamma * std::sin(chi);
-  dx[kH] = V * sin_gamma;
+  dx[kX] = V * t.cos_gamma * std::cos(chi);
+  dx[kY] = V * t.cos_gamma * std::sin(chi);
+  dx[kH] = V * t.sin_gamma;
   // Eq. (2).
-  dx[kV] = -g * sin_gamma - QS * c.CD / m;
-  dx[kChi] = QS / (m * V * cos_gamma) * (c.CL * sin_mu + c.CY * cos_mu);
-  dx[kGamma] = -g / V * cos_gamma + QS / (m * V) * (c.CL * cos_mu - c.CY * sin_mu);
+  dx[kV] = -g * t.sin_gamma - QS * c.CD / m;
+  dx[kChi] = QS / (m * V * t.cos_gamma) * (c.CL * t.sin_mu + c.CY * t.cos_mu);
+  dx[kGamma] = -g / V * t.cos_gamma + QS / (m * V) * (c.CL * t.cos_mu - c.CY * t.sin_mu);
   // Eq. (3) = eqs. (6), (8): g1 x2 + f1.
-  const Eigen::Vector3d f1 = F1(x, P, air.dynamic_pressure_Pa, c);
-  const double roll_yaw = p * cos_alpha + r * sin_alpha;
-  dx[kMu] = roll_yaw / cos_beta + f1[0];
-  dx[kAlpha] = q - tan_beta * roll_yaw + f1[1];
-  dx[kBeta] = -r * cos_alpha + p * sin_alpha + f1[2];
+  const Eigen::Vector3d f1 = F1(x, P, air.dynamic_pressure_Pa, c, t);
+  const double roll_yaw = p * t.cos_alpha + r * t.sin_alpha;
+  dx[kMu] = roll_yaw / t.cos_beta + f1[0];
+  dx[kAlpha] = q - t.tan_beta * roll_yaw + f1[1];
+  dx[kBeta] = -r * t.cos_alpha + p * t.sin_alpha + f1[2];
   // Full Euler equations (NOTES.md item 5); chord for pitch.
   const double Ixx = P.Ixx_kgm2, Iyy = P.Iyy_kgm2, Izz = P.Izz_kgm2;
   dx[kP] = (QS * P.span_m * c.Cl + (Iyy - Izz) * q * r) / Ixx;
@@ -169,11 +191,11 @@ StateVector HgvModel::Derivatives(const StateVector& x,
 
 Eigen::Vector3d HgvModel::TrueDelta1(const StateVector& x,
                                      const Eigen::Vector3d& deflection_rad) const {
-  ValidateState(x, deflection_rad);
+  const Trig t = ValidatedTrig(x, deflection_rad);
   const AirData air = ComputeAirData(x);
   const AeroCoefficients c =
       ScaledCoefficients(x, deflection_rad, air, params_, uncertainty_, validity_);
-  return F1(x, params_, air.dynamic_pressure_Pa, c);
+  return F1(x, params_, air.dynamic_pressure_Pa, c, t);
 }
 
 }  // namespace hgv::plant

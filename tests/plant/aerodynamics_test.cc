@@ -221,5 +221,32 @@ TEST(WingedConeControlDerivatives, PaperVehicleG2AtTheInitialCondition) {
   EXPECT_NEAR(Q * S * v.span_m * lib.Cn_dr_per_rad / v.Izz_kgm2, g2_r, 1e-6);
 }
 
+TEST(WingedConeInputsClamped, AgreesWithTheCoefficientsClampFlag) {
+  // Across and around every bound (Mach 4..24, alpha -4..12 deg, each surface +-20 deg, the
+  // elevons as de +- da): the cheap check says what the full evaluation reports.
+  const double deg = kDegToRad;
+  int clamped = 0, total = 0;
+  for (double mach : {3.9, 4.0, 9.94, 24.0, 24.1}) {
+    for (double alpha : {-4.5 * deg, -4.0 * deg, 2.0 * deg, 12.0 * deg, 12.2 * deg}) {
+      for (double da : {-12.0, 0.0, 5.0}) {
+        for (double de : {-9.0, 0.0, 15.5}) {
+          for (double dr : {-20.5, 3.0, 20.0}) {
+            const Eigen::Vector3d d(da * deg, de * deg, dr * deg);
+            const bool full = WingedConeCoefficients(mach, alpha, 0.01, Eigen::Vector3d::Zero(),
+                                                     3000.0, 0.8, 0.8, d)
+                                  .clamped;
+            EXPECT_EQ(WingedConeInputsClamped(mach, alpha, d), full)
+                << mach << " " << alpha << " " << da << " " << de << " " << dr;
+            clamped += full ? 1 : 0;
+            ++total;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(clamped, 0);
+  EXPECT_LT(clamped, total);
+}
+
 }  // namespace
 }  // namespace hgv::plant

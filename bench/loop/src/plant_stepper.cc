@@ -20,10 +20,8 @@ PlantStepper::PlantStepper(const PlantParams& params)
 
 bool PlantStepper::AeroClamped(const plant::StateVector& x, const plant::AirData& air,
                                const Eigen::Vector3d& deflection_rad) const {
-  return plant::WingedConeCoefficients(
-             air.mach, x[plant::kAlpha], x[plant::kBeta], x.segment<3>(plant::kP), x[plant::kV],
-             params_.vehicle.span_m, params_.vehicle.chord_m, deflection_rad, params_.aero_validity)
-      .clamped;
+  return plant::WingedConeInputsClamped(air.mach, x[plant::kAlpha], deflection_rad,
+                                        params_.aero_validity);
 }
 
 }  // namespace hgv::loop

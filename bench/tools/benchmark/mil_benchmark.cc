@@ -1,9 +1,13 @@
 // Google Benchmark of the model-in-the-loop pieces: the controller step (observers + law), the plant
-// RK4 step, and the whole scenario as simulated seconds per wall second (counter "sim_s_per_wall_s").
+// RK4 step, the whole scenario as simulated seconds per second (counter "sim_s_per_wall_s", per CPU
+// second; "real_time_factor" per wall second), and a 1000-run Monte Carlo's wall time on 2 threads.
+#include <sys/resource.h>
+
 #include <benchmark/benchmark.h>
 
 #include "hgv/actuator/servo_model.h"
 #include "hgv/mil/closed_loop.h"
+#include "hgv/mil/monte_carlo.h"
 #include "hgv/config/scenario_config.h"
 #include "hgv/controller/ftc_controller.h"
 #include "hgv/plant/hgv_model.h"
@@ -12,6 +16,12 @@
 namespace {
 
 using hgv::bench::ScenarioConfig;
+
+double ProcessCpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
 
 const ScenarioConfig& PaperConfig() {
   static const ScenarioConfig config =
@@ -84,6 +94,38 @@ void BM_WholeScenario(benchmark::State& state) {
       benchmark::Counter(simulated_s, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_WholeScenario)->Arg(1)->Arg(0)->ArgName("proposed")->Unit(benchmark::kMillisecond);
+// The same per wall second: simulated seconds per elapsed second, the real-time factor proper.
+BENCHMARK(BM_WholeScenario)
+    ->Arg(1)
+    ->Arg(0)
+    ->ArgName("proposed")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Name("BM_WholeScenarioWall");
+
+// 1000 paired runs (2000 closed loops) of the paper's scenario on 2 worker threads, as
+// `./bench/hil sim --monte-carlo 1000 --threads 2` runs them (issue 13: at most 30 s on 2 cores).
+void BM_MonteCarlo1000(benchmark::State& state) {
+  const ScenarioConfig& c = PaperConfig();
+  const int runs = static_cast<int>(state.range(0));
+  const double cpu0_s = ProcessCpuSeconds();
+  for (auto _ : state) {
+    const hgv::bench::MonteCarloSummary mc = hgv::bench::RunMonteCarlo(c, runs, 1, 2);
+    benchmark::DoNotOptimize(mc.win_fraction);
+  }
+  // On a shared machine the wall time says how busy it was; the CPU time of all threads over the
+  // two workers is what two cores of one's own would take.
+  const double cpu_s = ProcessCpuSeconds() - cpu0_s;
+  state.counters["paired_runs"] = runs;
+  state.counters["cpu_s_all_threads"] = cpu_s;
+  state.counters["s_on_2_free_cores"] = cpu_s / 2.0;
+}
+BENCHMARK(BM_MonteCarlo1000)
+    ->Arg(1000)
+    ->ArgName("runs")
+    ->Iterations(1)
+    ->UseRealTime()
+    ->Unit(benchmark::kSecond);
 
 }  // namespace
 

@@ -63,6 +63,11 @@ AeroCoefficients WingedConeCoefficients(double mach, double alpha_rad, double be
                                         const Eigen::Vector3d& deflection_rad,
                                         const AeroValidity& validity = {});
 
+// Whether WingedConeCoefficients would clamp these inputs (its `clamped`), without evaluating the
+// fits: the loop asks every control step.
+bool WingedConeInputsClamped(double mach, double alpha_rad, const Eigen::Vector3d& deflection_rad,
+                             const AeroValidity& validity = {});
+
 // Control derivatives dC_l/d da, dC_m/d de, dC_n/d dr at (M, alpha), per radian (x 180/pi),
 // evaluated about zero deflection: the entries of g2 (13). dC_m/d de is the d-coefficient of Cm_e
 // taken twice (both elevons move with de). Mach and alpha are clamped to `validity`.

@@ -45,7 +45,7 @@ class PlantStepper {
   plant::Measurement Measure(const plant::StateVector& x, const plant::AirData& air) {
     return noise_.Measure(x, air);
   }
-  // Whether the aero fits clamp an input at x_k with the positions acting now (nominal geometry).
+  // Whether the aero fits clamp an input at x_k with the positions acting now.
   bool AeroClamped(const plant::StateVector& x, const plant::AirData& air,
                    const Eigen::Vector3d& deflection_rad) const;
 
