@@ -116,9 +116,15 @@ void FtcController::AdvanceObservers(const Eigen::Vector3d& y1, const Eigen::Vec
   const double h_max = gains_.observer.max_substep_s;
   const int n =
       h_max > 0.0 ? std::max(1, static_cast<int>(std::ceil(prev_dt_s_ / h_max - 1e-9))) : 1;
-  observer1_.Advance(prev_y1_, y1, prev_y2_, y2, prev_dt_s_, n);
+  // The two observers are independent: stepping them in turn lets the CPU overlap their square
+  // roots and divisions (the same arithmetic as advancing one after the other).
   // The command was held over the period; a and b are taken at its start, as explicit Euler does.
-  observer2_.Advance(prev_y2_, y2, prev_known2_, prev_known2_, prev_dt_s_, n);
+  const double h = prev_dt_s_ / n;
+  for (int j = 0; j < n; ++j) {
+    const double tau = static_cast<double>(j) / n;
+    observer1_.Step(prev_y1_ + tau * (y1 - prev_y1_), prev_y2_ + tau * (y2 - prev_y2_), h);
+    observer2_.Step(prev_y2_ + tau * (y2 - prev_y2_), prev_known2_, h);
+  }
 }
 
 Eigen::Vector3d FtcController::Dz2Estimate(const Eigen::Vector3d& z2,

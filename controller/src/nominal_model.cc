@@ -6,30 +6,48 @@
 #include "hgv/units.h"
 
 namespace hgv::control {
-Eigen::Matrix3d NominalModel::G1(double alpha_rad, double beta_rad) {
-  const double ca = std::cos(alpha_rad), sa = std::sin(alpha_rad);
-  const double secb = 1.0 / std::cos(beta_rad), tanb = std::tan(beta_rad);
+namespace {
+
+// cos, sin of alpha and sec, tan of beta: g1 and dg1/dt share them.
+struct AngleTrig {
+  double ca, sa, secb, tanb;
+};
+
+AngleTrig TrigOf(double alpha_rad, double beta_rad) {
+  return {std::cos(alpha_rad), std::sin(alpha_rad), 1.0 / std::cos(beta_rad),
+          std::tan(beta_rad)};
+}
+
+Eigen::Matrix3d G1Of(const AngleTrig& t) {
   Eigen::Matrix3d g;
-  g << secb * ca, 0.0, secb * sa,   //
-      -tanb * ca, 1.0, -tanb * sa,  //
-      sa, 0.0, -ca;
+  g << t.secb * t.ca, 0.0, t.secb * t.sa,  //
+      -t.tanb * t.ca, 1.0, -t.tanb * t.sa,  //
+      t.sa, 0.0, -t.ca;
   return g;
+}
+
+Eigen::Matrix3d G1DotOf(const AngleTrig& t, double alpha_dot_radps, double beta_dot_radps) {
+  Eigen::Matrix3d d_alpha;
+  d_alpha << -t.secb * t.sa, 0.0, t.secb * t.ca,  //
+      t.tanb * t.sa, 0.0, -t.tanb * t.ca,         //
+      t.ca, 0.0, t.sa;
+  // d(sec)/dbeta = sec tan, d(tan)/dbeta = sec^2.
+  Eigen::Matrix3d d_beta;
+  d_beta << t.secb * t.tanb * t.ca, 0.0, t.secb * t.tanb * t.sa,  //
+      -t.secb * t.secb * t.ca, 0.0, -t.secb * t.secb * t.sa,      //
+      0.0, 0.0, 0.0;
+  return alpha_dot_radps * d_alpha + beta_dot_radps * d_beta;
+}
+
+}  // namespace
+
+Eigen::Matrix3d NominalModel::G1(double alpha_rad, double beta_rad) {
+  return G1Of(TrigOf(alpha_rad, beta_rad));
 }
 
 Eigen::Matrix3d NominalModel::G1Dot(double alpha_rad, double beta_rad, double alpha_dot_radps,
                                     double beta_dot_radps) {
-  const double ca = std::cos(alpha_rad), sa = std::sin(alpha_rad);
-  const double secb = 1.0 / std::cos(beta_rad), tanb = std::tan(beta_rad);
-  Eigen::Matrix3d d_alpha;
-  d_alpha << -secb * sa, 0.0, secb * ca,  //
-      tanb * sa, 0.0, -tanb * ca,         //
-      ca, 0.0, sa;
-  // d(sec)/dbeta = sec tan, d(tan)/dbeta = sec^2.
-  Eigen::Matrix3d d_beta;
-  d_beta << secb * tanb * ca, 0.0, secb * tanb * sa,  //
-      -secb * secb * ca, 0.0, -secb * secb * sa,      //
-      0.0, 0.0, 0.0;
-  return alpha_dot_radps * d_alpha + beta_dot_radps * d_beta;
+  return G1DotOf(TrigOf(alpha_rad, beta_rad), alpha_dot_radps, beta_dot_radps);
 }
 
 Eigen::Matrix3d NominalModel::G2(const plant::AirData& air, double alpha_rad) const {
@@ -69,8 +87,9 @@ NominalModel::Known NominalModel::KnownDynamics(const Eigen::Vector3d& x1,
                                                const Eigen::Vector3d& x2,
                                                const plant::AirData& air,
                                                const Eigen::Vector3d& x1_dot) const {
-  const Eigen::Matrix3d g1 = G1(x1[1], x1[2]);
-  const Eigen::Matrix3d g1_dot = G1Dot(x1[1], x1[2], x1_dot[1], x1_dot[2]);
+  const AngleTrig t = TrigOf(x1[1], x1[2]);
+  const Eigen::Matrix3d g1 = G1Of(t);
+  const Eigen::Matrix3d g1_dot = G1DotOf(t, x1_dot[1], x1_dot[2]);
   return {g1_dot * x2 + g1 * F2(x1, x2, air), g1 * G2(air, x1[1])};
 }
 

@@ -14,10 +14,9 @@ constexpr const char* kChannelName[3] = {"mu", "alpha", "beta"};
 
 // Closed-form solution of e'' + 2 wn e' + wn^2 e = 0 (e = x - c) over h:
 // e(t) = (e0 + (v0 + wn e0) t) exp(-wn t).
-void AdvanceExact(double c, double wn, double h, double* x, double* v) {
+void AdvanceExact(double c, double wn, double h, double decay, double* x, double* v) {
   const double e0 = *x - c;
   const double b = *v + wn * e0;
-  const double decay = std::exp(-wn * h);
   *x = c + (e0 + b * h) * decay;
   *v = (*v - wn * b * h) * decay;
 }
@@ -87,9 +86,18 @@ const Reference& ReferenceGenerator::Step(double t_s, double dt_s) {
   for (int i = 0; i < 3; ++i) {
     double x = ref_.x1d[i], v = ref_.x1d_dot[i];
     double t = t_s;
+    if (NextSwitchAfter(i, t) >= t_end) {  // no command step inside: one whole step of dt_s
+      if (dt_s != whole_step_s_) {
+        whole_step_s_ = dt_s;
+        whole_step_decay_ = std::exp(-wn * dt_s);
+      }
+      AdvanceExact(CommandAt(i, t), wn, dt_s, whole_step_decay_, &x, &v);
+      t = t_end;
+    }
     while (t < t_end) {
       const double t_next = std::fmin(NextSwitchAfter(i, t), t_end);
-      AdvanceExact(CommandAt(i, t), wn, t_next - t, &x, &v);
+      const double h = t_next - t;
+      AdvanceExact(CommandAt(i, t), wn, h, std::exp(-wn * h), &x, &v);
       t = t_next;
     }
     ref_.x1d[i] = x;

@@ -50,6 +50,8 @@ class ReferenceGenerator {
 
   ReferenceProfile profile_;
   Reference ref_;
+  // exp(-wn dt) of the last whole step: the step length repeats, and exp was 3 % of a run.
+  double whole_step_s_ = -1.0, whole_step_decay_ = 1.0;
 };
 
 }  // namespace hgv::control
