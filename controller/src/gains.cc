@@ -70,9 +70,9 @@ void ValidateGains(const ControllerGains& g, const std::string& where) {
   if (!(r1 > 0.0 && r1 < 1.0)) {
     const bool paper = g.r1_rule == R1Rule::kPaper;
     throw std::invalid_argument(
-        where + ".r1_rule = " + (paper ? "paper" : "homogeneous") + " gives r1 = " +
-        (paper ? "2 r2/(2 - r2) = " : "r2/(2 - r2) = ") + Num(r1) + " (r2 = " + Num(g.r2) +
-        "): the proof of (34) requires 0 < r1 < 1" +
+        where + ".r1_rule = " + (paper ? "paper" : "homogeneous") +
+        " gives r1 = " + (paper ? "2 r2/(2 - r2) = " : "r2/(2 - r2) = ") + Num(r1) +
+        " (r2 = " + Num(g.r2) + "): the proof of (34) requires 0 < r1 < 1" +
         (paper ? " (the paper's rule needs r2 < 2/3; r1_rule: homogeneous gives r2/(2 - r2))"
                : ""));
   }

@@ -14,13 +14,12 @@ struct AngleTrig {
 };
 
 AngleTrig TrigOf(double alpha_rad, double beta_rad) {
-  return {std::cos(alpha_rad), std::sin(alpha_rad), 1.0 / std::cos(beta_rad),
-          std::tan(beta_rad)};
+  return {std::cos(alpha_rad), std::sin(alpha_rad), 1.0 / std::cos(beta_rad), std::tan(beta_rad)};
 }
 
 Eigen::Matrix3d G1Of(const AngleTrig& t) {
   Eigen::Matrix3d g;
-  g << t.secb * t.ca, 0.0, t.secb * t.sa,  //
+  g << t.secb * t.ca, 0.0, t.secb * t.sa,   //
       -t.tanb * t.ca, 1.0, -t.tanb * t.sa,  //
       t.sa, 0.0, -t.ca;
   return g;
@@ -84,9 +83,9 @@ Eigen::Vector3d NominalModel::F2(const Eigen::Vector3d& x1, const Eigen::Vector3
 }
 
 NominalModel::Known NominalModel::KnownDynamics(const Eigen::Vector3d& x1,
-                                               const Eigen::Vector3d& x2,
-                                               const plant::AirData& air,
-                                               const Eigen::Vector3d& x1_dot) const {
+                                                const Eigen::Vector3d& x2,
+                                                const plant::AirData& air,
+                                                const Eigen::Vector3d& x1_dot) const {
   const AngleTrig t = TrigOf(x1[1], x1[2]);
   const Eigen::Matrix3d g1 = G1Of(t);
   const Eigen::Matrix3d g1_dot = G1DotOf(t, x1_dot[1], x1_dot[2]);

@@ -39,8 +39,8 @@ FitInputs ClampedInputs(double mach, double alpha_rad, const Eigen::Vector3d& de
   FitInputs in{};
   in.clamped = false;
   in.M = ClampInto(mach, validity.mach_min, validity.mach_max, &in.clamped);
-  in.a = ClampInto(alpha_rad * kRadToDeg, validity.alpha_min_deg, validity.alpha_max_deg,
-                   &in.clamped);
+  in.a =
+      ClampInto(alpha_rad * kRadToDeg, validity.alpha_min_deg, validity.alpha_max_deg, &in.clamped);
   const double da_deg = deflection_rad[0] * kRadToDeg;
   const double de_deg = deflection_rad[1] * kRadToDeg;
   const double dmax = validity.deflection_max_deg;

@@ -138,8 +138,9 @@ std::string ErrorExtending(const std::string& differences) {
 
 TEST(ScenarioConfig, PaperExponentRuleNeedsR2BelowTwoThirds) {
   // r2 = 0.8 by the printed rule: r1 = 1.6/1.2 = 1.333, outside the proof of (34).
-  ExpectRejected(Edit("  r1_rule: homogeneous", "  r1_rule: paper"),
-                 {"test.yaml", "controller.r1_rule = paper", "r1 = 2 r2/(2 - r2) = 1.33", "0 < r1 < 1"});
+  ExpectRejected(
+      Edit("  r1_rule: homogeneous", "  r1_rule: paper"),
+      {"test.yaml", "controller.r1_rule = paper", "r1 = 2 r2/(2 - r2) = 1.33", "0 < r1 < 1"});
   // r2 = 0.6: r1 = 1.2/1.4 = 0.857, accepted.
   const ScenarioConfig c = Extending("controller: {r1_rule: paper, r2: 0.6}\n");
   EXPECT_NEAR(c.gains.r1(), 6.0 / 7.0, 1e-15);

@@ -135,9 +135,9 @@ TEST_F(NominalModelAero, F2WithSideslipAndRatesMatchesEq11) {
   const double qsb = 82.8e3 * 0.5024 * b;
   const double fp = qsb * (Clb * beta + Clp * p * b / (2 * V)) / 65.12;
   // Iyy = Izz: no gyroscopic roll term, but (Izz - Ixx) p r and (Ixx - Iyy) p q remain.
-  const double Cm0 = -5.843484e-4;  // 2 Cm_e(0), by hand in F2AtRestIsThePitchMomentAtZeroDeflection
-  const double fq =
-      (qsb * (Cm0 + Cma + Cmq * q * c / (2 * V)) + (247.26 - 65.12) * p * r) / 247.26;
+  const double Cm0 =
+      -5.843484e-4;  // 2 Cm_e(0), by hand in F2AtRestIsThePitchMomentAtZeroDeflection
+  const double fq = (qsb * (Cm0 + Cma + Cmq * q * c / (2 * V)) + (247.26 - 65.12) * p * r) / 247.26;
   const double fr =
       (qsb * (Cnb * beta + Cnr * r * b / (2 * V)) + (65.12 - 247.26) * p * q) / 247.26;
   const Eigen::Vector3d f2 =

@@ -1,6 +1,6 @@
 // The run record against hand computation: sigma of eq. (44) on a short series, the history's
-// decimation, the measured saturation at its tolerance edges, and the "true" Delta_1, Delta_3 against
-// the controller's nominal model (a perfect model leaves no Delta_3).
+// decimation, the measured saturation at its tolerance edges, and the "true" Delta_1, Delta_3
+// against the controller's nominal model (a perfect model leaves no Delta_3).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -56,8 +56,8 @@ TEST(RunRecorder, SampleEveryHistoryPeriodHistoryOnlyWhenRecorded) {
   StepSignals s;
   s.x = PaperInitialState();
   s.x1d_rad = s.x1_measured_rad = s.command_rad = s.deflection_rad = Eigen::Vector3d::Zero();
-  s.delta1_hat = deltas.Evaluate(s.x, s.deflection_rad, s.command_rad).delta1 +
-                 Eigen::Vector3d(0.1, 0.0, 0.0);
+  s.delta1_hat =
+      deltas.Evaluate(s.x, s.deflection_rad, s.command_rad).delta1 + Eigen::Vector3d(0.1, 0.0, 0.0);
   s.delta3_hat = Eigen::Vector3d(0.0, -0.2, 0.0);
   s.sliding_S = Eigen::Vector3d::Zero();
   for (RunRecorder* r : {&on, &off}) {

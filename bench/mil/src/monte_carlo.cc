@@ -79,8 +79,8 @@ MonteCarloSummary RunMonteCarlo(const ScenarioConfig& config, int runs, std::uin
     mc.proposed_sigma[ch] = Describe(p);
     mc.baseline_sigma[ch] = Describe(b);
     mc.improvement_median_pct[ch] = Percentile(imp, 0.5);
-    mc.improvement_median_ci_pct[ch] = BootstrapMedianCi(
-        imp, kConfidenceLevel, kBootstrapResamples, SplitMix64(seed ^ (0xb0075ULL + ch)));
+    mc.improvement_median_ci_pct[ch] = BootstrapMedianCi(imp, kConfidenceLevel, kBootstrapResamples,
+                                                         SplitMix64(seed ^ (0xb0075ULL + ch)));
     mc.improvement_min_pct[ch] = *std::min_element(imp.begin(), imp.end());
     mc.improvement_max_pct[ch] = *std::max_element(imp.begin(), imp.end());
     mc.win_fraction[ch] = runs > 0 ? static_cast<double>(wins) / runs : 0.0;

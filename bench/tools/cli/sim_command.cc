@@ -66,15 +66,13 @@ int RunSim(const SimArgs& args) {
     WriteMonteCarloCsv(mc, dir + "/monte_carlo.csv");
     std::cout << "\n";
     PrintMonteCarloTable(std::cout, mc);
-    std::cout << "(" << mc_runs << " x 2 runs in " << mc_s << " s on " << threads
-              << " threads)\n";
+    std::cout << "(" << mc_runs << " x 2 runs in " << mc_s << " s on " << threads << " threads)\n";
   }
   summary["wall_time_single_runs_s"] = single_s;
   WriteJson(summary, dir + "/summary.json");
   if (args.plots) DrawFigures(dir);
   std::cout << "results in " << dir << "/ (summary.json, history_*.csv"
-            << (mc_runs > 0 ? ", monte_carlo.csv" : "") << (args.plots ? ", *.png" : "")
-            << ")\n";
+            << (mc_runs > 0 ? ", monte_carlo.csv" : "") << (args.plots ? ", *.png" : "") << ")\n";
   return 0;
 }
 
