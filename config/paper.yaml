@@ -87,8 +87,9 @@ controller:                   # shared by both controllers: the comparison is fa
   k1: 4.0
   k2: 4.0
   r2: 0.8
-  r1_rule: paper              # paper: r1 = 2 r2/(2 - r2) as printed; homogeneous: r1 = r2/(2 - r2),
-                              # the exponent for which (37) is homogeneous, hence finite-time
+  r1_rule: homogeneous        # homogeneous: r1 = r2/(2 - r2), the exponent for which (37) is
+                              # homogeneous, hence finite-time (NOTES.md erratum 13); paper:
+                              # r1 = 2 r2/(2 - r2) as printed, accepted only for r2 < 2/3 (r1 < 1)
   eta1: 2.0
   eta2: 0.5
   r3: 0.8
@@ -103,7 +104,10 @@ controller:                   # shared by both controllers: the comparison is fa
     p: 1.5
     L1: 1.0
     L2: 0.9
-    max_substep_s: 0.0        # 0: one explicit Euler step per control period, as specified
+    max_substep_s: 0.0001     # Euler substeps of the observers (0: one step per control period).
+                              # Chosen on the observer/effort metrics (README, "Observer
+                              # discretisation"): without noise 10 substeps cut the Delta_1 error
+                              # 30x and the elevator chatter 14x, and no sigma rises with noise
   differentiator:             # Remark 13
     k1: 15.0
     k2: 60.0
@@ -113,7 +117,8 @@ controller:                   # shared by both controllers: the comparison is fa
 
 controllers: [proposed, baseline]
 
-monte_carlo:                  # --monte-carlo N draws each factor uniformly in its range
+monte_carlo:                  # the headline: paired runs, each factor drawn uniformly in its range
+  runs: 200                   # the default report's count (--monte-carlo N overrides, 0 skips)
   dispersion:
     Cl_factor: [0.8, 1.2]
     Cm_factor: [0.8, 1.2]

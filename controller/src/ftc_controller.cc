@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <Eigen/LU>
+#include <Eigen/LU>  // Matrix3d::inverse
 
 namespace hgv::control {
 namespace {
@@ -116,9 +116,15 @@ void FtcController::AdvanceObservers(const Eigen::Vector3d& y1, const Eigen::Vec
   const double h_max = gains_.observer.max_substep_s;
   const int n =
       h_max > 0.0 ? std::max(1, static_cast<int>(std::ceil(prev_dt_s_ / h_max - 1e-9))) : 1;
-  observer1_.Advance(prev_y1_, y1, prev_y2_, y2, prev_dt_s_, n);
+  // The two observers are independent: stepping them in turn lets the CPU overlap their square
+  // roots and divisions (the same arithmetic as advancing one after the other).
   // The command was held over the period; a and b are taken at its start, as explicit Euler does.
-  observer2_.Advance(prev_y2_, y2, prev_known2_, prev_known2_, prev_dt_s_, n);
+  const double h = prev_dt_s_ / n;
+  for (int j = 0; j < n; ++j) {
+    const double tau = static_cast<double>(j) / n;
+    observer1_.Step(prev_y1_ + tau * (y1 - prev_y1_), prev_y2_ + tau * (y2 - prev_y2_), h);
+    observer2_.Step(prev_y2_ + tau * (y2 - prev_y2_), prev_known2_, h);
+  }
 }
 
 Eigen::Vector3d FtcController::Dz2Estimate(const Eigen::Vector3d& z2,
@@ -143,9 +149,13 @@ Eigen::Vector3d FtcController::Dz2Estimate(const Eigen::Vector3d& z2,
 // u = -b^-1 v (law (30)); the last command is held when b is singular or u not finite.
 Eigen::Vector3d FtcController::SolveCommand(const Eigen::Matrix3d& b, const Eigen::Vector3d& v) {
   Eigen::Vector3d u = last_command_;
-  const Eigen::PartialPivLU<Eigen::Matrix3d> lu(b);
-  if (b.allFinite() && lu.rcond() > kMinRcond) {
-    u = -lu.solve(v);
+  // 3x3: the cofactor inverse and the exact 1-norm reciprocal condition number cost less than an
+  // LU with its condition estimate (which was a twentieth of a whole run).
+  const Eigen::Matrix3d inverse = b.inverse();
+  const double rcond = 1.0 / (b.cwiseAbs().colwise().sum().maxCoeff() *
+                              inverse.cwiseAbs().colwise().sum().maxCoeff());
+  if (b.allFinite() && inverse.allFinite() && rcond > kMinRcond) {
+    u = -(inverse * v);
     if (!u.allFinite()) {
       u = last_command_;
       ++out_.non_finite_replaced;
@@ -195,10 +205,9 @@ const ControllerOutput& FtcController::Step(const ControllerInput& input, double
   }
 
   // a and b of (18); alpha_dot and beta_dot for dg1/dt from x1' = g1 x2 + Delta_1 (eq. (16)).
-  const Eigen::Vector3d x1_dot = g1 * x2 + z2;
-  const Eigen::Matrix3d g1_dot = NominalModel::G1Dot(x1[1], x1[2], x1_dot[1], x1_dot[2]);
-  const Eigen::Vector3d a = g1_dot * x2 + g1 * model_.F2(x1, x2, in_.air_data) - ref.x1d_ddot;
-  const Eigen::Matrix3d b = g1 * model_.G2(in_.air_data, x1[1]);
+  const NominalModel::Known known = model_.KnownDynamics(x1, x2, in_.air_data, g1 * x2 + z2);
+  const Eigen::Vector3d a = known.a0 - ref.x1d_ddot;
+  const Eigen::Matrix3d& b = known.b;
 
   // Manifold (29) and law (30).
   const TerminalSlidingMode::Terms tsm = law_.Evaluate(y1, y2 + z2);

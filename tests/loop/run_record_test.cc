@@ -1,6 +1,6 @@
 // The run record against hand computation: sigma of eq. (44) on a short series, the history's
-// decimation, the measured saturation at its tolerance edges, and Delta_3 "true" on the nominal
-// vehicle at rest (nothing the nominal model does not explain: zero).
+// decimation, the measured saturation at its tolerance edges, and the "true" Delta_1, Delta_3
+// against the controller's nominal model (a perfect model leaves no Delta_3).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,9 +15,13 @@ namespace {
 TEST(RunRecorder, SigmaOfAHandSeries) {
   RunRecorder record(bench::ControllerKind::kBaseline, {0.001, 0.01, false}, 3);
   const Eigen::Vector3d x1d(0.1, 0.2, 0.0);
-  record.AddStep(x1d + Eigen::Vector3d(0.01, 0.02, 0.0), x1d, false, 0);
-  record.AddStep(x1d + Eigen::Vector3d(-0.03, 0.0, 0.0), x1d, true, 2);
-  const bench::RunResult r = record.Result({}, false, -1.0);
+  // Commands: the aileron steps +1 deg, the elevator -2 deg, the rudder holds.
+  const Eigen::Vector3d u0(0.0, 0.0, 0.01), u1(kDegToRad, -2.0 * kDegToRad, 0.01);
+  record.AddStep(x1d + Eigen::Vector3d(0.01, 0.02, 0.0), x1d, u0, false, 0);
+  record.AddStep(x1d + Eigen::Vector3d(-0.03, 0.0, 0.0), x1d, u1, true, 2);
+  std::array<actuator::SaturationRecord, 3> sat{};
+  sat[1].rate_limited_s = 0.001;  // one of the two steps
+  const bench::RunResult r = record.Result(sat, false, -1.0);
   // sigma_i = sqrt(mean e_i^2) in degrees.
   EXPECT_NEAR(r.sigma_deg[0], std::sqrt((1e-4 + 9e-4) / 2.0) * kRadToDeg, 1e-12);
   EXPECT_NEAR(r.sigma_deg[1], std::sqrt(4e-4 / 2.0) * kRadToDeg, 1e-12);
@@ -29,14 +33,46 @@ TEST(RunRecorder, SigmaOfAHandSeries) {
   EXPECT_EQ(r.non_finite_replaced, 2u);
   EXPECT_FALSE(r.diverged);
   EXPECT_TRUE(r.history.empty());
+  // One difference: RMS = |step|; total variation |step| over 2 ms.
+  EXPECT_NEAR(r.effort.chatter_rms_deg[0], 1.0, 1e-12);
+  EXPECT_NEAR(r.effort.chatter_rms_deg[1], 2.0, 1e-12);
+  EXPECT_EQ(r.effort.chatter_rms_deg[2], 0.0);
+  EXPECT_NEAR(r.effort.total_variation_degps[1], 2.0 / 0.002, 1e-9);
+  EXPECT_DOUBLE_EQ(r.effort.rate_limited_fraction[1], 0.5);
+  EXPECT_EQ(r.effort.rate_limited_fraction[0], 0.0);
 }
 
-TEST(RunRecorder, HistoryEveryHistoryPeriod) {
-  const RunRecorder on(bench::ControllerKind::kProposed, {0.001, 0.01, true}, 100);
-  const RunRecorder off(bench::ControllerKind::kProposed, {0.001, 0.01, false}, 100);
+TEST(RunRecorder, SampleEveryHistoryPeriodHistoryOnlyWhenRecorded) {
+  RunRecorder on(bench::ControllerKind::kProposed, {0.001, 0.01, true}, 100);
+  RunRecorder off(bench::ControllerKind::kProposed, {0.001, 0.01, false}, 100);
   for (std::uint64_t k = 0; k < 30; ++k) {
-    EXPECT_EQ(on.HistoryDue(k), k % 10 == 0) << k;
-    EXPECT_FALSE(off.HistoryDue(k));
+    EXPECT_EQ(on.SampleDue(k), k % 10 == 0) << k;
+    EXPECT_EQ(off.SampleDue(k), k % 10 == 0) << k;
+  }
+  // The observer errors against the truth: on a perfect model, z2 = Delta_1 + (0.1, 0, 0) and
+  // z4 = (0, -0.2, 0) off a zero Delta_3 give RMS errors 0.1 and 0.2 in those channels.
+  const plant::HgvModel truth(plant::VehicleParams{}, plant::ModelUncertainty{});
+  const DeltaTruth deltas(truth, plant::VehicleParams{}, plant::AeroValidity{});
+  StepSignals s;
+  s.x = PaperInitialState();
+  s.x1d_rad = s.x1_measured_rad = s.command_rad = s.deflection_rad = Eigen::Vector3d::Zero();
+  s.delta1_hat =
+      deltas.Evaluate(s.x, s.deflection_rad, s.command_rad).delta1 + Eigen::Vector3d(0.1, 0.0, 0.0);
+  s.delta3_hat = Eigen::Vector3d(0.0, -0.2, 0.0);
+  s.sliding_S = Eigen::Vector3d::Zero();
+  for (RunRecorder* r : {&on, &off}) {
+    r->AddSample(s, truth, deltas);
+    r->AddSample(s, truth, deltas);
+  }
+  const bench::RunResult a = on.Result({}, false, -1.0), b = off.Result({}, false, -1.0);
+  EXPECT_EQ(a.history.size(), 2u);
+  EXPECT_TRUE(b.history.empty());
+  for (const bench::RunResult* r : {&a, &b}) {
+    EXPECT_EQ(r->observer.samples, 2);
+    EXPECT_NEAR(r->observer.z2_rms_error_radps[0], 0.1, 1e-12);
+    EXPECT_NEAR(r->observer.z2_rms_error_radps[1], 0.0, 1e-12);
+    EXPECT_NEAR(r->observer.z4_rms_error_radps2[1], 0.2, 1e-12);
+    EXPECT_NEAR(r->observer.z4_rms_error_radps2[0], 0.0, 1e-12);
   }
 }
 
@@ -80,20 +116,51 @@ TEST(MeasuredSaturation, UnquantizedPositionsHaveNoTolerance) {
   EXPECT_EQ(sat.record()[0].rate_limited_s, 0.0);
 }
 
-TEST(Delta3Truth, ZeroOnTheNominalVehicleWithNoDeflection) {
+// A perfect model (the plant flies the nominal vehicle), no faults, the surfaces where commanded:
+// everything in the motion is explained by the controller's nominal model, so Delta_3 is zero to
+// round-off, including at alpha 6 deg, where the zero-deflection elevon moment 2 Cm_e(0) is 40
+// times Cma (a nominal f2 without it leaves ~0.1 rad/s^2 there), and with sideslip, rates and
+// commands on all three surfaces (the fits are linear in each deflection).
+TEST(DeltaTruth, PerfectModelWithoutFaultsLeavesNoDelta3) {
   const plant::HgvModel truth(plant::VehicleParams{}, plant::ModelUncertainty{});
-  const Delta3Truth delta3(truth, plant::VehicleParams{}, plant::AeroValidity{});
-  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
-  EXPECT_EQ(delta3.Evaluate(PaperInitialState(), zero, zero), zero);
+  const DeltaTruth deltas(truth, plant::VehicleParams{}, plant::AeroValidity{});
+  for (double alpha_deg : {2.0, 4.0, 6.0, 10.0}) {
+    plant::StateVector x = PaperInitialState();
+    x[plant::kAlpha] = alpha_deg * kDegToRad;
+    x[plant::kMu] = 0.1;
+    x[plant::kBeta] = 0.5 * kDegToRad;
+    x[plant::kP] = 0.05;
+    x[plant::kQ] = -0.02;
+    x[plant::kR] = 0.03;
+    const Eigen::Vector3d u(1.5 * kDegToRad, -4.0 * kDegToRad, 2.0 * kDegToRad);
+    const Eigen::Vector3d d3 = deltas.Evaluate(x, u, u).delta3;
+    // The terms that cancel are of order g2 u ~ 0.3 rad/s^2: round-off is ~1e-16 of that.
+    EXPECT_LT(d3.norm(), 1e-13) << "alpha " << alpha_deg << " deg: " << d3.transpose();
+  }
 }
 
-TEST(Delta3Truth, AScaledRollMomentIsSeenThroughG1) {
+TEST(DeltaTruth, Delta1IsThePlantsF1) {
+  // Delta_1 = x1_dot - g1 x2 (16) against the plant's own f1 of eq. (7), computed separately.
+  plant::ModelUncertainty u;
+  u.mass_factor = 0.8;
+  const plant::HgvModel truth(plant::VehicleParams{}, u);
+  const DeltaTruth deltas(truth, plant::VehicleParams{}, plant::AeroValidity{});
+  plant::StateVector x = PaperInitialState();
+  x[plant::kBeta] = 1.0 * kDegToRad;
+  x[plant::kP] = 0.04;
+  const Eigen::Vector3d d(0.01, -0.05, 0.02);
+  const Eigen::Vector3d expected = truth.TrueDelta1(x, d);
+  const Eigen::Vector3d got = deltas.Evaluate(x, d, d).delta1;
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(got[i], expected[i], 1e-14) << i;
+}
+
+TEST(DeltaTruth, AScaledRollMomentIsSeenThroughG1) {
   // Only C_l perturbed: x2_dot differs in p only, so Delta_3 = g1 [dp_dot, 0, 0]^T.
   plant::ModelUncertainty u;
   u.Cl_factor = 1.2;
   const plant::HgvModel truth(plant::VehicleParams{}, u);
   const plant::HgvModel nominal(plant::VehicleParams{}, plant::ModelUncertainty{});
-  const Delta3Truth delta3(truth, plant::VehicleParams{}, plant::AeroValidity{});
+  const DeltaTruth deltas(truth, plant::VehicleParams{}, plant::AeroValidity{});
   plant::StateVector x = PaperInitialState();
   x[plant::kBeta] = 1.0 * kDegToRad;  // a sideslip gives a roll moment C_l(beta)
   const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
@@ -103,7 +170,7 @@ TEST(Delta3Truth, AScaledRollMomentIsSeenThroughG1) {
   // taken from the nominal model rather than retyped: its own test checks it against (9).
   const Eigen::Vector3d expected =
       control::NominalModel::G1(x[plant::kAlpha], x[plant::kBeta]).col(0) * dp;
-  const Eigen::Vector3d got = delta3.Evaluate(x, zero, zero);
+  const Eigen::Vector3d got = deltas.Evaluate(x, zero, zero).delta3;
   for (int i = 0; i < 3; ++i)
     EXPECT_NEAR(got[i], expected[i], 1e-12 * (1.0 + std::abs(expected[i])));
 }

@@ -25,7 +25,7 @@ struct CliRun {
 CliRun Sim(const std::string& config, const std::string& out) {
   const std::string log = out + ".log";
   const std::string command = std::string(HGV_CLI) + " sim '" + config + "' --out '" + out +
-                              "' --no-plots >'" + log + "' 2>&1";
+                              "' --no-plots --monte-carlo 0 >'" + log + "' 2>&1";
   const int status = std::system(command.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadText(log)};
 }

@@ -7,22 +7,19 @@
 
 namespace hgv::loop {
 
-Delta3Truth::Delta3Truth(const plant::HgvModel& truth, const plant::VehicleParams& nominal,
-                         const plant::AeroValidity& validity)
-    : truth_(truth),
-      nominal_plant_(nominal, plant::ModelUncertainty{}, validity),
-      nominal_controller_(nominal, validity) {}
+DeltaTruth::DeltaTruth(const plant::HgvModel& truth, const plant::VehicleParams& nominal,
+                       const plant::AeroValidity& validity)
+    : truth_(truth), nominal_(nominal, validity) {}
 
-Eigen::Vector3d Delta3Truth::Evaluate(const plant::StateVector& x,
-                                      const Eigen::Vector3d& deflection_rad,
-                                      const Eigen::Vector3d& command_rad) const {
-  const Eigen::Vector3d x2_dot_true = truth_.Derivatives(x, deflection_rad).segment<3>(plant::kP);
-  const Eigen::Vector3d x2_dot_nominal =
-      nominal_plant_.Derivatives(x, Eigen::Vector3d::Zero()).segment<3>(plant::kP);
+DeltaTruth::Deltas DeltaTruth::Evaluate(const plant::StateVector& x,
+                                        const Eigen::Vector3d& deflection_rad,
+                                        const Eigen::Vector3d& command_rad) const {
+  const plant::StateVector dx = truth_.Derivatives(x, deflection_rad);
+  const Eigen::Vector3d x1 = x.segment<3>(plant::kMu), x2 = x.segment<3>(plant::kP);
+  const Eigen::Vector3d x1_dot = dx.segment<3>(plant::kMu);
   const plant::AirData air = truth_.ComputeAirData(x);
-  const Eigen::Matrix3d g2 = nominal_controller_.G2(air, x[plant::kAlpha]);
-  const Eigen::Matrix3d g1 = control::NominalModel::G1(x[plant::kAlpha], x[plant::kBeta]);
-  return g1 * (x2_dot_true - x2_dot_nominal - g2 * command_rad);
+  return {control::NominalModel::Delta1(x1, x2, x1_dot),
+          nominal_.Delta3(x1, x2, air, x1_dot, dx.segment<3>(plant::kP), command_rad)};
 }
 
 MeasuredSaturation::MeasuredSaturation(const actuator::ServoParams& servo, double control_period_s,
@@ -58,15 +55,21 @@ RunRecorder::RunRecorder(bench::ControllerKind kind, const RecordParams& params,
 }
 
 void RunRecorder::AddStep(const Eigen::Vector3d& x1_true_rad, const Eigen::Vector3d& x1d_rad,
-                          bool aero_clamped, std::uint32_t non_finite_replaced) {
+                          const Eigen::Vector3d& command_rad, bool aero_clamped,
+                          std::uint32_t non_finite_replaced) {
   sigma_.Add(x1_true_rad - x1d_rad);
+  chatter_.Add(command_rad);
   if (aero_clamped) ++result_.aero_clamped_steps;
   result_.non_finite_replaced = non_finite_replaced;
   ++result_.control_steps;
 }
 
-void RunRecorder::AddHistory(const StepSignals& in, const plant::HgvModel& truth,
-                             const Delta3Truth& delta3) {
+void RunRecorder::AddSample(const StepSignals& in, const plant::HgvModel& truth,
+                            const DeltaTruth& deltas) {
+  const DeltaTruth::Deltas truth_deltas = deltas.Evaluate(in.x, in.deflection_rad, in.command_rad);
+  z2_error_.Add(in.delta1_hat, truth_deltas.delta1);
+  z4_error_.Add(in.delta3_hat, truth_deltas.delta3);
+  if (!params_.record_history) return;
   bench::HistorySample s;
   s.t_s = in.t_s;
   s.x1_true = in.x.segment<3>(plant::kMu);
@@ -76,9 +79,9 @@ void RunRecorder::AddHistory(const StepSignals& in, const plant::HgvModel& truth
   s.command_rad = in.command_rad;
   s.deflection_rad = in.deflection_rad;
   s.delta1_hat = in.delta1_hat;
-  s.delta1_true = in.delta1_true;
   s.delta3_hat = in.delta3_hat;
-  s.delta3_true = delta3.Evaluate(in.x, in.deflection_rad, in.command_rad);
+  s.delta1_true = truth_deltas.delta1;
+  s.delta3_true = truth_deltas.delta3;
   s.sliding_S = in.sliding_S;
   for (int i = 0; i < 3; ++i) {
     s.fault_gain[i] = in.fault[i].gain;
@@ -98,6 +101,13 @@ bench::RunResult RunRecorder::Result(const std::array<actuator::SaturationRecord
   r.sigma_deg = sigma_.SigmaDeg();
   r.saturation = saturation;
   r.simulated_s = r.control_steps * params_.control_period_s;
+  r.observer = {z2_error_.Rms(), z4_error_.Rms(), z2_error_.samples()};
+  r.effort.chatter_rms_deg = chatter_.RmsStepDeg();
+  r.effort.total_variation_degps = chatter_.TotalVariationDegps(r.simulated_s);
+  for (int i = 0; i < 3; ++i) {
+    r.effort.rate_limited_fraction[i] =
+        r.simulated_s > 0.0 ? saturation[i].rate_limited_s / r.simulated_s : 0.0;
+  }
   r.diverged = diverged;
   r.diverged_at_s = diverged_at_s;
   return r;

@@ -37,6 +37,41 @@ const RunResult* Find(const std::vector<RunResult>& results, ControllerKind kind
   return nullptr;
 }
 
+// Observer errors per channel and command effort per surface, baseline then proposed.
+void PrintEffortTable(std::ostream& out, const RunResult* b, const RunResult* p) {
+  char line[200];
+  out << "observer RMS error        baseline (z = 0)      proposed       [mu, alpha, beta]\n";
+  for (int i = 0; i < 3; ++i) {
+    std::snprintf(line, sizeof line, "  z2 - Delta_1 %-5s    %10.3e rad/s    %10.3e rad/s\n",
+                  kChannels[i], b ? b->observer.z2_rms_error_radps[i] : NAN,
+                  p ? p->observer.z2_rms_error_radps[i] : NAN);
+    out << line;
+  }
+  for (int i = 0; i < 3; ++i) {
+    std::snprintf(line, sizeof line, "  z4 - Delta_3 %-5s    %10.3e rad/s2   %10.3e rad/s2\n",
+                  kChannels[i], b ? b->observer.z4_rms_error_radps2[i] : NAN,
+                  p ? p->observer.z4_rms_error_radps2[i] : NAN);
+    out << line;
+  }
+  out << "command effort (chatter: RMS of the command's change per control period, deg; TV: total "
+         "variation, deg/s)\n"
+         "  surface      baseline: chatter        TV  rate-lim  |  proposed: chatter        TV  "
+         "rate-lim\n";
+  for (int i = 0; i < 3; ++i) {
+    const auto cell = [i](const RunResult* r, int what) -> double {
+      if (!r) return NAN;
+      return what == 0 ? r->effort.chatter_rms_deg[i]
+                       : what == 1 ? r->effort.total_variation_degps[i]
+                                   : 100.0 * r->effort.rate_limited_fraction[i];
+    };
+    std::snprintf(line, sizeof line,
+                  "  %-9s  %19.4f  %8.1f  %6.2f %%  |  %17.4f  %8.1f  %6.2f %%\n",
+                  actuator::SurfaceName(i), cell(b, 0), cell(b, 1), cell(b, 2), cell(p, 0),
+                  cell(p, 1), cell(p, 2));
+    out << line;
+  }
+}
+
 }  // namespace
 
 nlohmann::json ControllerJson(const RunResult& r) {
@@ -51,6 +86,15 @@ nlohmann::json ControllerJson(const RunResult& r) {
                                                         : r.saturation[i].first_saturation_s)}};
   }
   j["saturation_s"] = sat;
+  // Observer quality (channels mu, alpha, beta) and command effort (surfaces aileron, elevator,
+  // rudder): NOTES.md item 15's comparison of estimate and truth.
+  j["observer"] = {{"z2_rms_error_radps", Array3(r.observer.z2_rms_error_radps)},
+                   {"z4_rms_error_radps2", Array3(r.observer.z4_rms_error_radps2)},
+                   {"samples", r.observer.samples}};
+  j["command_effort"] = {{"surfaces", {"aileron", "elevator", "rudder"}},
+                         {"chatter_rms_deg", Array3(r.effort.chatter_rms_deg)},
+                         {"total_variation_degps", Array3(r.effort.total_variation_degps)},
+                         {"rate_limited_fraction", Array3(r.effort.rate_limited_fraction)}};
   j["diverged"] = r.diverged;
   j["diverged_at_s"] = Num(r.diverged ? r.diverged_at_s : NAN);
   j["diverged_reason"] = r.diverged ? nlohmann::json(r.diverged_reason) : nlohmann::json();
@@ -69,6 +113,13 @@ nlohmann::json MonteCarloJson(const MonteCarloSummary& mc, std::uint64_t seed) {
   j["proposed"]["sigma_deg"] = DistributionJson(mc.proposed_sigma);
   j["baseline"]["sigma_deg"] = DistributionJson(mc.baseline_sigma);
   j["improvement_pct"]["median"] = Array3(mc.improvement_median_pct);
+  const auto& ci = mc.improvement_median_ci_pct;
+  j["improvement_pct"]["median_ci95"] = nlohmann::json::array(
+      {Array3({ci[0].low, ci[1].low, ci[2].low}), Array3({ci[0].high, ci[1].high, ci[2].high})});
+  j["improvement_pct"]["ci"] = {{"level", kConfidenceLevel},
+                                {"method", "percentile bootstrap of the median"},
+                                {"resamples", kBootstrapResamples},
+                                {"layout", "[[low mu, alpha, beta], [high mu, alpha, beta]]"}};
   j["improvement_pct"]["min"] = Array3(mc.improvement_min_pct);
   j["improvement_pct"]["max"] = Array3(mc.improvement_max_pct);
   j["win_fraction"] = Array3(mc.win_fraction);
@@ -130,6 +181,7 @@ void PrintSigmaTable(std::ostream& out, const std::vector<RunResult>& results) {
                   PaperFigures::kImprovementPct[i]);
     out << line;
   }
+  PrintEffortTable(out, b, p);
   for (const auto& r : results) {
     if (r.diverged) out << DivergenceLine(r) << "\n";
   }
@@ -145,18 +197,24 @@ std::string DivergenceLine(const RunResult& r) {
 
 void PrintMonteCarloTable(std::ostream& out, const MonteCarloSummary& mc) {
   char line[240];
-  out << "Monte Carlo, " << mc.runs.size() << " paired runs (sigma in deg)\n";
-  out << "channel   baseline median/p95    proposed median/p95   improvement median [min, max]   "
+  out << "Monte Carlo, " << mc.runs.size()
+      << " paired runs (the headline; sigma in deg; improvement per run, 95 % bootstrap CI of its "
+         "median)\n";
+  out << "channel   baseline median/p95    proposed median/p95   median improvement [95 % CI]   "
          "proposed wins\n";
   for (int i = 0; i < 3; ++i) {
     std::snprintf(line, sizeof line,
-                  "%-7s   %7.4f / %7.4f     %7.4f / %7.4f     %7.2f %% [%7.2f, %7.2f]        %5.1f %%\n",
+                  "%-7s   %7.4f / %7.4f     %7.4f / %7.4f     %7.2f %% [%6.2f, %6.2f]       %6.3f\n",
                   kChannels[i], mc.baseline_sigma[i].median, mc.baseline_sigma[i].p95,
                   mc.proposed_sigma[i].median, mc.proposed_sigma[i].p95,
-                  mc.improvement_median_pct[i], mc.improvement_min_pct[i],
-                  mc.improvement_max_pct[i], 100.0 * mc.win_fraction[i]);
+                  mc.improvement_median_pct[i], mc.improvement_median_ci_pct[i].low,
+                  mc.improvement_median_ci_pct[i].high, mc.win_fraction[i]);
     out << line;
   }
+  std::snprintf(line, sizeof line, "improvement over the runs: min %.1f / %.1f / %.1f %%, max %.1f / %.1f / %.1f %%\n",
+                mc.improvement_min_pct[0], mc.improvement_min_pct[1], mc.improvement_min_pct[2],
+                mc.improvement_max_pct[0], mc.improvement_max_pct[1], mc.improvement_max_pct[2]);
+  out << line;
   if (mc.diverged_runs > 0) out << "WARNING: " << mc.diverged_runs << " runs left the envelope\n";
 }
 

@@ -37,6 +37,15 @@ struct RudderTerms {
 RudderTerms WingedConeRudder(double mach, double alpha_deg, double deflection_deg);
 double WingedConeClDaPerDeg(double mach, double alpha_deg);
 
+// The moment coefficients the surfaces give at zero deflection (all three at 0 deg): C_l, C_m, C_n
+// of structure (5) less their beta, damping and deflection-proportional parts. Only the elevons
+// have one (2 Cm_e(0)); the rudder's and the aileron's vanish at zero. A known nominal term that
+// eq. (11), read literally, leaves out (NOTES.md item 15). Unclamped, like WingedConeTerms.
+struct ZeroDeflectionMoments {
+  double Cl0, Cm0, Cn0;
+};
+ZeroDeflectionMoments WingedConeZeroDeflectionMoments(double mach, double alpha_deg);
+
 // Total coefficients of structure (5).
 struct AeroCoefficients {
   double CL, CD, CY, Cl, Cm, Cn;
@@ -53,6 +62,11 @@ AeroCoefficients WingedConeCoefficients(double mach, double alpha_rad, double be
                                         double span_m, double chord_m,
                                         const Eigen::Vector3d& deflection_rad,
                                         const AeroValidity& validity = {});
+
+// Whether WingedConeCoefficients would clamp these inputs (its `clamped`), without evaluating the
+// fits: the loop asks every control step.
+bool WingedConeInputsClamped(double mach, double alpha_rad, const Eigen::Vector3d& deflection_rad,
+                             const AeroValidity& validity = {});
 
 // Control derivatives dC_l/d da, dC_m/d de, dC_n/d dr at (M, alpha), per radian (x 180/pi),
 // evaluated about zero deflection: the entries of g2 (13). dC_m/d de is the d-coefficient of Cm_e

@@ -33,6 +33,22 @@ struct HistorySample {
   double altitude_m, V_mps, mach, dynamic_pressure_Pa;
 };
 
+// How well z2, z4 track the true Delta_1, Delta_3 (DeltaTruth), per channel [mu, alpha, beta], on
+// the history instants (every history period, recorded or not). For the baseline (z = 0) this is
+// the RMS of Delta itself.
+struct ObserverQuality {
+  std::array<double, 3> z2_rms_error_radps{};   // z2 - Delta_1
+  std::array<double, 3> z4_rms_error_radps2{};  // z4 - Delta_3
+  long samples = 0;
+};
+
+// The commands' chatter per surface [aileron, elevator, rudder] and the servos' rate-limited share.
+struct CommandEffort {
+  std::array<double, 3> chatter_rms_deg{};        // RMS of u_k - u_{k-1}, deg per control period
+  std::array<double, 3> total_variation_degps{};  // sum |u_k - u_{k-1}| / run time
+  std::array<double, 3> rate_limited_fraction{};  // rate-limited time / run time
+};
+
 struct RunResult {
   ControllerKind controller;
   std::array<double, 3> sigma_deg{};  // eq. (44): [mu, alpha, beta]
@@ -44,6 +60,8 @@ struct RunResult {
   std::uint64_t control_steps = 0;
   std::uint32_t non_finite_replaced = 0;
   std::uint64_t aero_clamped_steps = 0;  // control steps in which the aero fits clamped an input
+  ObserverQuality observer;
+  CommandEffort effort;
   std::vector<HistorySample> history;
 };
 
@@ -51,22 +69,26 @@ struct RunResult {
 
 namespace hgv::loop {
 
-// Delta_3 "as the observer sees it", for the plots: the part of dx2/dt the nominal model does not
-// explain, mapped by g1 (Delta_3 = g1 Delta_2, eqs. (16)-(18)): model mismatch, actuator faults and
-// the actuator lag together:
-//   Delta_3 = g1(alpha, beta) (x2_dot_true(x, d) - x2_dot_nominal(x, 0) - g2(air, alpha) u)
-class Delta3Truth {
+// Delta_1 and Delta_3 "as the observers see them", for the histories and plots: what the
+// controller's own nominal model (control::NominalModel, the functions its law uses) does not
+// explain of the true motion, at the true state and air data:
+//   Delta_1 = x1_dot_true - g1 x2                                       (16)
+//   Delta_3 = g1 x2_dot_true + dg1/dt x2 - (dg1/dt x2 + g1 f2) - g1 g2 u  (17)-(18)
+// i.e. model mismatch, actuator faults and the actuator lag (d differs from u) together.
+class DeltaTruth {
  public:
   // truth: the model the plant flies; nominal: the vehicle the controller knows.
-  Delta3Truth(const plant::HgvModel& truth, const plant::VehicleParams& nominal,
-              const plant::AeroValidity& validity);
-  Eigen::Vector3d Evaluate(const plant::StateVector& x, const Eigen::Vector3d& deflection_rad,
-                           const Eigen::Vector3d& command_rad) const;
+  DeltaTruth(const plant::HgvModel& truth, const plant::VehicleParams& nominal,
+             const plant::AeroValidity& validity);
+  struct Deltas {
+    Eigen::Vector3d delta1, delta3;
+  };
+  Deltas Evaluate(const plant::StateVector& x, const Eigen::Vector3d& deflection_rad,
+                  const Eigen::Vector3d& command_rad) const;
 
  private:
   const plant::HgvModel& truth_;
-  plant::HgvModel nominal_plant_;
-  control::NominalModel nominal_controller_;
+  control::NominalModel nominal_;
 };
 
 // What one control step shows, wherever it was measured (in process, or joined from DDS).
@@ -74,7 +96,7 @@ struct StepSignals {
   double t_s = 0.0;
   plant::StateVector x;  // true state x_k
   Eigen::Vector3d x1d_rad, x1_measured_rad, command_rad, deflection_rad;
-  Eigen::Vector3d delta1_hat, delta1_true, delta3_hat, sliding_S;
+  Eigen::Vector3d delta1_hat, delta3_hat, sliding_S;
   std::array<actuator::AppliedFault, 3> fault{};  // as the servos applied it over the last step
 };
 
@@ -108,14 +130,15 @@ class RunRecorder {
  public:
   RunRecorder(bench::ControllerKind kind, const RecordParams& params, std::uint64_t planned_steps);
 
-  // Every control step, in order: its term of eq. (44) and its counters.
+  // Every control step, in order: its term of eq. (44), its command (chatter) and its counters.
   void AddStep(const Eigen::Vector3d& x1_true_rad, const Eigen::Vector3d& x1d_rad,
-               bool aero_clamped, std::uint32_t non_finite_replaced);
-  // Whether step k goes into the history (then call AddHistory).
-  bool HistoryDue(std::uint64_t k) const {
-    return params_.record_history && static_cast<long>(k) % record_every_ == 0;
-  }
-  void AddHistory(const StepSignals& s, const plant::HgvModel& truth, const Delta3Truth& delta3);
+               const Eigen::Vector3d& command_rad, bool aero_clamped,
+               std::uint32_t non_finite_replaced);
+  // Whether step k is a history instant (then call AddSample): every history period, whether the
+  // history is recorded or not, since the observer-quality figures are sampled there.
+  bool SampleDue(std::uint64_t k) const { return static_cast<long>(k) % record_every_ == 0; }
+  // The observer errors at this instant, and the history sample when the history is recorded.
+  void AddSample(const StepSignals& s, const plant::HgvModel& truth, const DeltaTruth& deltas);
 
   std::uint64_t control_steps() const { return result_.control_steps; }
   // The record so far, with the saturation and the end of the run as the caller saw them.
@@ -126,6 +149,8 @@ class RunRecorder {
   RecordParams params_;
   long record_every_;
   bench::SigmaAccumulator sigma_;
+  bench::RmsErrorAccumulator z2_error_, z4_error_;
+  bench::ChatterAccumulator chatter_;
   bench::RunResult result_;
 };
 
