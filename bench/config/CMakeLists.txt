@@ -19,3 +19,5 @@ target_include_directories(hgv_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_link_libraries(hgv_config PUBLIC hgv_plant hgv_controller hgv_actuator_model hgv_loop
                                         hgv_can_protocol hgv_servo_emulator_core yaml-cpp
                                  PRIVATE hgv_can_cannelloni hgv_warnings)
+# The default of bench.dds.security_keys: the keys the build makes (bench/dds, hgv_security_keys).
+target_compile_definitions(hgv_config PRIVATE HGV_SECURITY_KEYS_DIR="${PROJECT_BINARY_DIR}/security")

@@ -95,6 +95,24 @@ TEST(BenchConfig, ErrorsNameTheKeyPathAndLine) {
   EXPECT_NE(e.find("bench: must be a mapping"), std::string::npos) << e;
 }
 
+// DDS-Security is off unless asked for; on needs the keys folder, which is relative to the
+// config file like every path of the section.
+TEST(BenchConfig, SecurityIsOffByDefaultAndOnNeedsItsKeysFolder) {
+  EXPECT_FALSE(Parse("").dds.security);
+  const BenchConfig on = Parse("bench:\n  dds: {security: on, security_keys: qos}\n");
+  EXPECT_TRUE(on.dds.security);
+  EXPECT_EQ(on.dds.security_keys, std::string(HGV_SOURCE_DIR) + "/config/qos");
+  std::string e = ErrorOf("bench:\n  dds: {security: yes}\n");
+  EXPECT_NE(e.find("bench.dds.security: must be one of: off, on (got 'yes')"), std::string::npos)
+      << e;
+  e = ErrorOf("bench:\n  dds: {security: on, security_keys: no/such/folder}\n");
+  EXPECT_NE(e.find("bench.dds.security_keys: security is on but the keys folder"),
+            std::string::npos)
+      << e;
+  // Off, a missing folder is no error: nothing reads it.
+  EXPECT_FALSE(Parse("bench:\n  dds: {security: off, security_keys: no/such}\n").dds.security);
+}
+
 TEST(BenchConfig, ScheduleIsChainUnlessPipelinedIsAskedForAndNothingElse) {
   EXPECT_EQ(Parse("").realtime.schedule, Schedule::kChain);
   EXPECT_FALSE(Parse("").realtime.pipelined());

@@ -223,6 +223,8 @@ TEST(RunPlan, BenchSectionHasEveryKey) {
                                     "dds.domain_id",
                                     "dds.qos_profiles",
                                     "dds.participant_profile",
+                                    "dds.security",
+                                    "dds.security_keys",
                                     "can.backend",
                                     "can.interface",
                                     "can.environment",

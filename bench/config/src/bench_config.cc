@@ -27,6 +27,7 @@ const EnumTable<FaultInjection> kFaultInjections{{FaultInjection::kServoEmulator
                                                  {FaultInjection::kBridge, "bridge"}};
 const EnumTable<Schedule> kSchedules{{Schedule::kChain, "chain"},
                                      {Schedule::kPipelined, "pipelined"}};
+const EnumTable<bool> kOffOn{{false, "off"}, {true, "on"}};
 const EnumTable<Launch> kLaunches{{Launch::kLaunch, "launch"}, {Launch::kExternal, "external"}};
 
 std::string Resolve(const std::string& path, const std::string& config_path) {
@@ -45,6 +46,12 @@ void ReadDds(YamlReader dds, BenchConfig::Dds& d) {
     dds.Fail("qos_profiles", "file not found: " + d.qos_profiles);
   }
   d.participant_profile = dds.String("participant_profile", "hgv_participant_shm");
+  d.security = dds.Enum("security", kOffOn, false);
+  d.security_keys = Resolve(dds.String("security_keys", HGV_SECURITY_KEYS_DIR), dds.file());
+  if (d.security && !std::filesystem::is_directory(d.security_keys)) {
+    dds.Fail("security_keys", "security is on but the keys folder " + d.security_keys +
+                                  " does not exist (the build makes it: ninja hgv_security_keys)");
+  }
   dds.Finish();
 }
 
@@ -194,6 +201,9 @@ BenchConfig ParseBenchConfig(const ScenarioConfig& config) {
   return b;
 }
 
+const char* OffOn(bool on) {
+  return kOffOn.Name(on);
+}
 const char* ToString(FaultInjection injection) {
   return kFaultInjections.Name(injection);
 }

@@ -53,6 +53,8 @@ YAML::Node BenchConfigDocument(const BenchConfig& b) {
   }
   dds["qos_profiles"] = b.dds.qos_profiles;
   dds["participant_profile"] = b.dds.participant_profile;
+  dds["security"] = OffOn(b.dds.security);
+  dds["security_keys"] = b.dds.security_keys;
   YAML::Node can = n["can"];
   can["backend"] = b.can.backend;
   can["interface"] = b.can.interface;

@@ -1,5 +1,6 @@
 #include "hgv/config/run_plan.h"
 
+#include <filesystem>
 #include <fstream>
 
 #include "hgv/config/can_mapping_document.h"
@@ -113,6 +114,11 @@ RunPlan LoadRunPlan(const std::string& path) {
 
 std::string RunPlanPath(const std::string& out_dir) {
   return out_dir + "/plan.yaml";
+}
+
+std::string SecurityProfilePath(const std::string& plan_path, const std::string& name) {
+  const auto dir = std::filesystem::absolute(plan_path).parent_path();
+  return (dir / "security" / (name + ".xml")).string();
 }
 
 }  // namespace hgv::config

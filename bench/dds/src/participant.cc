@@ -27,9 +27,28 @@ void LoadQosProfiles(const std::string& qos_file) {
   loaded.insert(qos_file);
 }
 
+namespace {
+
+// The security profile's properties added to the base profile's (transports and discovery stay
+// the base profile's).
+void AddSecurityProperties(const SecurityProfile& security, fdds::DomainParticipantQos& qos) {
+  LoadQosProfiles(security.file);
+  fdds::DomainParticipantQos secured;
+  if (fdds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(
+          security.profile, secured) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("security profile '" + security.profile + "' not found in " + security.file);
+  }
+  for (const auto& property : secured.properties().properties()) {
+    qos.properties().properties().push_back(property);
+  }
+}
+
+}  // namespace
+
 DdsParticipant::DdsParticipant(const std::string& qos_file, const std::string& profile,
-                               int domain_id, const std::string& name)
-    : name_(name), qos_file_(qos_file), domain_id_(domain_id) {
+                               int domain_id, const std::string& name,
+                               const SecurityProfile& security)
+    : name_(name), qos_file_(qos_file), domain_id_(domain_id), secured_(security.enabled()) {
   LoadQosProfiles(qos_file);
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipantQos qos;
@@ -37,10 +56,15 @@ DdsParticipant::DdsParticipant(const std::string& qos_file, const std::string& p
     throw DdsError("participant profile '" + profile + "' not found in " + qos_file);
   }
   qos.name(name);
+  if (security.enabled()) AddSecurityProperties(security, qos);
   participant_ = factory->create_participant(domain_id, qos);
   if (participant_ == nullptr) {
     throw DdsError("cannot create the DDS participant '" + name + "' on domain " +
-                   std::to_string(domain_id));
+                   std::to_string(domain_id) +
+                   (security.enabled() ? " (DDS-Security refused its keys, governance or "
+                                         "permissions: " +
+                                             security.file + ")"
+                                       : std::string()));
   }
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
@@ -54,6 +78,35 @@ DdsParticipant::~DdsParticipant() {
   // Writers and readers belong to their owners and are gone by now; the rest goes here.
   participant_->delete_contained_entities();
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+std::string DdsParticipant::WriterProfile(const std::string& topic,
+                                          const std::string& profile) const {
+  if (!profile.empty()) return profile;
+  eprosima::fastrtps::PublisherAttributes unused;
+  if (secured_ && eprosima::fastrtps::xmlparser::XMLProfileManager::fillPublisherAttributes(
+                      topic + kSecuredProfileSuffix, unused, false) ==
+                      eprosima::fastrtps::xmlparser::XMLP_ret::XML_OK) {
+    return topic + kSecuredProfileSuffix;
+  }
+  return topic;
+}
+
+std::string DdsParticipant::ReaderProfile(const std::string& topic,
+                                          const std::string& profile) const {
+  if (!profile.empty()) return profile;
+  eprosima::fastrtps::SubscriberAttributes unused;
+  if (secured_ && eprosima::fastrtps::xmlparser::XMLProfileManager::fillSubscriberAttributes(
+                      topic + kSecuredProfileSuffix, unused, false) ==
+                      eprosima::fastrtps::xmlparser::XMLP_ret::XML_OK) {
+    return topic + kSecuredProfileSuffix;
+  }
+  return topic;
+}
+
+std::string DdsParticipant::RefusalHint() const {
+  return secured_ ? " (DDS-Security: not granted to '" + name_ + "' by permissions.xml?)"
+                  : " (inconsistent QoS?)";
 }
 
 fdds::Topic* DdsParticipant::CreateTopic(const std::string& topic_name, fdds::TypeSupport type) {

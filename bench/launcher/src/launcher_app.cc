@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "hgv/dds/participant.h"
+#include "hgv/dds/security.h"
 #include "hgv/launcher/host_can.h"
 #include "hgv/launcher/run_namespace.h"
 #include "hgv/launcher/session.h"
@@ -49,11 +50,21 @@ void LauncherApp::WritePlan() {
   const std::string path = config::RunPlanPath(options_.out);
   config::WriteRunPlan(resolved_, path);
   plan_ = config::LoadRunPlan(path);
+  if (plan_.bench.dds.security) WriteSecurityProfiles();
   // Servos not the launcher's own emulator get the mapping as a plain file.
   if (plan_.bench.actuator_path == bench::ActuatorPath::kCan &&
       (plan_.bench.participants.servo_emulator == bench::Launch::kExternal ||
        !plan_.bench.can.actuator_command.empty())) {
     config::WriteCanMappingFile(resolved_, ExternalCanMappingPath(options_.out));
+  }
+}
+
+// Each DDS participant's security profile next to the plan, where it looks for it (also when it is
+// started by hand on this plan).
+void LauncherApp::WriteSecurityProfiles() const {
+  for (const char* name : {"plant", "controller", "bridge", "launcher"}) {
+    dds::WriteSecurityProfile(plan_.bench.dds.security_keys, name,
+                              config::SecurityProfilePath(plan_.path, name));
   }
 }
 

@@ -7,14 +7,16 @@
 namespace hgv::launcher {
 
 Recorder::Recorder(const bench::ScenarioConfig& config, const bench::BenchConfig& bench,
-                   int domain_id, const std::array<double, 3>& position_resolution_rad)
+                   int domain_id, const std::array<double, 3>& position_resolution_rad,
+                   const dds::SecurityProfile& security)
     : config_(config),
       bench_(bench),
       truth_(config.vehicle, config.uncertainty, config.aero_validity),
       delta3_(truth_, config.vehicle, config.aero_validity),
       dt_s_(config.steps.control_period_s),
       position_resolution_rad_(position_resolution_rad),
-      participant_(bench.dds.qos_profiles, bench.dds.participant_profile, domain_id, "launcher"),
+      participant_(bench.dds.qos_profiles, bench.dds.participant_profile, domain_id, "launcher",
+                   security),
       control_(participant_, dds::kBenchControlTopic, &wakeup_),
       heartbeat_(participant_, dds::kHeartbeatTopic, &wakeup_),
       true_state_(participant_, dds::kTrueStateTopic, &wakeup_),

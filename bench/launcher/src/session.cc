@@ -11,6 +11,7 @@
 #include "hgv/launcher/fault_commander.h"
 #include "hgv/launcher/host_can.h"
 #include "hgv/launcher/recorder.h"
+#include "hgv/node/bench_node.h"
 #include "hgv/report/exit_code.h"
 #include "hgv/report/mil_comparison.h"
 #include "hgv/report/report.h"
@@ -104,7 +105,8 @@ int RunSession(const config::RunPlan& plan, const SessionOptions& options) {
     std::cerr << "warning: the scenario's faults are left to the external servos (bench.faults."
                  "injection: servo_emulator); real servos do not run them: use injection: bridge\n";
   }
-  Recorder recorder(config, bench, bench.dds.domain_id, FedBackResolution(can, plan.mapping));
+  Recorder recorder(config, bench, bench.dds.domain_id, FedBackResolution(can, plan.mapping),
+                    dds::ParticipantSecurity(bench, plan.path, "launcher"));
   std::unique_ptr<FaultCommander> faults;
   if (can && bench.faults.injection == bench::FaultInjection::kBridge) {
     faults = std::make_unique<FaultCommander>(recorder.participant(), &recorder.wakeup());

@@ -2,17 +2,26 @@
 
 #include <iostream>
 
+#include "hgv/config/run_plan.h"
+
 namespace hgv::dds {
 
 namespace {
 constexpr auto kPollSlice = std::chrono::milliseconds(50);
 }  // namespace
 
+SecurityProfile ParticipantSecurity(const bench::BenchConfig& bench, const std::string& plan_path,
+                                    const std::string& name) {
+  if (!bench.dds.security) return {};
+  return {config::SecurityProfilePath(plan_path, name), SecurityProfileName(name)};
+}
+
 BenchNode::BenchNode(const std::string& name, const bench::BenchConfig& bench,
                      const NodeOptions& options)
     : name_(name), options_(options), supervision_(bench.supervision) {
   participant_ = std::make_unique<DdsParticipant>(
-      bench.dds.qos_profiles, bench.dds.participant_profile, bench.dds.domain_id, name);
+      bench.dds.qos_profiles, bench.dds.participant_profile, bench.dds.domain_id, name,
+      ParticipantSecurity(bench, options.plan_path, name));
   heartbeat_ = std::make_unique<TopicWriter<msg::HeartbeatPubSubType>>(*participant_,
                                                                        kHeartbeatTopic, &wakeup_);
   control_ = std::make_unique<TopicReader<msg::BenchControlPubSubType>>(

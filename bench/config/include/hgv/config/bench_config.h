@@ -57,6 +57,13 @@ struct BenchConfig {
     // Participant profile of every node: hgv_participant_shm (shared memory only: one machine,
     // and the fastest inside user-mode Linux) or hgv_participant (shared memory and UDP).
     std::string participant_profile = "hgv_participant_shm";
+    // DDS-Security (on): every participant authenticates with its certificate from the bench CA
+    // (builtin.PKI-DH), may publish and subscribe only what permissions.xml grants it
+    // (builtin.Access-Permissions), and every topic is encrypted (builtin.AES-GCM-GMAC).
+    bool security = false;
+    // The keys folder: CA, certificates and keys, signed governance and permissions, the profile
+    // template. Absolute; default the build's (made by the build's target hgv_security_keys).
+    std::string security_keys;
   } dds;
 
   struct Can {
@@ -119,6 +126,7 @@ BenchConfig ParseBenchConfig(const ScenarioConfig& config);
 // round-trip when emitted with 17 significant digits.
 YAML::Node BenchConfigDocument(const BenchConfig& bench);
 
+const char* OffOn(bool on);  // "off" / "on", as bench.dds.security is written
 const char* ToString(ActuatorPath path);
 const char* ToString(Launch launch);
 const char* ToString(CanEnvironment environment);

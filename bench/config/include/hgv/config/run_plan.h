@@ -58,6 +58,9 @@ void WriteRunPlan(const ResolvedRunPlan& resolved, const std::string& path);
 RunPlan LoadRunPlan(const std::string& path);
 
 std::string RunPlanPath(const std::string& out_dir);  // <out_dir>/plan.yaml
+// With bench.dds.security on: the security profile of participant `name` of the run whose plan is
+// plan_path, <run>/security/<name>.xml (the launcher writes it next to the plan).
+std::string SecurityProfilePath(const std::string& plan_path, const std::string& name);
 
 // Writes the plan's can_mapping document alone to path: a plain mapping file for servos started
 // by hand (hgv_servo_emulator --config, or real servos' tools).

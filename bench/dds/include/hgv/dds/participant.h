@@ -14,6 +14,8 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "hgv/dds/security.h"
+
 namespace hgv::dds {
 
 // A DDS setup failure: missing profile, incompatible QoS, entity creation refused.
@@ -27,14 +29,18 @@ class DdsError : public std::runtime_error {
 // and UDP (participants on several machines).
 inline constexpr const char* kParticipantProfileShm = "hgv_participant_shm";
 inline constexpr const char* kParticipantProfileNetwork = "hgv_participant";
+// A topic's profile for secured participants, where it differs: <topic>_secured.
+inline constexpr const char* kSecuredProfileSuffix = "_secured";
 
 class DdsParticipant {
  public:
   // Loads qos_file (once per process), then creates the participant from the participant
   // profile `profile` on domain_id. `name` is the participant's name in discovery and in error
-  // messages. Throws DdsError naming the file or the profile.
+  // messages. With a security profile (security.h), its properties are added to the profile's:
+  // the participant authenticates, is access-controlled and encrypts. Throws DdsError naming the
+  // file or the profile.
   DdsParticipant(const std::string& qos_file, const std::string& profile, int domain_id,
-                 const std::string& name);
+                 const std::string& name, const SecurityProfile& security = {});
   ~DdsParticipant();
   DdsParticipant(const DdsParticipant&) = delete;
   DdsParticipant& operator=(const DdsParticipant&) = delete;
@@ -53,6 +59,16 @@ class DdsParticipant {
   const std::string& name() const { return name_; }
   const std::string& qos_file() const { return qos_file_; }
   int domain_id() const { return domain_id_; }
+  bool secured() const { return secured_; }
+
+  // The data_writer / data_reader profile an endpoint of `topic` uses: `profile` if given, else
+  // the topic's. A secured participant takes the topic's secured profile <topic>_secured where
+  // the QoS file has one: Fast DDS refuses data-sharing on protected endpoints (the payload
+  // would bypass the encryption), so the loop topics have variants without it.
+  std::string WriterProfile(const std::string& topic, const std::string& profile) const;
+  std::string ReaderProfile(const std::string& topic, const std::string& profile) const;
+  // What to add to "cannot create the writer/reader" messages: with security, why it may be.
+  std::string RefusalHint() const;
 
  private:
   eprosima::fastdds::dds::Topic* CreateTopic(const std::string& topic_name,
@@ -61,6 +77,7 @@ class DdsParticipant {
   std::string name_;
   std::string qos_file_;
   int domain_id_;
+  bool secured_ = false;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

@@ -21,11 +21,12 @@ class TopicReader {
  public:
   using Sample = typename PubSubType::type;
 
-  // Throws DdsError if the profile `profile` (default: the topic name) is not in the QoS file.
+  // Throws DdsError if the profile `profile` (default: the topic's, DdsParticipant::ReaderProfile)
+  // is not in the QoS file, or if the reader is refused (QoS, or DDS-Security permissions).
   TopicReader(DdsParticipant& participant, const std::string& topic, Wakeup* wakeup,
               const std::string& profile = "")
       : participant_(participant), topic_(topic), listener_(this, wakeup) {
-    const std::string name = profile.empty() ? topic : profile;
+    const std::string name = participant.ReaderProfile(topic, profile);
     eprosima::fastdds::dds::DataReaderQos qos;
     if (participant.subscriber()->get_datareader_qos_from_profile(name, qos) !=
         ReturnCode_t::RETCODE_OK) {
@@ -36,8 +37,8 @@ class TopicReader {
         participant.GetTopic<PubSubType>(topic), qos, &listener_,
         eprosima::fastdds::dds::StatusMask::all());
     if (reader_ == nullptr) {
-      throw DdsError("cannot create the reader of topic " + topic + " with profile '" + name +
-                     "' (inconsistent QoS?)");
+      throw DdsError("cannot create the reader of topic " + topic + " with profile '" + name + "'" +
+                     participant.RefusalHint());
     }
   }
   ~TopicReader() { participant_.subscriber()->delete_datareader(reader_); }

@@ -20,11 +20,12 @@ class TopicWriter {
  public:
   using Sample = typename PubSubType::type;
 
-  // Throws DdsError if the profile `profile` (default: the topic name) is not in the QoS file.
+  // Throws DdsError if the profile `profile` (default: the topic's, DdsParticipant::WriterProfile)
+  // is not in the QoS file, or if the writer is refused (QoS, or DDS-Security permissions).
   TopicWriter(DdsParticipant& participant, const std::string& topic, Wakeup* wakeup,
               const std::string& profile = "")
       : participant_(participant), topic_(topic), listener_(this, wakeup) {
-    const std::string name = profile.empty() ? topic : profile;
+    const std::string name = participant.WriterProfile(topic, profile);
     eprosima::fastdds::dds::DataWriterQos qos;
     if (participant.publisher()->get_datawriter_qos_from_profile(name, qos) !=
         ReturnCode_t::RETCODE_OK) {
@@ -35,8 +36,8 @@ class TopicWriter {
                                                          qos, &listener_,
                                                          eprosima::fastdds::dds::StatusMask::all());
     if (writer_ == nullptr) {
-      throw DdsError("cannot create the writer of topic " + topic + " with profile '" + name +
-                     "' (inconsistent QoS?)");
+      throw DdsError("cannot create the writer of topic " + topic + " with profile '" + name + "'" +
+                     participant.RefusalHint());
     }
   }
   ~TopicWriter() { participant_.publisher()->delete_datawriter(writer_); }

@@ -31,6 +31,7 @@ class LauncherApp {
   bool LoadConfig();  // prints the config error and returns false
   void MakeRunFolder();
   void WritePlan();
+  void WriteSecurityProfiles() const;
   bool NeedsUmlGuest() const;
 
   LauncherOptions options_;

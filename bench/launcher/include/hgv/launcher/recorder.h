@@ -35,8 +35,10 @@ class Recorder {
   // position_resolution_rad: per surface, the resolution of the fed-back positions the
   // saturation is measured from (the CAN scaling's deflection per bit; 0 when the plant runs the
   // actuator model).
+  // `security`: the launcher's DDS-Security profile (none: unsecured).
   Recorder(const bench::ScenarioConfig& config, const bench::BenchConfig& bench, int domain_id,
-           const std::array<double, 3>& position_resolution_rad);
+           const std::array<double, 3>& position_resolution_rad,
+           const dds::SecurityProfile& security = {});
 
   // Starts recording run `run_id` with `kind` (clears the previous run's record).
   void BeginRun(std::uint32_t run_id, bench::ControllerKind kind);

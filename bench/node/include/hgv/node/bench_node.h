@@ -35,6 +35,11 @@ struct NodeOptions {
 using realtime::InstallStopSignals;
 using realtime::StopSignalled;
 
+// The security profile participant `name` of the run planned in plan_path loads: none with
+// bench.dds.security off, else <run>/security/<name>.xml (the launcher wrote it).
+SecurityProfile ParticipantSecurity(const bench::BenchConfig& bench, const std::string& plan_path,
+                                    const std::string& name);
+
 // A setup or run failure of a node; the message names what is wrong.
 class NodeError : public std::runtime_error {
  public:
