@@ -27,3 +27,14 @@ foreach(t launcher_host_test launcher_can_host_test launcher_vcan_test realtime_
   # Building the launcher builds every participant it starts.
   add_dependencies(${t} hil_launcher)
 endforeach()
+
+# DDS-Security through the launcher: the keys the build makes (bench/dds, hgv_security_keys).
+if(TARGET hgv_security_keys)
+  hgv_add_test(launcher_security_test LABEL integration TIMEOUT 600
+    SOURCES launcher_security_test.cc
+    LIBS hgv_report hgv_dds)
+  target_compile_definitions(launcher_security_test PRIVATE
+    HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HGV_TEST_WORK_DIR="${HGV_LAUNCHER_TEST_WORK}"
+    HGV_LAUNCHER_EXE="$<TARGET_FILE:hil_launcher>" HGV_SECURITY_KEYS_DIR="${HGV_SECURITY_KEYS_DIR}")
+  add_dependencies(launcher_security_test hil_launcher hgv_security_keys)
+endif()

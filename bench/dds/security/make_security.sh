@@ -45,12 +45,31 @@ sign "$out" "$governance" "$out/governance.p7s"
 sign "$out" "$permissions" "$out/permissions.p7s"
 
 # The rogue CA: same subjects, another key. Its participants present certificates and documents
-# that are valid in themselves but signed by a CA the bench does not know.
+# that are valid in themselves but signed by a CA the bench does not know; its permissions grant
+# its subjects every topic.
 make_ca "$out/rogue" "/C=DE/O=HGV bench/CN=HGV bench CA"
 make_cert "$out/rogue" controller
 make_cert "$out/rogue" launcher
+cat > "$out/rogue/permissions.xml" <<PERMISSIONS
+<?xml version="1.0" encoding="UTF-8"?>
+<dds><permissions>
+$(for name in controller launcher; do cat <<GRANT
+  <grant name="$name">
+    <subject_name>CN=$name,O=HGV bench,C=DE</subject_name>
+    <validity><not_before>2024-01-01T00:00:00</not_before><not_after>2099-12-31T23:59:59</not_after></validity>
+    <allow_rule>
+      <domains><id_range><min>0</min><max>232</max></id_range></domains>
+      <publish><topics><topic>*</topic></topics></publish>
+      <subscribe><topics><topic>*</topic></topics></subscribe>
+    </allow_rule>
+    <default>DENY</default>
+  </grant>
+GRANT
+done)
+</permissions></dds>
+PERMISSIONS
 sign "$out/rogue" "$governance" "$out/rogue/governance.p7s"
-sign "$out/rogue" "$permissions" "$out/rogue/permissions.p7s"
+sign "$out/rogue" "$out/rogue/permissions.xml" "$out/rogue/permissions.p7s"
 cp "$config/participant_security.xml" "$out/participant_security.xml"
 cp "$config/participant_security.xml" "$out/rogue/participant_security.xml"
 chmod 644 "$out"/*.pem "$out"/*.p7s "$out"/rogue/*.pem "$out"/rogue/*.p7s
