@@ -104,6 +104,11 @@ uint64_t PongLoop(Link& link, const std::atomic<bool>& stop) {
   return answers;
 }
 
+dds::SecurityProfile SideSecurity(const DdsPingOptions& o, const std::string& side) {
+  if (o.security_dir.empty()) return {};
+  return {o.security_dir + "/" + side + ".xml", dds::SecurityProfileName(side)};
+}
+
 }  // namespace
 
 const char* DdsWaitName(DdsWait wait) {
@@ -120,7 +125,8 @@ DdsPingResult RunDdsPing(const DdsPingOptions& o) {
   if (o.count == 0) throw std::invalid_argument("dds ping: count must be > 0");
   if (o.rate_hz < 0.0) throw std::invalid_argument("dds ping: rate_hz must be >= 0");
   if (o.timeout_s <= 0.0) throw std::invalid_argument("dds ping: timeout_s must be > 0");
-  dds::DdsParticipant participant(o.qos_file, o.participant_profile, o.domain_id, "dds_ping");
+  dds::DdsParticipant participant(o.qos_file, o.participant_profile, o.domain_id, "dds_ping",
+                                  SideSecurity(o, "latency_ping"));
   if (o.wait == DdsWait::kWaitSet) {
     WaitSetLink<PingType, PongType> link(participant, dds::kMeasurementTopic, o.ping_profile,
                                          dds::kSurfaceCommandTopic, o.pong_profile);
@@ -132,7 +138,8 @@ DdsPingResult RunDdsPing(const DdsPingOptions& o) {
 }
 
 uint64_t RunDdsPong(const DdsPingOptions& o, const std::atomic<bool>& stop) {
-  dds::DdsParticipant participant(o.qos_file, o.participant_profile, o.domain_id, "dds_pong");
+  dds::DdsParticipant participant(o.qos_file, o.participant_profile, o.domain_id, "dds_pong",
+                                  SideSecurity(o, "latency_pong"));
   if (o.wait == DdsWait::kWaitSet) {
     WaitSetLink<PongType, PingType> link(participant, dds::kSurfaceCommandTopic, o.pong_profile,
                                          dds::kMeasurementTopic, o.ping_profile);

@@ -31,11 +31,15 @@ struct DdsPingOptions {
   std::string pong_profile = "surface_command";  // pong writer and ping reader
   DdsWait wait = DdsWait::kListener;
   int domain_id = 0;
-  uint64_t count = 10000;      // timed pings
-  uint64_t warmup = 200;       // untimed pings first
-  double rate_hz = 1000.0;     // 0: back to back
-  double timeout_s = 0.1;      // a ping unanswered this long is lost
+  uint64_t count = 10000;   // timed pings
+  uint64_t warmup = 200;    // untimed pings first
+  double rate_hz = 1000.0;  // 0: back to back
+  double timeout_s = 0.1;   // a ping unanswered this long is lost
   double match_timeout_s = 60.0;
+  // "": unsecured. Else DDS-Security: the folder of the two sides' security profiles
+  // (hgv/dds/security.h), latency_ping.xml and latency_pong.xml, for the certificates of the
+  // same names.
+  std::string security_dir;
 };
 
 struct DdsPingResult {

@@ -20,6 +20,10 @@ struct DdsVariant {
   std::string ping_profile = "measurement";
   std::string pong_profile = "surface_command";
   DdsWait wait = DdsWait::kWaitSet;
+  // DDS-Security on both sides (certificates latency_ping / latency_pong); `unsecured`: the key of
+  // the same ping-pong without it, which the cost of security is the ratio to.
+  bool secured = false;
+  std::string unsecured;
 };
 
 // The bare DDS baseline's key.
@@ -27,7 +31,9 @@ inline constexpr const char* kMinimalDdsKey = "minimal_waitset";
 // The bench's own endpoints' key (listener + Wakeup, as in every participant).
 inline constexpr const char* kBenchEndpointsKey = "bench_endpoints";
 
-// kMinimalDdsKey and kBenchEndpointsKey first; with `alternatives` the alt_* profiles after.
+// kMinimalDdsKey and kBenchEndpointsKey first, then both with DDS-Security (bench.dds.security:
+// on: the loop topics' _secured profiles, data-sharing off); with `alternatives` the alt_*
+// profiles after.
 std::vector<DdsVariant> DdsVariants(bool alternatives);
 
 }  // namespace hgv::latency

@@ -9,6 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "hgv/can/bus_factory.h"
+#include "hgv/dds/security.h"
 #include "hgv/launcher/child_process.h"
 #include "hgv/node/participant_rt.h"
 #include "hgv/realtime/latency_report.h"
@@ -159,16 +160,41 @@ void LatencyBench::MeasureTimerLoop() {
                            {"loadavg", LoadAverageJson()}};
 }
 
+// The two sides' security profiles for the secured ping-pongs, from the bench's keys folder.
+// False (and why in the results) where the build made no keys.
+bool LatencyBench::PrepareSecurity() {
+  try {
+    for (const char* side : {"latency_ping", "latency_pong"}) {
+      dds::WriteSecurityProfile(bench_.dds.security_keys, side,
+                                options_.out + "/security/" + side + ".xml");
+    }
+    return true;
+  } catch (const std::exception& e) {
+    std::cout << "DDS-Security ping-pongs not measured: " << e.what() << "\n";
+    result_["dds_security"] = {{"ran", false}, {"why_not", e.what()}};
+    return false;
+  }
+}
+
 // 2. The DDS ping-pongs, one after the other, each on a domain of its own.
 void LatencyBench::MeasureDds() {
   variants_ = DdsVariants(options_.alternatives);
+  const bool secured = PrepareSecurity();
   for (size_t i = 0; i < variants_.size() && !realtime::StopSignalled(); ++i) {
     const DdsVariant& v = variants_[i];
+    if (v.secured && !secured) continue;
     const DdsPingResult r = MeasureDdsVariant(v, static_cast<int>(i));
     dds_rtt_[v.key] = Us(r.rtt);
     result_["dds"][v.key] = PingJson(r, v);
   }
   minimal_rtt_ = dds_rtt_.at(kMinimalDdsKey);
+  // The cost of security: each secured ping-pong's round trip against the same one without.
+  for (const DdsVariant& v : variants_) {
+    if (!v.secured || !dds_rtt_.count(v.key) || !dds_rtt_.count(v.unsecured)) continue;
+    const Percentiles r = OverheadRatio(dds_rtt_.at(v.key), dds_rtt_.at(v.unsecured));
+    result_["dds"][v.key]["security_ratio"] = {
+        {"of", v.unsecured}, {"p50", r.p50_us}, {"p99", r.p99_us}};
+  }
 }
 
 DdsPingResult LatencyBench::MeasureDdsVariant(const DdsVariant& v, int index) {
@@ -182,6 +208,7 @@ DdsPingResult LatencyBench::MeasureDdsVariant(const DdsVariant& v, int index) {
   dds.domain_id = 100 + static_cast<int>(getpid() % 10) * 12 + index;
   dds.count = options_.count;
   dds.rate_hz = rate_hz_;
+  if (v.secured) dds.security_dir = options_.out + "/security";
   const std::string log = options_.out + "/logs/dds_pong_" + v.key + ".log";
   std::vector<std::string> argv{options_.self_exe,
                                 "--role",
@@ -198,6 +225,7 @@ DdsPingResult LatencyBench::MeasureDdsVariant(const DdsVariant& v, int index) {
                                 dds.pong_profile,
                                 "--wait",
                                 DdsWaitName(dds.wait)};
+  if (v.secured) argv.insert(argv.end(), {"--security-dir", dds.security_dir});
   const std::vector<std::string> rt = RtArgs(RtOf(bench_.realtime.controller));
   argv.insert(argv.end(), rt.begin(), rt.end());
   launcher::ChildProcess pong("dds_pong", argv, log, log);

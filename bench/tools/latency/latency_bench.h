@@ -62,6 +62,7 @@ class LatencyBench {
  private:
   void Setup();
   void MeasureTimerLoop();
+  bool PrepareSecurity();
   void MeasureDds();
   DdsPingResult MeasureDdsVariant(const DdsVariant& variant, int index);
   void MeasureCyclone();

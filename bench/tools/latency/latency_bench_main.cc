@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   app.add_option("--wait", wait, "internal")
       ->group("")
       ->check(CLI::IsMember({"listener", "waitset"}));
+  app.add_option("--security-dir", o.dds.security_dir, "internal")->group("");
   app.add_option("--rt-fifo", o.rt.fifo_priority, "internal")->group("");
   app.add_option("--rt-cpu", o.rt.cpu_affinity, "internal")->group("");
   CLI11_PARSE(app, argc, argv);

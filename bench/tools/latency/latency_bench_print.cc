@@ -57,6 +57,10 @@ void LatencyBench::PrintFigures() const {
     if (!dds_rtt_.count(v.key)) continue;
     const Percentiles& p = dds_rtt_.at(v.key);
     std::string note = Ratios(p, minimal_rtt_, "minimal");
+    if (v.secured && dds_rtt_.count(v.unsecured)) {
+      note = Ratios(p, dds_rtt_.at(v.unsecured), "unsecured") + ", " + note;
+      if (dds_rtt_.count("alt_shm")) note += ", " + Ratios(p, dds_rtt_.at("alt_shm"), "alt_shm");
+    }
     if (cyclone_.ran) note += ", " + Ratios(p, cy, "Cyclone");
     note += ", lost " + result_["dds"][v.key]["lost"].dump() + ", " +
             Load(result_["dds"][v.key]["loadavg"]);
