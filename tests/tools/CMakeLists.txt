@@ -13,7 +13,10 @@ if(TARGET hgv_dds_ping)
   hgv_add_test(dds_ping_test LABEL integration
     SOURCES dds_ping_test.cc
     LIBS hgv_dds_ping)
-  target_compile_definitions(dds_ping_test PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(dds_ping_test PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    HGV_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/work"
+    HGV_SECURITY_KEYS_DIR="${HGV_SECURITY_KEYS_DIR}")
+  add_dependencies(dds_ping_test hgv_security_keys)
 endif()
 
 # hil_cli sim as a script runs it: exit codes and the divergence line.

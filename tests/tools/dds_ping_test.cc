@@ -9,6 +9,8 @@
 #include <thread>
 
 #include "dds_ping.h"
+#include "dds_variants.h"
+#include "hgv/dds/security.h"
 
 namespace hgv::latency {
 namespace {
@@ -69,6 +71,41 @@ TEST(DdsPing, WaitSetPingPongOnANamedProfileAccountsForEveryPingToo) {
   EXPECT_EQ(r.write.count(), r.sent);
   EXPECT_LE(r.write.min_ns(), r.rtt.min_ns());
   EXPECT_NEAR(r.forward.mean_ns() + r.backward.mean_ns(), r.rtt.mean_ns(), 1.0);
+}
+
+// The latency benchmark's secured ping-pong: both sides with DDS-Security (their certificates
+// latency_ping and latency_pong, the loop topics' _secured profiles) account for every ping as
+// the unsecured one does; the benchmark's secured rows are exactly these, each paired with the
+// unsecured row it is the ratio to.
+TEST(DdsPing, SecuredPingPongAccountsForEveryPingAndIsPairedWithItsUnsecuredRow) {
+  DdsPingOptions o;
+  o.qos_file = kQos;
+  o.domain_id = 50 + static_cast<int>(getpid() % 50);
+  o.count = 200;
+  o.warmup = 20;
+  o.timeout_s = 1.0;
+  o.wait = DdsWait::kWaitSet;
+  o.ping_profile = "measurement_secured";
+  o.pong_profile = "surface_command_secured";
+  o.security_dir = std::string(HGV_TEST_WORK_DIR) + "/secured_ping";
+  for (const char* side : {"latency_ping", "latency_pong"}) {
+    dds::WriteSecurityProfile(HGV_SECURITY_KEYS_DIR, side, o.security_dir + "/" + side + ".xml");
+  }
+  uint64_t answers = 0;
+  const DdsPingResult r = PingAgainstPong(o, &answers);
+  EXPECT_EQ(r.sent, o.count);
+  EXPECT_EQ(r.rtt.count() + r.lost, r.sent);
+  EXPECT_GT(r.rtt.count(), 0u);
+  EXPECT_GE(answers, r.rtt.count());
+
+  int secured = 0;
+  for (const DdsVariant& v : DdsVariants(false)) {
+    if (!v.secured) continue;
+    ++secured;
+    EXPECT_EQ(v.ping_profile, "measurement_secured") << v.key;
+    EXPECT_TRUE(v.unsecured == kMinimalDdsKey || v.unsecured == kBenchEndpointsKey) << v.key;
+  }
+  EXPECT_EQ(secured, 2);
 }
 
 TEST(DdsPing, WaitWordsAndAMissingProfileAreNamed) {
