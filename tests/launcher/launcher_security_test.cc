@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <regex>
 
 #include <nlohmann/json.hpp>
 
@@ -77,6 +78,25 @@ TEST(LauncherSecurity, SecuredBenchEqualsUnsecuredBitForBit) {
 
 TEST(LauncherSecurity, SecuredBenchOverCannelloniEqualsUnsecuredBitForBit) {
   ExpectSecuredEqualsUnsecured("can");
+}
+
+// A keys folder without the participants' keys is a config error: nothing starts, the file is
+// named.
+TEST(LauncherSecurity, MissingKeysStartNothingAndAreNamed) {
+  const std::string dir = TestDir("security_missing_keys");
+  fs::create_directories(dir + "/keys");
+  WriteText(dir + "/keys/participant_security.xml", "<dds/>\n");
+  std::string text = Scenario("on", "plant", -1);
+  text = std::regex_replace(text, std::regex("security: on\n"),
+                            "security: on\n    security_keys: " + dir + "/keys\n");
+  WriteText(dir + "/scenario.yaml", text);
+  const LauncherRun run = RunLauncher(dir + "/scenario.yaml", dir + "/run");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("DDS-Security: CA certificate " + dir + "/keys/ca.pem not found"),
+            std::string::npos)
+      << run.output;
+  EXPECT_NE(run.output.find("nothing was started"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(dir + "/run/plan.yaml"));
 }
 
 // A participant that is not the bench's: it forges every kind of sample that steers a run and

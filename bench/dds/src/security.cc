@@ -31,8 +31,7 @@ std::string SecurityProfileName(const std::string& name) {
   return "hgv_security_" + name;
 }
 
-SecurityProfile WriteSecurityProfile(const std::string& keys_dir, const std::string& name,
-                                     const std::string& out_file) {
+void CheckSecurityKeys(const std::string& keys_dir, const std::string& name) {
   const fs::path keys = fs::absolute(keys_dir).lexically_normal();
   Require(keys / kSecurityTemplateFile, "profile template");
   Require(keys / "ca.pem", "CA certificate");
@@ -40,6 +39,12 @@ SecurityProfile WriteSecurityProfile(const std::string& keys_dir, const std::str
   Require(keys / (name + ".key"), "private key of '" + name + "'");
   Require(keys / "governance.p7s", "signed governance");
   Require(keys / "permissions.p7s", "signed permissions");
+}
+
+SecurityProfile WriteSecurityProfile(const std::string& keys_dir, const std::string& name,
+                                     const std::string& out_file) {
+  CheckSecurityKeys(keys_dir, name);
+  const fs::path keys = fs::absolute(keys_dir).lexically_normal();
   std::ifstream in(keys / kSecurityTemplateFile);
   std::stringstream text;
   text << in.rdbuf();

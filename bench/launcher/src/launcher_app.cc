@@ -17,6 +17,11 @@ namespace hgv::launcher {
 
 namespace fs = std::filesystem;
 
+namespace {
+// The DDS participants of a run, each with its own certificate (bench.dds.security: on).
+constexpr const char* kSecuredParticipants[] = {"plant", "controller", "bridge", "launcher"};
+}  // namespace
+
 bool LauncherApp::LoadConfig() {
   try {
     if (!fs::is_regular_file(options_.config_path)) {
@@ -30,6 +35,9 @@ bool LauncherApp::LoadConfig() {
       plan_ = resolved_.plan;
     }
     dds::CheckQosProfiles(plan_.bench.dds.qos_profiles, plan_.bench.dds.participant_profile);
+    for (const char* name : kSecuredParticipants) {
+      if (plan_.bench.dds.security) dds::CheckSecurityKeys(plan_.bench.dds.security_keys, name);
+    }
   } catch (const std::exception& e) {
     std::cerr << "config error: " << e.what() << "\nnothing was started\n";
     return false;
@@ -62,7 +70,7 @@ void LauncherApp::WritePlan() {
 // Each DDS participant's security profile next to the plan, where it looks for it (also when it is
 // started by hand on this plan).
 void LauncherApp::WriteSecurityProfiles() const {
-  for (const char* name : {"plant", "controller", "bridge", "launcher"}) {
+  for (const char* name : kSecuredParticipants) {
     dds::WriteSecurityProfile(plan_.bench.dds.security_keys, name,
                               config::SecurityProfilePath(plan_.path, name));
   }

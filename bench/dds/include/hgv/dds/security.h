@@ -24,6 +24,10 @@ inline constexpr const char* kSecurityTemplateFile = "participant_security.xml";
 // The profile name of participant `name` in its security file: hgv_security_<name>.
 std::string SecurityProfileName(const std::string& name);
 
+// Checks that keys_dir has what participant `name` needs: the template, the CA, its certificate and
+// key, the signed governance and permissions. Throws DdsError naming the first file missing.
+void CheckSecurityKeys(const std::string& keys_dir, const std::string& name);
+
 // Writes participant `name`'s security profile to out_file from keys_dir's template: @NAME@ is
 // `name` (its certificate and key are keys_dir/<name>.pem and .key), @KEYS@ is keys_dir. Checks
 // that the CA, the participant's certificate and key, and the signed governance and permissions
