@@ -11,7 +11,9 @@
 namespace hgv::dds {
 
 // A participant's security profile: `file` holds the participant profile `profile`. An empty
-// file: no security (the participant runs on its base profile alone).
+// file: no security (the participant runs on its base profile alone). Fast DDS keeps profiles
+// per process by name: one process loads one file per participant name (every bench process is
+// one participant; the launcher's is "launcher").
 struct SecurityProfile {
   std::string file;
   std::string profile;
