@@ -49,3 +49,7 @@ add_dependencies(hil_launcher hil_plant_node hil_controller_node)
 if(TARGET hil_dds_bridge)
   add_dependencies(hil_launcher hil_dds_bridge hgv_servo_emulator hgv_can_gateway)
 endif()
+# bench.dds.security: on needs the build's keys.
+if(TARGET hgv_security_keys)
+  add_dependencies(hil_launcher hgv_security_keys)
+endif()
