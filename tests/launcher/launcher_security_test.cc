@@ -28,8 +28,11 @@ namespace fs = std::filesystem;
 const std::string kQos = std::string(HGV_SOURCE_DIR) + "/config/qos/hgv_qos.xml";
 const std::string kKeys = HGV_SECURITY_KEYS_DIR;
 
+// Outside every domain the project picks elsewhere (launcher auto 1..200, tests 1..200, latency
+// benchmark 100..229): a bench or test of someone else on this machine would be one more
+// outsider, and its samples would count as the bench's.
 int TestDomain() {
-  return 1 + (getpid() * 7 + 3) % 200;
+  return 230 + getpid() % 3;
 }
 
 // paper.yaml for 1 s with the proposed controller; `domain` < 0: the launcher's choice.
