@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "hgv/dds/participant.h"
+#include "hgv/dds/security.h"
 #include "hgv/launcher/host_can.h"
 #include "hgv/launcher/run_namespace.h"
 #include "hgv/launcher/session.h"
@@ -15,6 +16,11 @@
 namespace hgv::launcher {
 
 namespace fs = std::filesystem;
+
+namespace {
+// The DDS participants of a run, each with its own certificate (bench.dds.security: on).
+constexpr const char* kSecuredParticipants[] = {"plant", "controller", "bridge", "launcher"};
+}  // namespace
 
 bool LauncherApp::LoadConfig() {
   try {
@@ -29,6 +35,9 @@ bool LauncherApp::LoadConfig() {
       plan_ = resolved_.plan;
     }
     dds::CheckQosProfiles(plan_.bench.dds.qos_profiles, plan_.bench.dds.participant_profile);
+    for (const char* name : kSecuredParticipants) {
+      if (plan_.bench.dds.security) dds::CheckSecurityKeys(plan_.bench.dds.security_keys, name);
+    }
   } catch (const std::exception& e) {
     std::cerr << "config error: " << e.what() << "\nnothing was started\n";
     return false;
@@ -49,11 +58,21 @@ void LauncherApp::WritePlan() {
   const std::string path = config::RunPlanPath(options_.out);
   config::WriteRunPlan(resolved_, path);
   plan_ = config::LoadRunPlan(path);
+  if (plan_.bench.dds.security) WriteSecurityProfiles();
   // Servos not the launcher's own emulator get the mapping as a plain file.
   if (plan_.bench.actuator_path == bench::ActuatorPath::kCan &&
       (plan_.bench.participants.servo_emulator == bench::Launch::kExternal ||
        !plan_.bench.can.actuator_command.empty())) {
     config::WriteCanMappingFile(resolved_, ExternalCanMappingPath(options_.out));
+  }
+}
+
+// Each DDS participant's security profile next to the plan, where it looks for it (also when it is
+// started by hand on this plan).
+void LauncherApp::WriteSecurityProfiles() const {
+  for (const char* name : kSecuredParticipants) {
+    dds::WriteSecurityProfile(plan_.bench.dds.security_keys, name,
+                              config::SecurityProfilePath(plan_.path, name));
   }
 }
 
