@@ -81,7 +81,10 @@ TEST(Codec, CommandDecodeRejectsOutOfRangeAndUnknownMode) {
   PutU16(f.data() + 2, 3000, ByteOrder::kLittleEndian);
   EXPECT_EQ(codec.DecodeCommand(f.data(), &m), DecodeStatus::kOk);
   EXPECT_NEAR(m.deflection_rad, 30.0 * kDegToRad, 1e-12);
-  f[6] = 3;
+  f[6] = 3;  // run start
+  EXPECT_EQ(codec.DecodeCommand(f.data(), &m), DecodeStatus::kOk);
+  EXPECT_EQ(m.mode, CommandMode::kRunStart);
+  f[6] = 4;
   EXPECT_EQ(codec.DecodeCommand(f.data(), &m), DecodeStatus::kOutOfRange);
 }
 

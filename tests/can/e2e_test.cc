@@ -184,6 +184,41 @@ TEST(E2eChecker, ResyncAcceptsAnyCounterOnce) {
   EXPECT_EQ(l.Check(l.Next()).status, E2eStatus::kInitial);
 }
 
+// README "counter sequence": a sender silent for longer than the silence time (a restarted
+// bridge, a rebooted servo) starts again at any counter, and its first frame is taken as it is.
+TEST(E2eChecker, AfterASilenceARestartedCounterIsTakenAsItIs) {
+  Link l(E2eConfig{});
+  const int64_t silence_ns = 500'000'000;
+  EXPECT_EQ(l.rx.CheckAt(l.Next().data(), 8, 0, silence_ns).status, E2eStatus::kInitial);
+  for (int i = 0; i < 6; ++i) l.Next();  // counter 7 is next: a skip of 6 without the silence
+  EXPECT_EQ(l.rx.CheckAt(l.Next().data(), 8, 600'000'000, silence_ns).status,
+            E2eStatus::kInitial);
+  EXPECT_EQ(l.rx.resyncs(), 1u);
+  EXPECT_EQ(l.rx.CheckAt(l.Next().data(), 8, 601'000'000, silence_ns).status, E2eStatus::kOk);
+}
+
+TEST(E2eChecker, WithinTheSilenceTimeASkippedCounterIsStillRejected) {
+  Link l(E2eConfig{});
+  const int64_t silence_ns = 500'000'000;
+  l.rx.CheckAt(l.Next().data(), 8, 0, silence_ns);
+  for (int i = 0; i < 6; ++i) l.Next();
+  EXPECT_EQ(l.rx.CheckAt(l.Next().data(), 8, 400'000'000, silence_ns).status,
+            E2eStatus::kSkippedCounter);
+  EXPECT_EQ(l.rx.resyncs(), 0u);
+}
+
+TEST(E2eChecker, RejectedFramesDoNotEndTheSilence) {
+  Link l(E2eConfig{});
+  const int64_t silence_ns = 500'000'000;
+  l.rx.CheckAt(l.Next().data(), 8, 0, silence_ns);
+  Frame bad = l.Next();
+  bad[0] ^= 0x01;  // CRC error at 0.4 s: not a sign of life
+  EXPECT_EQ(l.rx.CheckAt(bad.data(), 8, 400'000'000, silence_ns).status, E2eStatus::kWrongCrc);
+  for (int i = 0; i < 5; ++i) l.Next();
+  EXPECT_EQ(l.rx.CheckAt(l.Next().data(), 8, 600'000'000, silence_ns).status,
+            E2eStatus::kInitial);
+}
+
 }  // namespace
 }  // namespace hgv::can
 

@@ -216,7 +216,8 @@ bool CanServoBridge::Reject(int surface, E2eStatus status) {
 void CanServoBridge::HandleFeedback(int surface, const CanFrame& f) {
   Channel& ch = channels_[surface];
   SurfaceCounters& c = counters_.surfaces[surface];
-  const E2eCheckResult e2e = ch.feedback_rx.Check(f.data.data(), f.dlc);
+  const E2eCheckResult e2e = ch.feedback_rx.CheckAt(f.data.data(), f.dlc, bus_->NowNs(),
+                                                    Ns(config_.timing.feedback_timeout_s));
   c.lost_frames += static_cast<uint64_t>(e2e.lost_frames);
   if (!E2eAccepted(e2e.status)) {
     Reject(surface, e2e.status);
@@ -256,7 +257,8 @@ void CanServoBridge::HandleFeedback(int surface, const CanFrame& f) {
 void CanServoBridge::HandleHeartbeat(int surface, const CanFrame& f) {
   Channel& ch = channels_[surface];
   SurfaceCounters& c = counters_.surfaces[surface];
-  const E2eCheckResult e2e = ch.heartbeat_rx.Check(f.data.data(), f.dlc);
+  const E2eCheckResult e2e = ch.heartbeat_rx.CheckAt(f.data.data(), f.dlc, bus_->NowNs(),
+                                                     Ns(config_.timing.heartbeat_timeout_s));
   c.lost_frames += static_cast<uint64_t>(e2e.lost_frames);
   if (!E2eAccepted(e2e.status)) {
     Reject(surface, e2e.status);

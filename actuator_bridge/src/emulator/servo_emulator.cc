@@ -124,9 +124,25 @@ void ServoEmulator::AdvanceTo(int surface, double target_s) {
   n.rate_limited_s = sat.rate_limited_s;
 }
 
+E2eCheckResult ServoEmulator::CheckCommand(Node& n, const CanFrame& f, int64_t now) {
+  const int64_t silence_ns = Ns(config_.command_timeout_s);
+  const uint64_t before = n.command_rx.resyncs();
+  E2eCheckResult e2e = n.command_rx.CheckAt(f.data.data(), f.dlc, now, silence_ns);
+  // A new bridge starts its counters again at 0 while this servo may still hold the old run's
+  // counter: a run-start command (CRC and data ID already good) is taken as it is.
+  if ((e2e.status == E2eStatus::kRepeatedCounter || e2e.status == E2eStatus::kSkippedCounter) &&
+      f.data[6] == static_cast<uint8_t>(CommandMode::kRunStart)) {
+    n.command_rx.Resync();
+    e2e = n.command_rx.CheckAt(f.data.data(), f.dlc, now, silence_ns);
+    ++n.counters.counter_resyncs;
+  }
+  if (n.command_rx.resyncs() != before) ++n.counters.counter_resyncs;
+  return e2e;
+}
+
 void ServoEmulator::HandleCommand(int surface, const CanFrame& f, int64_t now) {
   Node& n = nodes_[surface];
-  const E2eCheckResult e2e = n.command_rx.Check(f.data.data(), f.dlc);
+  const E2eCheckResult e2e = CheckCommand(n, f, now);
   if (!E2eAccepted(e2e.status)) {
     Reject(n, e2e.status);
     return;
@@ -137,38 +153,63 @@ void ServoEmulator::HandleCommand(int surface, const CanFrame& f, int64_t now) {
     n.flags |= error_flags::kCommandRejected;
     return;
   }
-  ++n.counters.commands_accepted;
-  n.last_command_ns = now;
-  if (n.status.state != ServoState::kOperational) n.status.state = ServoState::kOperational;
-  if (config_.clock == EmulatorClock::kRealtime) {
+  // Re-synchronisation of the step sequence: after a silence (no command applied for the
+  // servo's command timeout), and whenever run-start commands begin or end (a new run).
+  const bool run_start = m.mode == CommandMode::kRunStart;
+  if (n.started && now - n.last_command_ns > Ns(config_.command_timeout_s)) n.step_synced = false;
+  if (run_start != n.in_run_start) {
+    n.step_synced = false;
+    if (run_start) ++n.counters.run_starts;
+  }
+  if (config_.clock == EmulatorClock::kLockstep) {
+    if (!ApplyLockstep(surface, m)) return;
+  } else {
     if (!n.started) {
-      n.started = true;
       n.next_tick_ns = now + Ns(config_.servo_period_s);
       n.next_feedback_ns = now;
     }
+    if (!n.step_synced) ++n.counters.step_resyncs;
     n.status.command_rad = m.deflection_rad;
     n.status.last_step =
-        n.status.last_step < 0
-            ? m.step
-            : n.status.last_step +
-                  static_cast<int16_t>(m.step - static_cast<uint16_t>(n.status.last_step));
-    return;
+        !n.step_synced ? m.step
+                       : n.status.last_step + static_cast<int16_t>(
+                                                  m.step - static_cast<uint16_t>(n.status.last_step));
+    n.step_synced = true;
   }
+  ++n.counters.commands_accepted;
+  n.started = true;
+  n.in_run_start = run_start;
+  n.last_command_ns = now;
+  n.status.state = ServoState::kOperational;
+  if (config_.clock == EmulatorClock::kLockstep) SendFeedback(surface);
+}
+
+bool ServoEmulator::ApplyLockstep(int surface, const CommandMessage& m) {
+  Node& n = nodes_[surface];
   const double period = mapping_.timing.command_period_s;
-  if (!n.started) {
-    n.started = true;
+  if (!n.step_synced) {
+    // Taken as it is: servo time is re-based on this step, the surface is not moved over the gap.
+    ++n.counters.step_resyncs;
+    n.step_synced = true;
     n.status.last_step = m.step;
     n.status.time_s = m.step * period;
     n.status.command_rad = m.deflection_rad;
     AdvanceTo(surface, (m.step + 1) * period);
-    SendFeedback(surface);
-    return;
+    return true;
   }
   const int64_t step =
       n.status.last_step + static_cast<int16_t>(m.step - static_cast<uint16_t>(n.status.last_step));
   if (step < n.status.last_step) {
     ++n.counters.stale_commands;
-    return;
+    return false;
+  }
+  if (step - n.status.last_step > config_.step_window) {
+    // One frame must not move servo time by more than the window (a wedge otherwise: every
+    // normal command after it would be stale). Not applied, so a bridge that really jumped
+    // is followed again after the command timeout's silence.
+    ++n.counters.commands_rejected[static_cast<int>(RejectReason::kStep)];
+    n.flags |= error_flags::kCommandRejected;
+    return false;
   }
   if (step > n.status.last_step) {
     AdvanceTo(surface, static_cast<double>(step) * period);  // held command over missed steps
@@ -178,12 +219,13 @@ void ServoEmulator::HandleCommand(int surface, const CanFrame& f, int64_t now) {
   } else {
     n.status.command_rad = m.deflection_rad;  // same step again (bridge keepalive): no time passes
   }
-  SendFeedback(surface);
+  return true;
 }
 
 void ServoEmulator::HandleFault(int surface, const CanFrame& f) {
   Node& n = nodes_[surface];
-  const E2eCheckResult e2e = n.fault_rx.Check(f.data.data(), f.dlc);
+  const E2eCheckResult e2e =
+      n.fault_rx.CheckAt(f.data.data(), f.dlc, bus_.NowNs(), Ns(config_.command_timeout_s));
   if (!E2eAccepted(e2e.status)) {
     Reject(n, e2e.status);
     return;

@@ -64,4 +64,15 @@ E2eCheckResult E2eChecker::Check(const uint8_t* data, uint8_t dlc) {
   return {E2eStatus::kOk, 0};
 }
 
+E2eCheckResult E2eChecker::CheckAt(const uint8_t* data, uint8_t dlc, int64_t now_ns,
+                                   int64_t silence_ns) {
+  if (synced_ && now_ns - last_accepted_ns_ > silence_ns) {
+    synced_ = false;
+    ++resyncs_;
+  }
+  const E2eCheckResult r = Check(data, dlc);
+  if (E2eAccepted(r.status)) last_accepted_ns_ = now_ns;
+  return r;
+}
+
 }  // namespace hgv::can

@@ -61,6 +61,8 @@ can::EmulatorConfig ReadEmulatorConfig(YamlReader& root) {
   c.command_timeout_s = r.PositiveNumber("command_timeout_s", c.command_timeout_s);
   c.command_timeout_mode =
       r.Enum("command_timeout_failsafe", kFailSafeModes, can::FailSafeMode::kHoldLast);
+  // Below half the 16-bit step echo, so that a step ahead is never read as one behind.
+  c.step_window = static_cast<int>(r.IntegerIn("step_window", c.step_window, 1, 16383));
   if (r.Has("fault_profiles")) {
     for (const YamlReader& p : r.List("fault_profiles")) c.profiles.push_back(ReadProfile(p, c));
   }

@@ -57,8 +57,13 @@ class E2eChecker {
  public:
   E2eChecker(const E2eConfig& config, const MessageConfig& message, uint8_t dlc);
   E2eCheckResult Check(const uint8_t* data, uint8_t dlc);
+  // The same at bus time `now_ns`, with the re-synchronisation rule of README.md: when no frame
+  // was accepted for longer than `silence_ns`, the sender was silent (or restarted) and this
+  // frame's counter is taken as it is (kInitial; DLC, data ID and CRC are still checked).
+  E2eCheckResult CheckAt(const uint8_t* data, uint8_t dlc, int64_t now_ns, int64_t silence_ns);
   // Forget the last counter, e.g. after the sender was silent: the next good frame is kInitial.
   void Resync() { synced_ = false; }
+  uint64_t resyncs() const { return resyncs_; }  // re-synchronisations after a silence
 
  private:
   E2eConfig config_;
@@ -66,6 +71,8 @@ class E2eChecker {
   uint8_t dlc_;
   bool synced_ = false;
   uint8_t last_counter_ = 0;
+  int64_t last_accepted_ns_ = 0;
+  uint64_t resyncs_ = 0;
 };
 
 }  // namespace hgv::can

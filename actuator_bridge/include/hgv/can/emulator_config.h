@@ -38,6 +38,9 @@ struct EmulatorConfig {
   // that a bridge in fail-safe keeps the servos fed.
   double command_timeout_s = 0.5;
   FailSafeMode command_timeout_mode = FailSafeMode::kHoldLast;
+  // Lockstep: a command more than this many steps ahead of the last one applied is rejected
+  // (reason "step"), so that no single frame moves servo time by more than step_window periods.
+  int step_window = 100;
   // Profiles by index (the fault command frame's profile_index). "none" is always index 0.
   std::vector<NamedFaultProfile> profiles;
   int initial_profile = 0;

@@ -11,7 +11,14 @@ namespace hgv::can {
 
 constexpr uint8_t kServoFrameDlc = 8;
 
-enum class CommandMode : uint8_t { kNormal = 0, kFailSafeHold = 1, kFailSafeNeutral = 2 };
+enum class CommandMode : uint8_t {
+  kNormal = 0,
+  kFailSafeHold = 1,
+  kFailSafeNeutral = 2,
+  // A new run begins: the bridge drives the servo to the run's initial position with these, and
+  // the step numbers restart (README "Servo side: a new run").
+  kRunStart = 3,
+};
 enum class ServoState : uint8_t {
   kInit = 0,             // no command received yet
   kOperational = 1,      // following commands

@@ -45,6 +45,10 @@ struct EmulatorCounters {
   uint64_t heartbeats_sent = 0;
   uint64_t tx_would_block = 0;
   uint64_t command_timeouts = 0;
+  // Lockstep step sequence taken as it is: the first command, after a silence, at a new run.
+  uint64_t step_resyncs = 0;
+  uint64_t run_starts = 0;       // run-start sequences begun (command mode 3)
+  uint64_t counter_resyncs = 0;  // E2E counters taken as they are (silence or run start)
 };
 
 class ServoEmulator {
@@ -75,7 +79,9 @@ class ServoEmulator {
     actuator::SurfaceFault fault{};
     EmulatedServoStatus status{};
     EmulatorCounters counters{};
-    bool started = false;
+    bool started = false;      // a command was applied
+    bool step_synced = false;  // last_step is the reference for the next command's step
+    bool in_run_start = false;  // the last command applied was a run-start command
     int64_t last_command_ns = 0;
     int64_t next_heartbeat_ns = 0;
     int64_t next_tick_ns = 0;
@@ -86,6 +92,9 @@ class ServoEmulator {
   };
 
   void HandleCommand(int surface, const CanFrame& f, int64_t now_ns);
+  E2eCheckResult CheckCommand(Node& node, const CanFrame& f, int64_t now_ns);
+  // Lockstep: moves the servo for command m; false if m was not applied (stale or out of window).
+  bool ApplyLockstep(int surface, const CommandMessage& m);
   void HandleFault(int surface, const CanFrame& f);
   void Reject(Node& node, E2eStatus status);
   void AdvanceTo(int surface, double target_s);
