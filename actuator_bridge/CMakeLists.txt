@@ -12,6 +12,7 @@ set(HGV_CAN_INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 add_library(hgv_can_bus
   src/bus/can_bus.cc
   src/bus/socketcan_bus.cc
+  src/bus/can_netlink.cc
   src/bus/memory_bus.cc
   src/bus/bitrate_bus.cc)
 target_include_directories(hgv_can_bus PUBLIC ${HGV_CAN_INCLUDE})
@@ -39,6 +40,8 @@ target_link_libraries(hgv_can_bus_factory PUBLIC hgv_can_protocol hgv_can_bus
 # The bridge's CAN half (used by the DDS bridge process). Its users make its bus with the factory.
 add_library(hgv_can_bridge
   src/bridge/servo_bridge.cc
+  src/bridge/bus_off_check.cc
+  src/bridge/run_start.cc
   src/bridge/bridge_counters.cc)
 target_include_directories(hgv_can_bridge PUBLIC ${HGV_CAN_INCLUDE})
 target_link_libraries(hgv_can_bridge PUBLIC hgv_can_protocol hgv_can_bus hgv_can_bus_factory

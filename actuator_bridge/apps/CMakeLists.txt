@@ -4,7 +4,7 @@
 # The reject-reason counters as JSON, shared by both programs (stop signals: hgv_realtime).
 add_library(hgv_can_app_common counters_json.cc)
 target_include_directories(hgv_can_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hgv_can_app_common PUBLIC hgv_can_protocol hgv_realtime
+target_link_libraries(hgv_can_app_common PUBLIC hgv_can_protocol hgv_can_bridge hgv_realtime
                                                 nlohmann_json::nlohmann_json
                                          PRIVATE hgv_warnings)
 

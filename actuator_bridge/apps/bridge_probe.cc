@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "bridge_probe_report.h"
+#include "counters_json.h"
 #include "hgv/can/bus_factory.h"
 #include "hgv/config/can_mapping_loader.h"
 #include "hgv/realtime/stop_signal.h"
@@ -210,6 +211,7 @@ nlohmann::json BridgeProbe::Report(bool servos_seen) {
   report["final_causes"] = CausesText(bridge_.failsafe_causes());
   report["state_history"] = history_;
   report["counters"] = CountersJson(bridge_.Counters());
+  report["bus_drops"] = DropCountersJson(bridge_.bus());
   report["round_trip_us"] = Percentiles(rtt_us_);
   for (int i = 0; i < kSurfaceCount; ++i) {
     report["round_trip_us_by_surface"][SurfaceName(i)] = Percentiles(rtt_surface_us_[i]);

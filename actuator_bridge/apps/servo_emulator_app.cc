@@ -56,9 +56,16 @@ int ServoEmulatorApp::Run() {
   marks.Close();
   marks_ = nullptr;
   bus->Close();
-  const nlohmann::json stats = StatsJson(emu);
+  nlohmann::json stats = StatsJson(emu);
+  stats["bus_drops"] = DropCountersJson(*bus);
   if (!options_.stats_file.empty()) std::ofstream(options_.stats_file) << stats.dump(2) << "\n";
-  std::cerr << "hgv_servo_emulator: stopped\n";
+  nlohmann::json rejected = nlohmann::json::object();
+  for (const auto& [surface, c] : stats.items()) {
+    if (c.contains("commands_rejected")) rejected[surface] = c["commands_rejected"];
+  }
+  // The exit summary: every reject reason per surface and what the bus backend dropped.
+  std::cerr << "hgv_servo_emulator: stopped; commands rejected " << rejected.dump()
+            << "; bus drops " << stats["bus_drops"].dump() << "\n";
   return 0;
 }
 
@@ -148,6 +155,9 @@ nlohmann::json ServoEmulatorApp::StatsJson(const ServoEmulator& emu) const {
                          {"heartbeats_sent", c.heartbeats_sent},
                          {"tx_would_block", c.tx_would_block},
                          {"command_timeouts", c.command_timeouts},
+                         {"step_resyncs", c.step_resyncs},
+                         {"run_starts", c.run_starts},
+                         {"counter_resyncs", c.counter_resyncs},
                          {"state", static_cast<int>(s.state)},
                          {"time_s", s.time_s},
                          {"last_step", s.last_step},

@@ -212,25 +212,69 @@ TEST(Bridge, WriteRefusedWithEnobufsIsRetriedWithConsecutiveCounters) {
   }
 }
 
-TEST(Bridge, BusOffIsAFailSafeCauseUntilTheControllerRestarts) {
-  Rig rig;
-  rig.BringUp();
-  rig.Step(0, {1, 1, 1});
+BusErrorReport BusOffFrame() {
   BusErrorReport off;
   off.error_class = CAN_ERR_BUSOFF;
   off.bus_off = true;
-  rig.hub.InjectError(off);
+  return off;
+}
+
+// README "Bus-off": the interface's own state, confirmed for bus_off_confirm_s, not a frame.
+TEST(Bridge, BusOffIsAFailSafeCauseOnceTheInterfaceConfirmsItUntilItRecovers) {
+  Rig rig;
+  rig.BringUp();
+  rig.Step(0, {1, 1, 1});
+  rig.hub.SetControllerStatus({ControllerState::kBusOff, 256, 0});
+  rig.hub.InjectError(BusOffFrame());
   rig.bridge->Poll(nanoseconds(0));
+  EXPECT_EQ(rig.bridge->state(), BridgeState::kOperational);  // not yet confirmed
+  rig.Idle(0.12);                                              // > bus_off_confirm_s (0.1 s)
   EXPECT_EQ(rig.bridge->state(), BridgeState::kFailSafe);
   EXPECT_EQ(rig.bridge->failsafe_causes(), failsafe_cause::kBusOff);
   EXPECT_EQ(rig.bridge->Counters().bus_off_events, 1u);
+  EXPECT_EQ(rig.bridge->controller_status().tx_errors, 256);
   BusErrorReport restarted;
   restarted.error_class = CAN_ERR_RESTARTED;
   restarted.restarted = true;
-  rig.hub.InjectError(restarted);
+  rig.hub.InjectError(restarted);  // the frame alone changes nothing either
+  rig.Idle(0.05);
+  EXPECT_EQ(rig.bridge->failsafe_causes(), failsafe_cause::kBusOff);
+  rig.hub.SetControllerStatus({ControllerState::kErrorActive, 0, 0});
+  rig.Idle(0.05);
   rig.Step(1, {1, 1, 1});
   EXPECT_EQ(rig.bridge->state(), BridgeState::kOperational);
   EXPECT_EQ(rig.bridge->Counters().bus_errors, 2u);
+  EXPECT_EQ(rig.bridge->Counters().bus_off_unconfirmed, 0u);
+}
+
+// Issue 12: one unprotected error frame claiming bus-off forced the fail-safe.
+TEST(Bridge, ASpoofedBusOffFrameIsCountedButNoFailSafe) {
+  for (ControllerState st : {ControllerState::kUnknown, ControllerState::kErrorActive}) {
+    Rig rig;
+    rig.BringUp();
+    rig.Step(0, {1, 1, 1});
+    rig.hub.SetControllerStatus({st, -1, -1});
+    rig.hub.InjectError(BusOffFrame());
+    rig.Idle(0.2);
+    rig.Step(1, {1, 1, 1});
+    EXPECT_EQ(rig.bridge->state(), BridgeState::kOperational) << ControllerStateName(st);
+    EXPECT_EQ(rig.bridge->Counters().bus_off_frames, 1u);
+    EXPECT_EQ(rig.bridge->Counters().bus_off_unconfirmed, 1u);
+    EXPECT_EQ(rig.bridge->Counters().bus_off_events, 0u);
+  }
+}
+
+TEST(Bridge, ABusOffShorterThanTheConfirmationTimeIsNoFailSafe) {
+  Rig rig;
+  rig.BringUp();
+  rig.Step(0, {1, 1, 1});
+  rig.hub.SetControllerStatus({ControllerState::kBusOff, 256, 0});
+  rig.hub.InjectError(BusOffFrame());
+  rig.Idle(0.05);
+  rig.hub.SetControllerStatus({ControllerState::kErrorActive, 0, 0});
+  rig.Idle(0.2);
+  EXPECT_EQ(rig.bridge->state(), BridgeState::kOperational);
+  EXPECT_EQ(rig.bridge->Counters().failsafe_entries, 0u);
 }
 
 class Injector {

@@ -68,7 +68,8 @@ void CanServoBridge::Deactivate() {
 }
 
 bool CanServoBridge::SendCommand(uint32_t step,
-                                 const std::array<double, kSurfaceCount>& deflections_rad) {
+                                 const std::array<double, kSurfaceCount>& deflections_rad,
+                                 CommandMode requested) {
   if (state_ == BridgeState::kUnconfigured || state_ == BridgeState::kInactive) return false;
   any_command_ = true;
   last_command_ns_ = bus_->NowNs();
@@ -77,7 +78,7 @@ bool CanServoBridge::SendCommand(uint32_t step,
   SetCause(failsafe_cause::kCommandsStopped, false);
   UpdateState();
   const bool failsafe = state_ == BridgeState::kFailSafe;
-  const CommandMode mode = !failsafe ? CommandMode::kNormal
+  const CommandMode mode = !failsafe ? requested
                            : config_.failsafe.mode == FailSafeMode::kHoldLast
                                ? CommandMode::kFailSafeHold
                                : CommandMode::kFailSafeNeutral;
@@ -182,13 +183,7 @@ bool CanServoBridge::WaitForStep(uint32_t step, std::chrono::nanoseconds timeout
 
 void CanServoBridge::HandleRead(const ReadResult& r) {
   if (r.status == ReadStatus::kBusError) {
-    ++counters_.bus_errors;
-    if (r.error.bus_off) {
-      if ((causes_ & failsafe_cause::kBusOff) == 0) ++counters_.bus_off_events;
-      SetCause(failsafe_cause::kBusOff, true);
-    }
-    if (r.error.restarted) SetCause(failsafe_cause::kBusOff, false);
-    UpdateState();
+    HandleBusError(r.error);
     return;
   }
   if (r.status != ReadStatus::kFrame) return;
@@ -281,6 +276,7 @@ void CanServoBridge::HandleHeartbeat(int surface, const CanFrame& f) {
 
 void CanServoBridge::CheckTimeouts(int64_t now) {
   const TimingConfig& t = config_.timing;
+  CheckController(now);
   bool silent = false;
   bool stopped = false;
   for (int i = 0; i < kSurfaceCount; ++i) {
@@ -339,6 +335,20 @@ void CanServoBridge::UpdateState() {
   bool all_seen = true;
   for (const SurfaceFeedback& fb : feedback_) all_seen = all_seen && fb.heartbeat_seen;
   state_ = all_seen ? BridgeState::kOperational : BridgeState::kWaitingForServos;
+}
+
+void CanServoBridge::RestartSteps() {
+  // Until the new sequence's first command, nothing is "stopped" and no keepalive repeats an
+  // old step (it would end the servo's run start with a step ahead of step 0).
+  any_command_ = false;
+  last_step_ = 0;
+  for (int i = 0; i < kSurfaceCount; ++i) {
+    channels_[i].any_feedback = false;
+    channels_[i].unanswered_since_ns = -1;
+    feedback_[i].step = 0;
+    feedback_[i].rx_time_ns = 0;
+    feedback_[i].valid = false;
+  }
 }
 
 void CanServoBridge::ResetFailSafe() {

@@ -13,6 +13,23 @@ int64_t ClockNs(clockid_t id) {
   return static_cast<int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
 }
 
+const char* ControllerStateName(ControllerState state) {
+  switch (state) {
+    case ControllerState::kErrorActive:
+      return "error_active";
+    case ControllerState::kErrorWarning:
+      return "error_warning";
+    case ControllerState::kErrorPassive:
+      return "error_passive";
+    case ControllerState::kBusOff:
+      return "bus_off";
+    case ControllerState::kStopped:
+      return "stopped";
+    default:
+      return "unknown";
+  }
+}
+
 void CanBus::NoteErrorFrame(const BusErrorReport& report) {
   ++stats_.error_frames;
   if (report.bus_off) {

@@ -74,6 +74,7 @@ void ReadChannelSettings(YamlReader& r, ServoChannelConfig* s) {
   s->feedback_rate_limit_degps =
       r.PositiveNumber("feedback_rate_limit_degps", s->feedback_rate_limit_degps);
   s->neutral_deg = r.Number("neutral_deg", s->neutral_deg);
+  if (r.Has("initial_deg")) s->initial_deg = r.Number("initial_deg");
 }
 
 void ReadBus(YamlReader r, can::BusConfig& bus) {
@@ -106,9 +107,21 @@ void ReadTiming(YamlReader r, can::TimingConfig& t) {
   t.heartbeat_timeout_s = r.PositiveNumber("heartbeat_timeout_s", t.heartbeat_timeout_s);
   t.feedback_timeout_s = r.PositiveNumber("feedback_timeout_s", t.feedback_timeout_s);
   t.command_timeout_s = r.PositiveNumber("command_timeout_s", t.command_timeout_s);
+  t.bus_off_confirm_s = r.PositiveNumber("bus_off_confirm_s", t.bus_off_confirm_s);
   if (t.heartbeat_timeout_s <= t.heartbeat_period_s) {
     r.Fail("heartbeat_timeout_s", "must exceed heartbeat_period_s");
   }
+  r.Finish();
+}
+
+void ReadRunStart(YamlReader r, can::RunStartConfig& s) {
+  s.enabled = r.Bool("enabled", s.enabled);
+  s.tolerance_deg = r.PositiveNumber("tolerance_deg", s.tolerance_deg);
+  s.still_degps = r.PositiveNumber("still_degps", s.still_degps);
+  s.settle_commands = static_cast<int>(r.IntegerIn("settle_commands", s.settle_commands, 1, 1000));
+  s.max_commands = static_cast<int>(r.IntegerIn("max_commands", s.max_commands, 1, 1000000));
+  s.answer_timeout_s = r.PositiveNumber("answer_timeout_s", s.answer_timeout_s);
+  if (s.max_commands < s.settle_commands) r.Fail("max_commands", "must be >= settle_commands");
   r.Finish();
 }
 
@@ -142,6 +155,7 @@ can::CanMappingConfig ReadCanMapping(YamlReader& root) {
   if (root.Has("e2e")) ReadE2e(root.Map("e2e"), c.e2e);
   if (root.Has("timing")) ReadTiming(root.Map("timing"), c.timing);
   if (root.Has("failsafe")) ReadFailSafe(root.Map("failsafe"), c.failsafe);
+  if (root.Has("run_start")) ReadRunStart(root.Map("run_start"), c.run_start);
   ServoChannelConfig defaults = c.servos[0];
   if (root.Has("defaults")) {
     YamlReader r = root.Map("defaults");
@@ -194,6 +208,9 @@ void ValidateCanMapping(const can::CanMappingConfig& c, const std::string& sourc
            "feedback_rate_limit_degps");
     if (s.neutral_deg < s.command_min_deg || s.neutral_deg > s.command_max_deg) {
       fail(base + ".neutral_deg", "must lie within command_range_deg");
+    }
+    if (s.InitialDeg() < s.command_min_deg || s.InitialDeg() > s.command_max_deg) {
+      fail(base + ".initial_deg", "must lie within command_range_deg");
     }
   }
 }

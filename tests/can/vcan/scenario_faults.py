@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Bus faults lead to the documented fail-safe and counters, never to a crash or a hang: frame loss
 and delay injected with tc netem, frames with a wrong CRC or counter sent with cansend, a flood
-from cangen, bus-off error frames, and a servo that stops talking."""
+from cangen, spoofed bus-off error frames (counted, no fail-safe), and a servo that stops talking."""
 import json
 import os
 import signal
@@ -142,8 +142,12 @@ flood = sum(r["counters"]["surfaces"]["elevator"]["rejected"].values())
 S.check(flood >= 195, f"elevator: {flood} of the 200 random frames rejected")
 S.check(stats["aileron"]["commands_rejected"]["crc"] == 2, "the aileron servo rejected the 2 "
                                                            "corrupted commands (crc)")
-S.check(r["counters"]["bus_off_events"] == 1 and "bus_off" in causes_seen(r),
-        "bus-off error frame: fail-safe, cause bus_off; the restart frame ends it")
+# vcan has no controller state: a bus-off error frame anyone can send is a claim the interface
+# does not confirm, so it is counted and changes nothing (issue 12: it forced the fail-safe).
+S.check(r["counters"]["bus_off_frames"] == 1 and r["counters"]["bus_off_unconfirmed"] == 1
+        and r["counters"]["bus_off_events"] == 0 and "bus_off" not in causes_seen(r),
+        "spoofed bus-off error frame: counted (bus_off_frames 1, bus_off_unconfirmed 1), "
+        "no fail-safe")
 S.check(r["final_state"] == "operational", f"bridge operational at the end ({r['final_state']})")
 S.check(r["steps_sent"] == 200 and r["steps_answered"] >= 198,
         f"{r['steps_answered']} of 200 steps answered")

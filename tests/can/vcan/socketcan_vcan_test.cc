@@ -136,3 +136,21 @@ TEST(SocketCan, FullQueueIsWouldBlockAndNeverBlocks) {
 
 }  // namespace
 }  // namespace hgv::can
+
+namespace hgv::can {
+namespace {
+
+// vcan has no CAN controller: netlink gives no IFLA_CAN_STATE, so the bridge never takes a
+// bus-off from error frames on it; "lo" is no CAN interface at all.
+TEST(SocketCanVcan, ControllerStateOfVcanIsUnknown) {
+  SocketCanBus bus("vcan0");
+  bus.Open();
+  const ControllerStatus s = bus.QueryController();
+  EXPECT_EQ(s.state, ControllerState::kUnknown);
+  EXPECT_EQ(s.tx_errors, -1);
+  EXPECT_EQ(SocketCanBus("lo").QueryController().state, ControllerState::kUnknown);
+  EXPECT_EQ(SocketCanBus("no_such_if").QueryController().state, ControllerState::kUnknown);
+}
+
+}  // namespace
+}  // namespace hgv::can

@@ -29,6 +29,8 @@ class BitrateEmulatingBus final : public CanBus {
   WriteStatus Write(const CanFrame& frame) override;
   ReadResult Read(std::chrono::nanoseconds timeout) override;
   int64_t NowNs() const override { return inner_->NowNs(); }
+  ControllerStatus QueryController() override { return inner_->QueryController(); }
+  std::vector<DropCounter> DropCounters() const override { return inner_->DropCounters(); }
   std::string name() const override { return inner_->name() + "@bitrate"; }
   // Sends whatever is due now; Read calls it too.
   void Pump();

@@ -52,6 +52,24 @@ struct BusStats {
   bool bus_off = false;  // set by a bus-off error frame, cleared by a restart report
 };
 
+// The CAN controller's own state, as the interface reports it (SocketCAN: netlink
+// IFLA_CAN_STATE and the error counters), not as an error frame claims it: any node (or a
+// cansend on vcan) can put an error frame on the bus.
+enum class ControllerState { kUnknown, kErrorActive, kErrorWarning, kErrorPassive, kBusOff, kStopped };
+const char* ControllerStateName(ControllerState state);
+struct ControllerStatus {
+  ControllerState state = ControllerState::kUnknown;  // kUnknown: the interface has none (vcan, UDP)
+  int tx_errors = -1;  // transmit / receive error counters; -1 where not reported
+  int rx_errors = -1;
+};
+
+// What a backend drops before anything above sees it (cannelloni: malformed and foreign
+// datagrams, CAN FD frames), by name, for the programs' reports.
+struct DropCounter {
+  const char* name;
+  uint64_t count;
+};
+
 class CanBus {
  public:
   virtual ~CanBus() = default;
@@ -67,6 +85,9 @@ class CanBus {
   virtual int64_t NowNs() const = 0;
   virtual std::string name() const = 0;
   const BusStats& stats() const { return stats_; }
+  // Asks the interface for its controller state; may make a system call (not per frame).
+  virtual ControllerStatus QueryController() { return {}; }
+  virtual std::vector<DropCounter> DropCounters() const { return {}; }
 
  protected:
   void NoteErrorFrame(const BusErrorReport& report);

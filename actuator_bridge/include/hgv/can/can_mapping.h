@@ -4,6 +4,7 @@
 // protocol of actuator_bridge/README.md and config/hgv_actuators.dbc.
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -56,6 +57,10 @@ struct ServoChannelConfig {
   double feedback_max_deg = 35.0;
   double feedback_rate_limit_degps = 400.0;  // |rate| above this is rejected (reason "range")
   double neutral_deg = 0.0;                  // the fail-safe "neutral" position
+  // Where each run starts (run_start.h); NaN: neutral_deg. The model-in-the-loop comparison
+  // starts its servos at 0, so a non-zero start is a different experiment.
+  double initial_deg = std::nan("");
+  double InitialDeg() const { return std::isnan(initial_deg) ? neutral_deg : initial_deg; }
 };
 
 struct TimingConfig {
@@ -64,11 +69,25 @@ struct TimingConfig {
   double heartbeat_timeout_s = 0.25;  // bridge: no heartbeat for this long -> servo silent
   double feedback_timeout_s = 0.25;   // bridge: commands sent but no valid feedback this long
   double command_timeout_s = 0.25;    // bridge: the caller stopped sending
+  // bridge: bus-off is a fail-safe cause once the interface itself (not an error frame) has
+  // reported it for this long.
+  double bus_off_confirm_s = 0.1;
 };
 
 struct FailSafeConfig {
   FailSafeMode mode = FailSafeMode::kHoldLast;
   bool latch = false;  // true: stay in fail-safe until Reset(), even when the cause clears
+};
+
+// Before step 0 of every run the bridge drives each servo to its initial position with run-start
+// commands (mode 3) and reports ready only when every surface is there and still.
+struct RunStartConfig {
+  bool enabled = true;
+  double tolerance_deg = 0.05;  // |position - initial| at most this
+  double still_degps = 0.5;     // |rate| at most this
+  int settle_commands = 10;     // ... in this many consecutive answers
+  int max_commands = 3000;      // then the start fails, naming the surface and its position
+  double answer_timeout_s = 0.1;  // a run-start command unanswered this long is sent again
 };
 
 struct BusConfig {
@@ -87,6 +106,7 @@ struct CanMappingConfig {
   E2eConfig e2e;
   TimingConfig timing;
   FailSafeConfig failsafe;
+  RunStartConfig run_start;
   std::array<ServoChannelConfig, kSurfaceCount> servos;
 };
 

@@ -34,6 +34,9 @@ class MemoryBusHub {
   std::unique_ptr<MemoryBus> Attach(std::string name);
   // Delivers an error frame to every endpoint, as a controller would report a bus state.
   void InjectError(const BusErrorReport& report);
+  // What every endpoint's QueryController reports (default kUnknown, as vcan).
+  void SetControllerStatus(const ControllerStatus& status) { controller_ = status; }
+  const ControllerStatus& controller_status() const { return controller_; }
   int64_t NowNs() const;
 
  private:
@@ -41,6 +44,7 @@ class MemoryBusHub {
   void Deliver(const MemoryBus* sender, const CanFrame& frame);
   void Detach(MemoryBus* endpoint);
   ManualClock* clock_;
+  ControllerStatus controller_;
   std::mutex mutex_;
   std::vector<MemoryBus*> endpoints_;
 };
@@ -55,6 +59,7 @@ class MemoryBus final : public CanBus {
   ReadResult Read(std::chrono::nanoseconds timeout) override;
   int64_t NowNs() const override { return hub_->NowNs(); }
   std::string name() const override { return "memory:" + name_; }
+  ControllerStatus QueryController() override { return hub_->controller_status(); }
 
   // The next `count` writes fail with `status` (kWouldBlock emulates ENOBUFS).
   void FailNextWrites(int count, WriteStatus status = WriteStatus::kWouldBlock);

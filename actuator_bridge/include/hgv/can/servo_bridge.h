@@ -39,7 +39,7 @@ namespace failsafe_cause {
 constexpr uint32_t kCommandsStopped = 0x1;  // no SendCommand for command_timeout_s
 constexpr uint32_t kServoSilent = 0x2;      // a servo's heartbeat timed out
 constexpr uint32_t kFeedbackStopped = 0x4;  // a servo stopped answering commands
-constexpr uint32_t kBusOff = 0x8;           // controller reported bus-off
+constexpr uint32_t kBusOff = 0x8;  // the interface reported bus-off for bus_off_confirm_s
 }  // namespace failsafe_cause
 
 struct SurfaceFeedback {
@@ -69,7 +69,12 @@ class CanServoBridge {
   // write(): one command frame per surface for `step` (deflections in rad, [aileron, elevator,
   // rudder]). In fail-safe the hold-last or neutral values are sent instead, flagged in the frame.
   // Returns false unless active. Never blocks: a frame the bus refuses is retried by Poll.
-  bool SendCommand(uint32_t step, const std::array<double, kSurfaceCount>& deflections_rad);
+  // `mode` kRunStart: the run-start commands of run_start.h (a fail-safe still replaces them).
+  bool SendCommand(uint32_t step, const std::array<double, kSurfaceCount>& deflections_rad,
+                   CommandMode mode = CommandMode::kNormal);
+  // A new step sequence begins (after the run-start commands): feedback of step 0 is awaited
+  // again; the last positions stay (they are the positions at step 0).
+  void RestartSteps();
   // read(): waits up to `timeout` for the first frame, handles every frame then available, checks
   // the timeouts, retries refused frames. Returns the number of frames handled.
   int Poll(std::chrono::nanoseconds timeout);
@@ -84,6 +89,7 @@ class CanServoBridge {
   const BridgeCounters& Counters() const { return counters_; }
   BridgeState state() const { return state_; }
   uint32_t failsafe_causes() const { return causes_; }
+  const ControllerStatus& controller_status() const { return controller_; }  // last queried
   // The deflections last put on the bus (after fail-safe substitution and saturation), rad.
   const std::array<double, kSurfaceCount>& sent_deflections_rad() const { return sent_rad_; }
   const CanMappingConfig& config() const { return config_; }
@@ -113,6 +119,9 @@ class CanServoBridge {
   void HandleHeartbeat(int surface, const CanFrame& f);
   bool Reject(int surface, E2eStatus status);
   void CheckTimeouts(int64_t now_ns);
+  void HandleBusError(const BusErrorReport& report);
+  // Bus-off from the interface's own state, confirmed over bus_off_confirm_s.
+  void CheckController(int64_t now_ns);
   void FlushCommands();
   void FlushChannel(int surface);
   void WriteCommand(int surface, uint32_t step, double deflection_rad, CommandMode mode);
@@ -127,6 +136,10 @@ class CanServoBridge {
   BridgeCounters counters_{};
   BridgeState state_ = BridgeState::kUnconfigured;
   uint32_t causes_ = 0;
+  int64_t controller_query_ns_ = -1;  // next interface state query; -1: none pending
+  int64_t bus_off_since_ns_ = -1;     // the interface has said bus-off since then
+  bool bus_off_claimed_ = false;      // an error frame said bus-off: to be confirmed
+  ControllerStatus controller_{};
   bool latched_ = false;
   bool any_command_ = false;
   uint32_t last_step_ = 0;

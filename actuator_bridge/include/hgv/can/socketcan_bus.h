@@ -30,6 +30,9 @@ class SocketCanBus final : public CanBus {
   int64_t NowNs() const override;
   std::string name() const override { return "socketcan:" + interface_; }
   int fd() const { return fd_; }
+  // netlink RTM_GETLINK of the interface: IFLA_CAN_STATE and IFLA_CAN_BERR_COUNTER (kUnknown for
+  // interfaces without them, such as vcan).
+  ControllerStatus QueryController() override;
 
  private:
   ReadResult Receive();  // one non-blocking recvmsg

@@ -25,6 +25,8 @@ class WriteHookBus final : public CanBus {
   }
   ReadResult Read(std::chrono::nanoseconds timeout) override { return inner_->Read(timeout); }
   int64_t NowNs() const override { return inner_->NowNs(); }
+  ControllerStatus QueryController() override { return inner_->QueryController(); }
+  std::vector<DropCounter> DropCounters() const override { return inner_->DropCounters(); }
   std::string name() const override { return inner_->name(); }
   CanBus& inner() { return *inner_; }
 

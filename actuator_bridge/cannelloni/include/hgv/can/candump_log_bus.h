@@ -34,6 +34,8 @@ class CandumpLogBus final : public CanBus {
   WriteStatus Write(const CanFrame& frame) override;
   ReadResult Read(std::chrono::nanoseconds timeout) override;
   int64_t NowNs() const override { return inner_->NowNs(); }
+  ControllerStatus QueryController() override { return inner_->QueryController(); }
+  std::vector<DropCounter> DropCounters() const override { return inner_->DropCounters(); }
   std::string name() const override { return inner_->name() + " (candump log " + path_ + ")"; }
   CanBus& inner() { return *inner_; }
   uint64_t lines_written() const { return lines_; }

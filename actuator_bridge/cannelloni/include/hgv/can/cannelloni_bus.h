@@ -76,6 +76,12 @@ class CannelloniBus final : public CanBus {
   WriteStatus Flush();
   size_t pending_frames() const { return pending_count_; }
   const CannelloniStats& cannelloni_stats() const { return cstats_; }
+  std::vector<DropCounter> DropCounters() const override {
+    return {{"cannelloni_malformed", cstats_.datagrams_malformed},
+            {"cannelloni_foreign", cstats_.datagrams_foreign},
+            {"cannelloni_canfd_dropped", cstats_.canfd_frames_dropped},
+            {"cannelloni_sequence_breaks", cstats_.sequence_breaks}};
+  }
   // Why the last datagram was rejected ("" if none was).
   const std::string& last_reject() const { return last_reject_; }
   uint16_t bound_port() const;  // the local port actually bound (useful with local_port 0)
