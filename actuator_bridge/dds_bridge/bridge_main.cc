@@ -13,10 +13,13 @@ namespace {
 // The bridge's own option: the interface that overrides the plan's bus.interface.
 struct BridgeHooks {
   std::string interface;
+  std::string can_report;
 
   void AddOptions(CLI::App& app) {
     app.add_option("--interface", interface,
                    "CAN interface (overrides the plan's can_mapping bus.interface)");
+    app.add_option("--can-report", can_report,
+                   "write the CAN half's exit report here (JSON: counters, run start)");
   }
   int Run(const hgv::config::RunPlan& plan, const hgv::dds::NodeOptions& options) {
     if (plan.bench.actuator_path != hgv::bench::ActuatorPath::kCan) {
@@ -24,7 +27,7 @@ struct BridgeHooks {
     }
     hgv::can::CanMappingConfig mapping = plan.mapping;
     if (!interface.empty()) mapping.bus.interface = interface;
-    hgv::participants::BridgeNode node(mapping, plan.bench, options);
+    hgv::participants::BridgeNode node(mapping, plan.bench, options, can_report);
     return node.Run();
   }
 };

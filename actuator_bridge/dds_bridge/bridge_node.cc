@@ -2,11 +2,15 @@
 
 #include <algorithm>
 #include <chrono>
+#include <fstream>
+#include <iostream>
 
 #include "hgv/can/bus_factory.h"
 #include "hgv/can/servo_message_map.h"
 #include "hgv/can/write_hook_bus.h"
 #include "hgv/dds/fault_messages.h"
+#include "counters_json.h"
+#include "hgv/units.h"
 
 namespace hgv::participants {
 
@@ -17,7 +21,7 @@ std::chrono::nanoseconds ToNs(double s) {
 }  // namespace
 
 BridgeNode::BridgeNode(can::CanMappingConfig mapping, const bench::BenchConfig& bench,
-                       const dds::NodeOptions& options)
+                       const dds::NodeOptions& options, std::string can_report)
     : rt_(bench.realtime_mode(), bench.realtime, bench.realtime.bridge, "bridge",
           latency::kSourceBridge, options.latency_log, options.rt_stats),
       node_((rt_.SetUp(), "bridge"), bench, options),
@@ -35,7 +39,9 @@ BridgeNode::BridgeNode(can::CanMappingConfig mapping, const bench::BenchConfig& 
                              if (ref && ref->kind == can::ServoMessageKind::kCommand) {
                                rt_.MarkNow(can_step_, realtime::LatencyEvent::kCanCommandSent);
                              }
-                           })) {
+                           })),
+      starter_(bridge_),
+      can_report_(std::move(can_report)) {
   dds::NodeEndpoints& endpoints = node_.endpoints();
   endpoints.Require(command_, "no writer of surface_command (controller)");
   endpoints.Require(feedback_, "no reader of actuator_feedback (plant)");
@@ -46,18 +52,27 @@ BridgeNode::BridgeNode(can::CanMappingConfig mapping, const bench::BenchConfig& 
 }
 
 BridgeNode::~BridgeNode() {
+  try {
+    WriteCanReport();
+  } catch (const std::exception& e) {
+    std::cerr << "bridge: CAN report not written: " << e.what() << "\n";
+  }
   bridge_.Deactivate();
 }
 
-// Every servo heard (heartbeats) on the bus; serves the bus and the fault commands meanwhile.
+// Every servo heard (heartbeats) on the bus and at its initial position, still (run_start.h);
+// serves the bus and the fault commands meanwhile.
 bool BridgeNode::CanReady() {
   bridge_.Poll(std::chrono::nanoseconds(0));
   ServeFaultCommands(0);
-  return bridge_.state() == can::BridgeState::kOperational;
+  const can::RunStarter::Status s = starter_.Service(std::chrono::milliseconds(40));
+  if (s == can::RunStarter::Status::kFailed) throw dds::NodeError(starter_.failure());
+  return s == can::RunStarter::Status::kReady &&
+         bridge_.state() == can::BridgeState::kOperational;
 }
 
 std::string BridgeNode::CanMissing() const {
-  if (bridge_.state() == can::BridgeState::kOperational) return "";
+  if (bridge_.state() == can::BridgeState::kOperational) return starter_.Progress();
   std::string s = std::string("CAN bridge ") + can::BridgeStateName(bridge_.state()) + " on " +
                   bridge_.config().bus.interface + " (servo heartbeats:";
   for (int i = 0; i < can::kSurfaceCount; ++i) {
@@ -175,6 +190,7 @@ void BridgeNode::RunSteps(std::uint64_t steps) {
       if (rx > 0) rt_.Mark(k, realtime::LatencyEvent::kBridgeReceivesFeedback, rx);
     }
     PublishFeedback(k, run);
+    steps_done_ = k + 1;
     rt_.StepDone(k, t_in, realtime::MonotonicNowNs());
     if (node_.BeatDue(dds::NodeState::kRunning)) {
       node_.Beat(dds::NodeState::kRunning, k + 1,
@@ -184,6 +200,38 @@ void BridgeNode::RunSteps(std::uint64_t steps) {
   rt_.WriteStats({{"can_bus", bridge_.bus().name()},
                   {"frames_rejected", bridge_.Counters().RejectedTotal()},
                   {"fault_commands_ignored", fault_commands_ignored_}});
+}
+
+}  // namespace hgv::participants
+
+namespace hgv::participants {
+
+void BridgeNode::WriteCanReport() const {
+  nlohmann::json j;
+  j["counters"] = can::BridgeCountersJson(bridge_.Counters());
+  j["bus_drops"] = can::DropCountersJson(bridge_.bus());
+  j["controller_state"] = can::ControllerStateName(bridge_.controller_status().state);
+  j["steps"] = steps_done_;
+  const bool started = starter_.status() == can::RunStarter::Status::kReady;
+  nlohmann::json rs;
+  rs["enabled"] = bridge_.config().run_start.enabled;
+  rs["status"] = started ? "ready" : starter_.status() == can::RunStarter::Status::kFailed
+                                         ? "failed"
+                                         : "not_reached";
+  rs["commands"] = starter_.commands_sent();
+  if (!starter_.failure().empty()) rs["failure"] = starter_.failure();
+  for (int i = 0; i < can::kSurfaceCount; ++i) {
+    rs["initial_deg"][can::SurfaceName(i)] = bridge_.config().servos[i].InitialDeg();
+    // What the servo reported last before step 0: the record of where the run started.
+    rs["position_at_step0_deg"][can::SurfaceName(i)] =
+        started ? nlohmann::json(starter_.initial_positions_rad()[i] * kRadToDeg) : nullptr;
+  }
+  j["run_start"] = rs;
+  std::cerr << "bridge: CAN exit summary: " << j.dump() << "\n" << std::flush;
+  if (can_report_.empty()) return;
+  const std::string tmp = can_report_ + ".tmp";
+  std::ofstream(tmp) << j.dump(2) << "\n";
+  std::rename(tmp.c_str(), can_report_.c_str());  // whole or absent for the launcher
 }
 
 }  // namespace hgv::participants

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "hgv/actuator/command_fault_injector.h"
+#include "hgv/can/run_start.h"
 #include "hgv/can/servo_bridge.h"
 #include "hgv/config/bench_config.h"
 #include "hgv/node/bench_node.h"
@@ -17,14 +18,18 @@ namespace hgv::participants {
 
 class BridgeNode {
  public:
+  // `can_report`: where the CAN half's exit report goes (JSON; empty: only the log line).
   BridgeNode(can::CanMappingConfig mapping, const bench::BenchConfig& bench,
-             const dds::NodeOptions& options);
+             const dds::NodeOptions& options, std::string can_report = "");
   ~BridgeNode();
   int Run();
 
  private:
   void RunSteps(std::uint64_t steps);
   bool CanReady();
+  // Every reject and drop counter, the run start and the positions at step 0: the exit
+  // summary in the log and, with --can-report, the file the launcher puts into summary.json.
+  void WriteCanReport() const;
   std::string CanMissing() const;
   // Applies and acknowledges every fault command that arrived (rare: not per step).
   void ServeFaultCommands(std::uint64_t step);
@@ -39,6 +44,9 @@ class BridgeNode {
   dds::TopicReader<msg::FaultCommandPubSubType> fault_command_;
   dds::TopicWriter<msg::FaultAckPubSubType> fault_ack_;
   can::CanServoBridge bridge_;
+  can::RunStarter starter_;
+  std::string can_report_;
+  std::uint64_t steps_done_ = 0;
   actuator::CommandFaultInjector injector_;
   std::uint64_t fault_ack_seq_ = 0;
   std::uint64_t fault_commands_ignored_ = 0;  // of another run (transient-local history)

@@ -20,10 +20,19 @@ timing:
   heartbeat_timeout_s: 0.25       # bridge: servo silent -> fail-safe
   feedback_timeout_s: 0.25        # bridge: commands unanswered -> fail-safe
   command_timeout_s: 0.25         # bridge: caller stopped -> fail-safe, keepalive every 1/4
+  bus_off_confirm_s: 0.1          # bridge: bus-off from the interface's state, this long
 
 failsafe:
   mode: hold_last                 # hold_last or neutral
   latch: false                    # true: stay in fail-safe until reset
+
+run_start:                        # before step 0 of every run (actuator_bridge/README.md)
+  enabled: true
+  tolerance_deg: 0.05             # each surface within this of its initial_deg ...
+  still_degps: 0.5                # ... and slower than this ...
+  settle_commands: 10             # ... in this many consecutive answers
+  max_commands: 3000              # then the start fails, naming the surface
+  answer_timeout_s: 0.1           # an unanswered run-start command is sent again
 
 defaults:                         # every servo, unless it sets its own
   byte_order: little_endian
@@ -35,6 +44,7 @@ defaults:                         # every servo, unless it sets its own
   feedback_range_deg: [-35, 35]
   feedback_rate_limit_degps: 400
   neutral_deg: 0
+  # initial_deg: 0                # where each run starts; default neutral_deg
 
 servos:
   aileron:

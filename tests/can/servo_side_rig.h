@@ -80,13 +80,21 @@ struct ServoSideRig {
     }
     return frames;
   }
-  // Lets `seconds` pass with the servo serviced every 10 ms and no command sent.
-  void Silence(double seconds) {
+  // Lets `seconds` pass with the servo serviced every 10 ms and no command sent; returns the
+  // aileron heartbeats sent meanwhile.
+  std::vector<HeartbeatMessage> Silence(double seconds) {
+    std::vector<HeartbeatMessage> beats;
     for (double t = 0; t < seconds - 1e-9; t += 0.01) {
       clock.Advance(std::chrono::milliseconds(10));
       Service();
+      for (const CanFrame& f : Drain()) {
+        if (f.id != map.servos[0].heartbeat.can_id) continue;
+        HeartbeatMessage m;
+        ServoCodec(map.servos[0]).DecodeHeartbeat(f.data.data(), &m);
+        beats.push_back(m);
+      }
     }
-    Drain();
+    return beats;
   }
   const EmulatorCounters& counters() const { return emu->counters(0); }
   uint64_t Rejected(RejectReason r) const {

@@ -174,5 +174,76 @@ TEST(ServoSide, ServoTimeoutHoldsTheLastCommandOrGoesNeutralAsConfigured) {
   }
 }
 
+TEST(ServoSide, BeforeAnyCommandTheHeartbeatSaysInitEvery50Ms) {
+  ServoSideRig rig;
+  rig.Build();
+  const auto beats = rig.Silence(0.5);
+  ASSERT_GE(beats.size(), 10u);
+  EXPECT_LE(beats.size(), 11u);
+  for (const HeartbeatMessage& h : beats) EXPECT_EQ(h.state, ServoState::kInit);
+}
+
+// A lockstep servo has no time of its own: only a new step moves it. Neither its own
+// command timeout (hold or neutral) nor the bridge's keepalive (the same step again) does.
+TEST(ServoSide, LockstepServoDoesNotMoveWithoutNewSteps) {
+  ServoSideRig rig;
+  rig.emu_config.command_timeout_mode = FailSafeMode::kNeutral;
+  rig.Build();
+  for (uint16_t k = 0; k < 200; ++k) rig.Command(k, 8.0);
+  const double p = rig.emu->status(0).position_rad;
+  for (int i = 0; i < 10; ++i) rig.Command(199, 0.0, CommandMode::kFailSafeNeutral);
+  rig.Silence(1.0);
+  EXPECT_EQ(rig.emu->status(0).state, ServoState::kFailSafeNeutral);
+  EXPECT_DOUBLE_EQ(rig.emu->status(0).position_rad, p);
+}
+
+TEST(ServoSide, HeartbeatFlagWindows) {
+  ServoSideRig rig;
+  rig.Build();
+  rig.Command(0, 1.0);
+  CanFrame bad = rig.CommandFrame(1, 1.0);
+  bad.data[0] ^= 0x01;
+  rig.sender->Write(bad);
+  rig.Service();
+  // Bit 3 (a command rejected) is in the next heartbeat only: its window is one heartbeat period.
+  auto beats = rig.Silence(0.1);
+  ASSERT_GE(beats.size(), 2u);
+  EXPECT_TRUE(beats[0].error_flags & error_flags::kCommandRejected);
+  EXPECT_FALSE(beats[1].error_flags & error_flags::kCommandRejected);
+  // Bit 2 (command timeout) from the servo's timeout on, as long as the commands stay away.
+  beats = rig.Silence(0.6);
+  EXPECT_FALSE(beats.front().error_flags & error_flags::kCommandTimeout);
+  EXPECT_TRUE(beats.back().error_flags & error_flags::kCommandTimeout);
+  rig.Command(2, 1.0);
+  beats = rig.Silence(0.06);
+  ASSERT_FALSE(beats.empty());
+  EXPECT_FALSE(beats.back().error_flags & error_flags::kCommandTimeout);
+  EXPECT_EQ(beats.back().state, ServoState::kOperational);
+}
+
+// The launcher widens its own emulator's command range (the controller may ask for more than
+// the servo can do); the servo clamps at its position limit and says so in bit 0.
+TEST(ServoSide, CommandsBeyondThePositionLimitAreClampedAndFlagged) {
+  ServoSideRig rig;
+  rig.map.servos[0].command_min_deg = -60;
+  rig.map.servos[0].command_max_deg = 60;
+  rig.Build();
+  for (uint16_t k = 0; k < 1000; ++k) rig.Command(k, 45.0);
+  EXPECT_NEAR(rig.emu->status(0).position_rad / kDegToRad, 30.0, 1e-9);
+  const auto beats = rig.Silence(0.06);
+  ASSERT_FALSE(beats.empty());
+  EXPECT_TRUE(beats.front().error_flags & error_flags::kPositionLimited);
+  // Outside its own command_range_deg a command is rejected ("range"), not clamped.
+  CanFrame f = rig.CommandFrame(1000, 0.0);
+  ServoChannelConfig wide = rig.map.servos[0];
+  wide.command_max_deg = 100;
+  ServoCodec(wide).EncodeCommand({61.0 * kDegToRad, 1000, CommandMode::kNormal}, f.data.data());
+  f.data[0] = E2eCrc(rig.map.e2e, rig.map.servos[0].command, f.data.data(), f.dlc);
+  rig.sender->Write(f);
+  rig.Service();
+  EXPECT_EQ(rig.Rejected(RejectReason::kRange), 1u);
+  EXPECT_EQ(rig.emu->status(0).last_step, 999);
+}
+
 }  // namespace
 }  // namespace hgv::can

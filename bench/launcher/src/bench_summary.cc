@@ -41,6 +41,7 @@ nlohmann::json WriteSummary(const config::RunPlan& plan, const SessionOptions& o
     r["error"] = s.error.empty() ? nlohmann::json() : nlohmann::json(s.error);
     r["participants_last_detail"] = s.last_detail;
     if (!s.fault_injection.is_null()) r["fault_injection"] = s.fault_injection;
+    if (!s.can.is_null()) r["can"] = s.can;
     j["controllers"][bench::ToString(s.controller)]["bench"] = r;
     if (!s.error.empty()) complete = false;
   }

@@ -3,6 +3,7 @@
 // emulator, bridge, controller, plant; in split placement the guest with the CAN side first;
 // external ones get the command to start them by hand).
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include "executables.h"
@@ -28,11 +29,19 @@ std::string RtStatsPath(const std::string& out_dir, const std::string& name,
   return out_dir + "/latency/rt_" + name + "_" + tag + ".json";
 }
 
+// Where the bridge's CAN half and the servo emulator leave their counters at exit (summary.json
+// takes them in: controllers.<c>.bench.can).
+std::string CanReportPath(const std::string& out_dir, const std::string& name,
+                          const std::string& tag) {
+  return out_dir + "/logs/can_" + name + "_" + tag + ".json";
+}
+
 // The servo emulator runs the plan's can_mapping (lockstep clock, the scenario's faults); it
 // takes the other end of the link (cannelloni: local and remote swapped) and, where candump
 // cannot watch the bus, records it itself.
 std::vector<std::string> Run::EmulatorArgv(const std::string& tag, bool watchable) const {
-  std::vector<std::string> emu{kServoEmulatorExe, "--plan", plan_.path};
+  std::vector<std::string> emu{kServoEmulatorExe, "--plan", plan_.path, "--stats-json",
+                               CanReportPath(options_.out_dir, "servo_emulator", tag)};
   if (!watchable) {
     emu.push_back("--peer");
     if (bench_.can.candump) {
@@ -98,12 +107,23 @@ void Run::Start(std::uint32_t run_id, const std::string& tag) {
     }
   }
   if (can) {
-    add("bridge", true, bench_.participants.bridge,
-        rt_args("bridge", NodeArgs(kDdsBridgeExe, run_id)));
+    std::vector<std::string> bridge = rt_args("bridge", NodeArgs(kDdsBridgeExe, run_id));
+    bridge.insert(bridge.end(), {"--can-report", CanReportPath(options_.out_dir, "bridge", tag)});
+    add("bridge", true, bench_.participants.bridge, bridge);
   }
   add("controller", true, bench_.participants.controller,
       rt_args("controller", NodeArgs(kControllerNodeExe, run_id)));
   add("plant", true, bench_.participants.plant, rt_args("plant", NodeArgs(kPlantNodeExe, run_id)));
+}
+
+nlohmann::json Run::ReadCanReports(const std::string& tag) const {
+  nlohmann::json j;
+  for (const char* name : {"bridge", "servo_emulator"}) {
+    std::ifstream in(CanReportPath(options_.out_dir, name, tag));
+    // Absent where the participant is external or was killed before its exit report.
+    j[name] = in ? nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false) : nullptr;
+  }
+  return j;
 }
 
 // Started by hand, or replaced by something that speaks the same topics (or CAN frames).

@@ -55,6 +55,8 @@ class Run {
   std::string CheckHealth(bool running);
   bool StopRequested();
   void StopAll();
+  // The CAN side's exit reports of run `tag` (bridge, servo emulator), where they were written.
+  nlohmann::json ReadCanReports(const std::string& tag) const;
   std::string InjectFaults(std::uint32_t run_id, RunStats& stats);
   // Supervision (supervisor.cc): each returns "" when all is well, else what went wrong.
   std::string WaitReady(Clock::time_point t0);
@@ -82,6 +84,8 @@ std::uint64_t PlannedSteps(const bench::ScenarioConfig& config);
 // Real-time mode: where participant `name` of run `tag` leaves its latency hops and figures.
 std::string LatencyLogPath(const std::string& out_dir, const std::string& name,
                            const std::string& tag);
+std::string CanReportPath(const std::string& out_dir, const std::string& name,
+                          const std::string& tag);
 std::string RtStatsPath(const std::string& out_dir, const std::string& name,
                         const std::string& tag);
 

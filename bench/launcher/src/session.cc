@@ -53,6 +53,7 @@ std::string Run::Execute(std::uint32_t run_id, bench::ControllerKind kind, RunSt
   StopAll();
   recorder_.Poll();
   stats.steps = recorder_.steps_recorded();
+  if (bench_.actuator_path == bench::ActuatorPath::kCan) stats.can = ReadCanReports(tag);
   stats.deadline_misses = recorder_.deadline_misses();
   for (const auto& [name, s] : recorder_.participants()) stats.last_detail[name] = s.detail;
   parts_.clear();

@@ -94,6 +94,7 @@ class CanServoBridge {
   const std::array<double, kSurfaceCount>& sent_deflections_rad() const { return sent_rad_; }
   const CanMappingConfig& config() const { return config_; }
   CanBus& bus() { return *bus_; }
+  const CanBus& bus() const { return *bus_; }
 
  private:
   struct Channel {

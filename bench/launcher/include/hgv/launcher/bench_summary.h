@@ -24,6 +24,7 @@ struct RunStats {
   std::string error;
   std::map<std::string, std::string> last_detail;  // each participant's last heartbeat detail
   nlohmann::json fault_injection;  // what the injector acknowledged (FaultCommander::Summary)
+  nlohmann::json can;  // the CAN side's exit reports: bridge (counters, run start), servo emulator
 };
 
 // Writes <out_dir>/summary.json and returns it.
