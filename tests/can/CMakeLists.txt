@@ -19,6 +19,11 @@ hgv_add_test(can_run_start_test LABEL unit SOURCES run_start_test.cc
 hgv_add_test(can_servo_side_test LABEL unit SOURCES servo_side_test.cc
   LIBS hgv_servo_emulator_core hgv_units)
 
+# Every statement of the README's timeout/fail-safe and servo-side tables names a test that exists.
+add_test(NAME can_readme_statements_tested
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/readme_tests_check.py ${HGV_REPO_ROOT})
+set_tests_properties(can_readme_statements_tested PROPERTIES LABELS unit)
+
 hgv_add_test(can_gateway_test LABEL unit SOURCES gateway_test.cc LIBS hgv_can_gateway_core)
 
 add_subdirectory(vcan)

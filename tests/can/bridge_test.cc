@@ -341,6 +341,34 @@ TEST(Bridge, CountsEveryRejectedFrameByReason) {
   EXPECT_EQ(rig.bridge->Counters().surfaces[2].feedback_accepted, 4u);
 }
 
+TEST(Bridge, FeedbackOlderThanTheOneTakenIsRejectedAsStep) {
+  Rig rig;
+  rig.BringUp();
+  for (uint32_t k = 0; k < 5; ++k) rig.Step(k, {1, 2, 3});
+  Injector in(rig);
+  const uint8_t c = in.Last().data[1] & 0x0F;
+  in.Send(in.Valid((c + 1) % 15, 1.0, 2, in.ch().feedback));  // good E2E, step 2 after step 4
+  EXPECT_EQ(Rejected(*rig.bridge, 2, RejectReason::kStep), 1);
+  EXPECT_EQ(rig.bridge->Feedback()[2].step, 4u);
+}
+
+// A servo that was silent (rebooted) starts its counters anywhere: taken as they are.
+TEST(Bridge, AfterASilentServoItsRestartedCountersAreTakenAsTheyAre) {
+  Rig rig;
+  rig.BringUp();
+  for (uint32_t k = 0; k < 7; ++k) rig.Step(k, {1, 2, 3});
+  rig.Idle(0.3, /*service_emulator=*/false);  // > heartbeat_timeout_s: silent
+  ASSERT_TRUE(rig.bridge->Feedback()[0].silent);
+  rig.emu = std::make_unique<ServoEmulator>(rig.map, rig.emu_config, *rig.emu_bus, 0x7);
+  rig.emu->Start();  // a new servo process: its counters start at 0
+  rig.Idle(0.06);
+  rig.Step(7, {1, 2, 3});
+  EXPECT_FALSE(rig.bridge->Feedback()[0].silent);
+  EXPECT_EQ(rig.bridge->Counters().Rejected(RejectReason::kCounterSkipped), 0u);
+  EXPECT_EQ(rig.bridge->Counters().Rejected(RejectReason::kCounterRepeated), 0u);
+  EXPECT_EQ(rig.bridge->Feedback()[0].step, 7u);
+}
+
 TEST(Bridge, FeedbackBeforeAnyCommandIsRejectedAsStep) {
   Rig rig;
   rig.BringUp();
