@@ -40,3 +40,13 @@ add_executable(hgv_can_gateway
 target_link_libraries(hgv_can_gateway PRIVATE hgv_can_gateway_core hgv_can_bus_factory
   hgv_can_cannelloni hgv_config hgv_realtime nlohmann_json::nlohmann_json CLI11::CLI11
   hgv_warnings)
+
+# The conformance checker (./bench/hil check-actuator): its core is a library for the unit tests.
+add_library(hgv_actuator_check_core actuator_check.cc actuator_check_steps.cc
+  actuator_check_report.cc)
+target_include_directories(hgv_actuator_check_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hgv_actuator_check_core PUBLIC hgv_can_bridge hgv_actuator_model
+                                              PRIVATE hgv_units hgv_warnings)
+add_executable(hgv_actuator_check actuator_check_main.cc actuator_check_app.cc)
+target_link_libraries(hgv_actuator_check PRIVATE hgv_actuator_check_core hgv_can_bus_factory
+  hgv_config hgv_units CLI11::CLI11 hgv_warnings)
