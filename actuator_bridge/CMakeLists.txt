@@ -42,9 +42,11 @@ add_library(hgv_can_bridge
   src/bridge/servo_bridge.cc
   src/bridge/bus_off_check.cc
   src/bridge/run_start.cc
+  src/bridge/model_monitor.cc
   src/bridge/bridge_counters.cc)
 target_include_directories(hgv_can_bridge PUBLIC ${HGV_CAN_INCLUDE})
 target_link_libraries(hgv_can_bridge PUBLIC hgv_can_protocol hgv_can_bus hgv_can_bus_factory
+                                            hgv_actuator_model
                                      PRIVATE hgv_units hgv_warnings)
 
 # Emulated servos: protocol + the shared actuator model (the bridge stands beside it, not below).

@@ -195,6 +195,9 @@ CheckResult ActuatorChecker::E2e() const {
   std::string detail;
   uint64_t lost = 0;
   for (int r = 0; r < kRejectReasonCount; ++r) {
+    // Echoed steps are judged by the step checks: a late answer to a previous checker's command
+    // is no E2E fault.
+    if (static_cast<RejectReason>(r) == RejectReason::kStep) continue;
     std::string per;
     uint64_t n = 0;
     for (int i = 0; i < kSurfaceCount; ++i) {

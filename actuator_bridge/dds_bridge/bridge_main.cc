@@ -27,7 +27,7 @@ struct BridgeHooks {
     }
     hgv::can::CanMappingConfig mapping = plan.mapping;
     if (!interface.empty()) mapping.bus.interface = interface;
-    hgv::participants::BridgeNode node(mapping, plan.bench, options, can_report);
+    hgv::participants::BridgeNode node(mapping, plan.bench, options, plan.emulator, can_report);
     return node.Run();
   }
 };

@@ -21,7 +21,8 @@ std::chrono::nanoseconds ToNs(double s) {
 }  // namespace
 
 BridgeNode::BridgeNode(can::CanMappingConfig mapping, const bench::BenchConfig& bench,
-                       const dds::NodeOptions& options, std::string can_report)
+                       const dds::NodeOptions& options, const can::EmulatorConfig& servo_model,
+                       std::string can_report)
     : rt_(bench.realtime_mode(), bench.realtime, bench.realtime.bridge, "bridge",
           latency::kSourceBridge, options.latency_log, options.rt_stats),
       node_((rt_.SetUp(), "bridge"), bench, options),
@@ -41,6 +42,9 @@ BridgeNode::BridgeNode(can::CanMappingConfig mapping, const bench::BenchConfig& 
                              }
                            })),
       starter_(bridge_),
+      monitor_(mapping.model_check, servo_model.params,
+               servo_model.profiles.at(static_cast<std::size_t>(servo_model.initial_profile)).faults,
+               mapping.timing.command_period_s, servo_model.servo_period_s),
       can_report_(std::move(can_report)) {
   dds::NodeEndpoints& endpoints = node_.endpoints();
   endpoints.Require(command_, "no writer of surface_command (controller)");
@@ -189,6 +193,7 @@ void BridgeNode::RunSteps(std::uint64_t steps) {
       for (int i = 0; i < can::kSurfaceCount; ++i) rx = std::max(rx, fb[i].rx_time_ns);
       if (rx > 0) rt_.Mark(k, realtime::LatencyEvent::kBridgeReceivesFeedback, rx);
     }
+    if (!rt_.enabled()) CheckServoModel(k);
     PublishFeedback(k, run);
     steps_done_ = k + 1;
     rt_.StepDone(k, t_in, realtime::MonotonicNowNs());
@@ -205,6 +210,16 @@ void BridgeNode::RunSteps(std::uint64_t steps) {
 }  // namespace hgv::participants
 
 namespace hgv::participants {
+
+void BridgeNode::CheckServoModel(std::uint64_t k) {
+  if (!bridge_.config().model_check.enabled) return;
+  const auto& fb = bridge_.Feedback();
+  const bool diverged = monitor_.Check(
+      k, bridge_.sent_deflections_rad(), {fb[0].position_rad, fb[1].position_rad, fb[2].position_rad});
+  if (diverged && bridge_.config().model_check.fatal) {
+    throw dds::NodeError("servo model mismatch (model_check.fatal): " + monitor_.result().Describe());
+  }
+}
 
 void BridgeNode::WriteCanReport() const {
   nlohmann::json j;
@@ -227,6 +242,17 @@ void BridgeNode::WriteCanReport() const {
         started ? nlohmann::json(starter_.initial_positions_rad()[i] * kRadToDeg) : nullptr;
   }
   j["run_start"] = rs;
+  const can::ModelCheckResult& m = monitor_.result();
+  nlohmann::json mc;
+  mc["enabled"] = bridge_.config().model_check.enabled && !rt_.enabled();
+  mc["tolerance_deg"] = bridge_.config().model_check.tolerance_deg;
+  mc["steps"] = m.steps;
+  for (int i = 0; i < can::kSurfaceCount; ++i) {
+    mc["divergent_steps"][can::SurfaceName(i)] = m.divergent_steps[i];
+    mc["max_error_deg"][can::SurfaceName(i)] = m.max_error_deg[i];
+  }
+  mc["first_divergence"] = m.Diverged() ? nlohmann::json(m.Describe()) : nlohmann::json();
+  j["model_check"] = mc;
   std::cerr << "bridge: CAN exit summary: " << j.dump() << "\n" << std::flush;
   if (can_report_.empty()) return;
   const std::string tmp = can_report_ + ".tmp";

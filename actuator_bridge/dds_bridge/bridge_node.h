@@ -8,6 +8,8 @@
 #include <memory>
 
 #include "hgv/actuator/command_fault_injector.h"
+#include "hgv/can/emulator_config.h"
+#include "hgv/can/model_monitor.h"
 #include "hgv/can/run_start.h"
 #include "hgv/can/servo_bridge.h"
 #include "hgv/config/bench_config.h"
@@ -19,8 +21,11 @@ namespace hgv::participants {
 class BridgeNode {
  public:
   // `can_report`: where the CAN half's exit report goes (JSON; empty: only the log line).
+  // `servo_model`: the configured servo (the plan's emulator section: model and servo-side
+  // faults) each lockstep step's feedback is compared with.
   BridgeNode(can::CanMappingConfig mapping, const bench::BenchConfig& bench,
-             const dds::NodeOptions& options, std::string can_report = "");
+             const dds::NodeOptions& options, const can::EmulatorConfig& servo_model,
+             std::string can_report = "");
   ~BridgeNode();
   int Run();
 
@@ -45,6 +50,9 @@ class BridgeNode {
   dds::TopicWriter<msg::FaultAckPubSubType> fault_ack_;
   can::CanServoBridge bridge_;
   can::RunStarter starter_;
+  can::ModelMonitor monitor_;
+  // Compares step k's feedback with the servo model; throws if the mismatch is fatal.
+  void CheckServoModel(std::uint64_t k);
   std::string can_report_;
   std::uint64_t steps_done_ = 0;
   actuator::CommandFaultInjector injector_;

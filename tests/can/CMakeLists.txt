@@ -18,6 +18,8 @@ hgv_add_test(can_run_start_test LABEL unit SOURCES run_start_test.cc
   LIBS hgv_can_bridge hgv_servo_emulator_core hgv_units)
 hgv_add_test(can_actuator_check_test LABEL unit SOURCES actuator_check_test.cc
   LIBS hgv_actuator_check_core hgv_servo_emulator_core hgv_units)
+hgv_add_test(can_model_monitor_test LABEL unit SOURCES model_monitor_test.cc
+  LIBS hgv_can_bridge hgv_servo_emulator_core hgv_units)
 hgv_add_test(can_servo_side_test LABEL unit SOURCES servo_side_test.cc
   LIBS hgv_servo_emulator_core hgv_units)
 

@@ -25,6 +25,8 @@ foreach(t launcher_host_test launcher_can_host_test launcher_persistent_servo_te
   target_compile_definitions(${t} PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                           HGV_TEST_WORK_DIR="${HGV_LAUNCHER_TEST_WORK}"
                                           HGV_LAUNCHER_EXE="$<TARGET_FILE:hil_launcher>")
+  target_compile_definitions(${t} PRIVATE
+    HGV_SERVO_EMULATOR_EXE="$<TARGET_FILE:hgv_servo_emulator>")
   # Building the launcher builds every participant it starts.
   add_dependencies(${t} hil_launcher)
 endforeach()

@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 
 #include <cmath>
+#include <regex>
 
 #include <nlohmann/json.hpp>
 
@@ -80,6 +81,13 @@ TEST(LauncherPersistentServo, BothRunsOnOneExternalServoMatchModelInTheLoop) {
     }
     const nlohmann::json& start = s["controllers"][name]["bench"]["can"]["bridge"]["run_start"];
     ASSERT_EQ(start["status"], "ready") << start.dump(1);
+    // The servo is the configured one: no step differs from the model by more than the tolerance.
+    const nlohmann::json& model = s["controllers"][name]["bench"]["can"]["bridge"]["model_check"];
+    EXPECT_TRUE(model["first_divergence"].is_null()) << model.dump(1);
+    for (const char* surface : surfaces) {
+      EXPECT_EQ(model["divergent_steps"][surface], 0) << name;
+      EXPECT_LT(model["max_error_deg"][surface].get<double>(), 0.02) << name;
+    }
     for (const char* surface : surfaces) {
       EXPECT_NEAR(start["position_at_step0_deg"][surface].get<double>(), 0.0, 0.05) << name;
     }
@@ -97,6 +105,48 @@ TEST(LauncherPersistentServo, BothRunsOnOneExternalServoMatchModelInTheLoop) {
     EXPECT_EQ(stats[surface]["stale_commands"], 0);
     EXPECT_EQ(stats[surface]["commands_rejected"]["step"], 0);
   }
+}
+
+// Issue 14 item 4: a servo that is not the configured one (30 rad/s where the scenario says 40),
+// with model_check.fatal, ends the run at its first divergent step, named.
+TEST(LauncherPersistentServo, AServoThatIsNotTheConfiguredModelStopsTheRunWhenFatal) {
+  const std::string dir = TestDir("persistent_servo_mismatch");
+  const std::string mapping = dir + "/mapping.yaml";
+  WriteText(mapping, ReadText(std::string(HGV_SOURCE_DIR) + "/config/can/emulated_servos.yaml") +
+                         "\nmodel_check:\n  tolerance_deg: 0.05\n  fatal: true\n");
+  std::string bench = ExternalServoBench();
+  bench = std::regex_replace(bench, std::regex("mapping: [^\n]*"), "mapping: " + mapping);
+  const std::string config = dir + "/scenario.yaml";
+  WriteText(config, PaperVariant(2.0, "[proposed]", bench));
+  const std::string out = dir + "/out";
+  pid_t servo = -1;
+  const LauncherRun r = RunLauncher(config, out, [&](pid_t) {
+    const std::string external = out + "/can_mapping.yaml";
+    if (ReadText(out + ".log").find("is external") == std::string::npos) return false;
+    std::string text = ReadText(external);
+    if (text.find("bandwidth_radps") == std::string::npos) return false;
+    text = std::regex_replace(text, std::regex("bandwidth_radps: [^\n]*"), "bandwidth_radps: 30");
+    WriteText(dir + "/slow_servo.yaml", text);
+    servo = fork();
+    if (servo == 0) {
+      const std::string sh = "exec " + std::string(HGV_SERVO_EMULATOR_EXE) + " -c '" + dir +
+                             "/slow_servo.yaml' --peer > '" + dir + "/servo.log' 2>&1";
+      execl("/bin/sh", "sh", "-c", sh.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    return true;
+  });
+  ASSERT_GT(servo, 0) << r.output;
+  kill(servo, SIGTERM);
+  int status = 0;
+  waitpid(servo, &status, 0);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("servo model mismatch (model_check.fatal): "), std::string::npos)
+      << r.output;
+  const nlohmann::json s = nlohmann::json::parse(ReadText(out + "/summary.json"));
+  EXPECT_FALSE(s["complete"].get<bool>());
+  const nlohmann::json& model = s["controllers"]["proposed"]["bench"]["can"]["bridge"]["model_check"];
+  EXPECT_FALSE(model["first_divergence"].is_null()) << model.dump(1);
 }
 
 }  // namespace

@@ -125,6 +125,13 @@ void ReadRunStart(YamlReader r, can::RunStartConfig& s) {
   r.Finish();
 }
 
+void ReadModelCheck(YamlReader r, can::ModelCheckConfig& m) {
+  m.enabled = r.Bool("enabled", m.enabled);
+  m.tolerance_deg = r.PositiveNumber("tolerance_deg", m.tolerance_deg);
+  m.fatal = r.Bool("fatal", m.fatal);
+  r.Finish();
+}
+
 void ReadFailSafe(YamlReader r, can::FailSafeConfig& f) {
   f.mode = r.Enum("mode", kFailSafeModes, can::FailSafeMode::kHoldLast);
   f.latch = r.Bool("latch", false);
@@ -156,6 +163,7 @@ can::CanMappingConfig ReadCanMapping(YamlReader& root) {
   if (root.Has("timing")) ReadTiming(root.Map("timing"), c.timing);
   if (root.Has("failsafe")) ReadFailSafe(root.Map("failsafe"), c.failsafe);
   if (root.Has("run_start")) ReadRunStart(root.Map("run_start"), c.run_start);
+  if (root.Has("model_check")) ReadModelCheck(root.Map("model_check"), c.model_check);
   ServoChannelConfig defaults = c.servos[0];
   if (root.Has("defaults")) {
     YamlReader r = root.Map("defaults");

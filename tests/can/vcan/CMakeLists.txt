@@ -22,6 +22,13 @@ endforeach()
 set_tests_properties(vcan_socketcan_bus vcan_servo_loop vcan_tools vcan_faults PROPERTIES
   LABELS vcan TIMEOUT 240 RESOURCE_LOCK hgv_vcan_pair)
 
+# ./bench/hil check-actuator on vcan0: the built-in emulator and a python-can actuator pass; the
+# actuator made wrong (CRC polynomial, no heartbeat, sign) fails the check that names it.
+add_test(NAME vcan_check_actuator
+  COMMAND ${VCAN_RUN} --timeout 400 ${VCAN_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scenario_check_actuator.py
+          ${VCAN_ARGS} --checker $<TARGET_FILE:hgv_actuator_check>)
+set_tests_properties(vcan_check_actuator PROPERTIES LABELS vcan TIMEOUT 500 RESOURCE_LOCK hgv_vcan_pair)
+
 # The split placement's UDP link (hgv_can_gateway in its own guest, in a network namespace of the
 # test's own) under netem delay and loss: it boots its guest itself, so it needs no lock.
 add_test(NAME vcan_split_link

@@ -90,6 +90,13 @@ struct RunStartConfig {
   double answer_timeout_s = 0.1;  // a run-start command unanswered this long is sent again
 };
 
+// Lockstep: each step's feedback against the configured servo model (model_monitor.h).
+struct ModelCheckConfig {
+  bool enabled = true;
+  double tolerance_deg = 0.05;
+  bool fatal = false;  // true: the first divergent step ends the run, named
+};
+
 struct BusConfig {
   // "socketcan" (interface: any interface name), "cannelloni" (CAN frames over UDP for hosts
   // without SocketCAN or a remote gateway; interface: "local=IP:PORT,remote=IP:PORT[,batch=N]",
@@ -107,6 +114,7 @@ struct CanMappingConfig {
   TimingConfig timing;
   FailSafeConfig failsafe;
   RunStartConfig run_start;
+  ModelCheckConfig model_check;
   std::array<ServoChannelConfig, kSurfaceCount> servos;
 };
 
