@@ -18,8 +18,8 @@ const char* CheckOutcomeName(CheckOutcome outcome) {
   }
 }
 
-ActuatorChecker::ActuatorChecker(CanMappingConfig mapping, CheckOptions options,
-                                 BusMaker make_bus, std::function<void()> pump)
+ActuatorChecker::ActuatorChecker(CanMappingConfig mapping, CheckOptions options, BusMaker make_bus,
+                                 std::function<void()> pump)
     : mapping_(std::move(mapping)),
       options_(options),
       make_bus_(std::move(make_bus)),
@@ -93,8 +93,8 @@ bool ActuatorChecker::Step(uint32_t step, const Deg3& u_deg, int model_periods) 
   for (int p = 0; p < model_periods; ++p) {
     // Over skipped steps the servo holds the last command; the new one for the last period.
     const Deg3& u = p + 1 < model_periods ? last_u_deg_ : u_deg;
-    const int substeps = std::max(
-        1, static_cast<int>(std::lround(mapping_.timing.command_period_s / options_.servo_period_s)));
+    const int substeps = std::max(1, static_cast<int>(std::lround(mapping_.timing.command_period_s /
+                                                                  options_.servo_period_s)));
     for (int s = 0; s < substeps; ++s) {
       for (int i = 0; i < kSurfaceCount; ++i) {
         model_[i] = actuator::ServoStep(model_[i], u[i] * kDegToRad, options_.model,

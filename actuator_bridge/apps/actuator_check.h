@@ -26,7 +26,7 @@ struct CheckResult {
 };
 
 struct CheckOptions {
-  actuator::ServoParams model;   // what the feedback is compared with
+  actuator::ServoParams model;    // what the feedback is compared with
   double servo_period_s = 0.001;  // the model's substep
   double tolerance_deg = 0.05;    // |feedback - model| allowed (5 bits at 0.01 deg/bit)
   double answer_timeout_s = 0.5;  // per lockstep answer

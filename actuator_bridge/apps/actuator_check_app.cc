@@ -39,14 +39,13 @@ int ActuatorCheckApp::Run() {
   o.model = model.params;
   o.servo_period_s = model.servo_period_s;
   o.tolerance_deg = options_.tolerance_deg;
-  o.servo_timeout_s = options_.servo_timeout_s > 0 ? options_.servo_timeout_s
-                                                   : model.command_timeout_s;
+  o.servo_timeout_s =
+      options_.servo_timeout_s > 0 ? options_.servo_timeout_s : model.command_timeout_s;
   o.fault_commands = !options_.no_fault_commands;
   const BusConfig bus = mapping.bus;
   ActuatorChecker checker(mapping, o, [bus] { return MakeCanBus(bus, false); });
   std::cout << "check-actuator: " << bus.backend << " " << bus.interface << ", servo model "
-            << model.params.bandwidth_radps << " rad/s, tolerance " << o.tolerance_deg
-            << " deg\n";
+            << model.params.bandwidth_radps << " rad/s, tolerance " << o.tolerance_deg << " deg\n";
   const std::vector<CheckResult> results = checker.RunAll();
   PrintCheckTable(std::cout, results);
   std::ofstream(options_.junit_file) << JunitXml(results, bus.interface);

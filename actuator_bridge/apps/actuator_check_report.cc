@@ -55,8 +55,8 @@ std::string JunitXml(const std::vector<CheckResult>& results, const std::string&
   }
   std::ostringstream x;
   x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuite name=\"check-actuator\" tests=\""
-    << results.size() << "\" failures=\"" << failures << "\" skipped=\"" << skipped
-    << "\" time=\"" << total_s << "\">\n";
+    << results.size() << "\" failures=\"" << failures << "\" skipped=\"" << skipped << "\" time=\""
+    << total_s << "\">\n";
   for (const CheckResult& r : results) {
     x << "  <testcase classname=\"" << XmlEscape(target) << "\" name=\"" << XmlEscape(r.name)
       << "\" time=\"" << r.duration_s << "\">";

@@ -37,7 +37,8 @@ CheckResult ActuatorChecker::Heartbeats() {
     counts += std::string(counts.empty() ? "" : ", ") + SurfaceName(i) + " " + std::to_string(n);
     if (n < 5 || n > 15) missing += std::string(" ") + SurfaceName(i);
   }
-  const std::string what = counts + " valid heartbeats in " + Fmt("%.2f s (10 expected)", 10 * period);
+  const std::string what =
+      counts + " valid heartbeats in " + Fmt("%.2f s (10 expected)", 10 * period);
   if (!missing.empty()) return Fail("wrong heartbeat count from" + missing + ": " + what);
   return Pass(what);
 }
@@ -87,16 +88,18 @@ CheckResult ActuatorChecker::RateLimit() {
       return Fail(std::string(SurfaceName(i)) + ": no heartbeat with flag bit 1 (rate limit)");
     }
   }
-  return Pass(Fmt("20 steps to -25 deg at the rate limit (%.0f deg/s): worst error %.4f deg, "
-                  "heartbeat bit 1 set",
-                  options_.model.rate_limit_radps / kDegToRad, worst_error_deg_));
+  return Pass(
+      Fmt("20 steps to -25 deg at the rate limit (%.0f deg/s): worst error %.4f deg, "
+          "heartbeat bit 1 set",
+          options_.model.rate_limit_radps / kDegToRad, worst_error_deg_));
 }
 
 CheckResult ActuatorChecker::RepeatedStep() {
   const uint32_t k = step_;
   std::array<double, kSurfaceCount> before{};
   for (int i = 0; i < kSurfaceCount; ++i) before[i] = bridge_->Feedback()[i].position_rad;
-  if (!Step(k, {0.0, 0.0, 0.0}, 0)) return Fail("no answer to the repeated step " + std::to_string(k));
+  if (!Step(k, {0.0, 0.0, 0.0}, 0))
+    return Fail("no answer to the repeated step " + std::to_string(k));
   for (int i = 0; i < kSurfaceCount; ++i) {
     const double moved = (bridge_->Feedback()[i].position_rad - before[i]) / kDegToRad;
     if (std::fabs(moved) > 0.005) {
@@ -106,7 +109,8 @@ CheckResult ActuatorChecker::RepeatedStep() {
   if (!Step(k + 1, {0.0, 0.0, 0.0}, 1)) return Fail("no answer to step " + std::to_string(k + 1));
   const std::string e = CompareWithModel(k + 1);
   if (!e.empty()) return Fail("after the repeated step: " + e);
-  return Pass("step " + std::to_string(k) + " again: answered, no movement; the next step follows "
+  return Pass("step " + std::to_string(k) +
+              " again: answered, no movement; the next step follows "
               "the new value");
 }
 
@@ -127,14 +131,15 @@ CheckResult ActuatorChecker::NewRun() {
   if (!failure.empty()) return Fail(failure);
   worst_error_deg_ = 0.0;
   for (uint32_t k = 0; k < 50; ++k) {
-    if (!Step(k, {2.0, 2.0, 2.0}, 1)) return Fail("no answer to step " + std::to_string(k) +
-                                                  " of the new run");
+    if (!Step(k, {2.0, 2.0, 2.0}, 1))
+      return Fail("no answer to step " + std::to_string(k) + " of the new run");
     const std::string e = CompareWithModel(k);
     if (!e.empty()) return Fail("new run: " + e);
   }
-  return Pass(Fmt("a new bridge (counters and steps from 0): back at the initial position, 50 "
-                  "steps answered, worst error %.4f deg",
-                  worst_error_deg_));
+  return Pass(
+      Fmt("a new bridge (counters and steps from 0): back at the initial position, 50 "
+          "steps answered, worst error %.4f deg",
+          worst_error_deg_));
 }
 
 CheckResult ActuatorChecker::SilenceAndFailSafe() {
@@ -161,13 +166,15 @@ CheckResult ActuatorChecker::SilenceAndFailSafe() {
       return Fail(std::string(SurfaceName(i)) + ": not operational again after a command");
     }
   }
-  return Pass(Fmt("silent %.2f s: fail-safe state and bit 2 in the heartbeats; the next command "
-                  "(counter and step restarted) answered, operational again",
-                  options_.servo_timeout_s));
+  return Pass(
+      Fmt("silent %.2f s: fail-safe state and bit 2 in the heartbeats; the next command "
+          "(counter and step restarted) answered, operational again",
+          options_.servo_timeout_s));
 }
 
 CheckResult ActuatorChecker::FaultAcknowledged() {
-  if (!options_.fault_commands) return {"", CheckOutcome::kSkipped, "the servo ignores FaultCommand (allowed)", 0};
+  if (!options_.fault_commands)
+    return {"", CheckOutcome::kSkipped, "the servo ignores FaultCommand (allowed)", 0};
   for (int i = 0; i < kSurfaceCount; ++i) {
     bridge_->SendFaultCommand(i, {FaultAction::kGainBias, 0, 0.5, 2.0 * kDegToRad});
   }
@@ -203,7 +210,8 @@ CheckResult ActuatorChecker::E2e() const {
     for (int i = 0; i < kSurfaceCount; ++i) {
       const uint64_t c = total_.surfaces[i].rejected[r];
       n += c;
-      if (c > 0) per += std::string(per.empty() ? "" : ", ") + SurfaceName(i) + " " + std::to_string(c);
+      if (c > 0)
+        per += std::string(per.empty() ? "" : ", ") + SurfaceName(i) + " " + std::to_string(c);
     }
     if (n > 0) {
       detail += std::string(detail.empty() ? "" : "; ") +

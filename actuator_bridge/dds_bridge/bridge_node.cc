@@ -5,11 +5,11 @@
 #include <fstream>
 #include <iostream>
 
+#include "counters_json.h"
 #include "hgv/can/bus_factory.h"
 #include "hgv/can/servo_message_map.h"
 #include "hgv/can/write_hook_bus.h"
 #include "hgv/dds/fault_messages.h"
-#include "counters_json.h"
 #include "hgv/units.h"
 
 namespace hgv::participants {
@@ -42,9 +42,10 @@ BridgeNode::BridgeNode(can::CanMappingConfig mapping, const bench::BenchConfig& 
                              }
                            })),
       starter_(bridge_),
-      monitor_(mapping.model_check, servo_model.params,
-               servo_model.profiles.at(static_cast<std::size_t>(servo_model.initial_profile)).faults,
-               mapping.timing.command_period_s, servo_model.servo_period_s),
+      monitor_(
+          mapping.model_check, servo_model.params,
+          servo_model.profiles.at(static_cast<std::size_t>(servo_model.initial_profile)).faults,
+          mapping.timing.command_period_s, servo_model.servo_period_s),
       can_report_(std::move(can_report)) {
   dds::NodeEndpoints& endpoints = node_.endpoints();
   endpoints.Require(command_, "no writer of surface_command (controller)");
@@ -71,8 +72,7 @@ bool BridgeNode::CanReady() {
   ServeFaultCommands(0);
   const can::RunStarter::Status s = starter_.Service(std::chrono::milliseconds(40));
   if (s == can::RunStarter::Status::kFailed) throw dds::NodeError(starter_.failure());
-  return s == can::RunStarter::Status::kReady &&
-         bridge_.state() == can::BridgeState::kOperational;
+  return s == can::RunStarter::Status::kReady && bridge_.state() == can::BridgeState::kOperational;
 }
 
 std::string BridgeNode::CanMissing() const {
@@ -214,10 +214,12 @@ namespace hgv::participants {
 void BridgeNode::CheckServoModel(std::uint64_t k) {
   if (!bridge_.config().model_check.enabled) return;
   const auto& fb = bridge_.Feedback();
-  const bool diverged = monitor_.Check(
-      k, bridge_.sent_deflections_rad(), {fb[0].position_rad, fb[1].position_rad, fb[2].position_rad});
+  const bool diverged =
+      monitor_.Check(k, bridge_.sent_deflections_rad(),
+                     {fb[0].position_rad, fb[1].position_rad, fb[2].position_rad});
   if (diverged && bridge_.config().model_check.fatal) {
-    throw dds::NodeError("servo model mismatch (model_check.fatal): " + monitor_.result().Describe());
+    throw dds::NodeError("servo model mismatch (model_check.fatal): " +
+                         monitor_.result().Describe());
   }
 }
 
@@ -230,9 +232,9 @@ void BridgeNode::WriteCanReport() const {
   const bool started = starter_.status() == can::RunStarter::Status::kReady;
   nlohmann::json rs;
   rs["enabled"] = bridge_.config().run_start.enabled;
-  rs["status"] = started ? "ready" : starter_.status() == can::RunStarter::Status::kFailed
-                                         ? "failed"
-                                         : "not_reached";
+  rs["status"] = started                                                 ? "ready"
+                 : starter_.status() == can::RunStarter::Status::kFailed ? "failed"
+                                                                         : "not_reached";
   rs["commands"] = starter_.commands_sent();
   if (!starter_.failure().empty()) rs["failure"] = starter_.failure();
   for (int i = 0; i < can::kSurfaceCount; ++i) {

@@ -34,6 +34,11 @@ run_start:                        # before step 0 of every run (actuator_bridge/
   max_commands: 3000              # then the start fails, naming the surface
   answer_timeout_s: 0.1           # an unanswered run-start command is sent again
 
+model_check:                      # lockstep: feedback vs the configured servo model
+  enabled: true
+  tolerance_deg: 0.05
+  fatal: false                    # true: the first divergent step ends the run
+
 defaults:                         # every servo, unless it sets its own
   byte_order: little_endian
   deflection_deg_per_bit: 0.01

@@ -83,7 +83,8 @@ struct CheckRig {
     CheckOptions o;
     o.model = emu_config.params;
     o.servo_timeout_s = emu_config.command_timeout_s;
-    ActuatorChecker checker(map, o, [this] { return hub.Attach("checker"); }, [this] { Pump(); });
+    ActuatorChecker checker(
+        map, o, [this] { return hub.Attach("checker"); }, [this] { Pump(); });
     results = checker.RunAll();
     std::map<std::string, CheckResult> by_name;
     for (const CheckResult& r : results) by_name[r.name] = r;

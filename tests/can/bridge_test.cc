@@ -228,7 +228,7 @@ TEST(Bridge, BusOffIsAFailSafeCauseOnceTheInterfaceConfirmsItUntilItRecovers) {
   rig.hub.InjectError(BusOffFrame());
   rig.bridge->Poll(nanoseconds(0));
   EXPECT_EQ(rig.bridge->state(), BridgeState::kOperational);  // not yet confirmed
-  rig.Idle(0.12);                                              // > bus_off_confirm_s (0.1 s)
+  rig.Idle(0.12);                                             // > bus_off_confirm_s (0.1 s)
   EXPECT_EQ(rig.bridge->state(), BridgeState::kFailSafe);
   EXPECT_EQ(rig.bridge->failsafe_causes(), failsafe_cause::kBusOff);
   EXPECT_EQ(rig.bridge->Counters().bus_off_events, 1u);

@@ -191,8 +191,7 @@ TEST(E2eChecker, AfterASilenceARestartedCounterIsTakenAsItIs) {
   const int64_t silence_ns = 500'000'000;
   EXPECT_EQ(l.rx.CheckAt(l.Next().data(), 8, 0, silence_ns).status, E2eStatus::kInitial);
   for (int i = 0; i < 6; ++i) l.Next();  // counter 7 is next: a skip of 6 without the silence
-  EXPECT_EQ(l.rx.CheckAt(l.Next().data(), 8, 600'000'000, silence_ns).status,
-            E2eStatus::kInitial);
+  EXPECT_EQ(l.rx.CheckAt(l.Next().data(), 8, 600'000'000, silence_ns).status, E2eStatus::kInitial);
   EXPECT_EQ(l.rx.resyncs(), 1u);
   EXPECT_EQ(l.rx.CheckAt(l.Next().data(), 8, 601'000'000, silence_ns).status, E2eStatus::kOk);
 }
@@ -215,8 +214,7 @@ TEST(E2eChecker, RejectedFramesDoNotEndTheSilence) {
   bad[0] ^= 0x01;  // CRC error at 0.4 s: not a sign of life
   EXPECT_EQ(l.rx.CheckAt(bad.data(), 8, 400'000'000, silence_ns).status, E2eStatus::kWrongCrc);
   for (int i = 0; i < 5; ++i) l.Next();
-  EXPECT_EQ(l.rx.CheckAt(l.Next().data(), 8, 600'000'000, silence_ns).status,
-            E2eStatus::kInitial);
+  EXPECT_EQ(l.rx.CheckAt(l.Next().data(), 8, 600'000'000, silence_ns).status, E2eStatus::kInitial);
 }
 
 }  // namespace

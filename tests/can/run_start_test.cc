@@ -124,8 +124,7 @@ TEST(RunStart, AServoThatDoesNotAnswerStopsTheStartNamingIt) {
     rig.clock.Advance(std::chrono::milliseconds(1));
   }
   ASSERT_EQ(s.status(), RunStarter::Status::kFailed);
-  EXPECT_NE(s.failure().find("rudder (no answer)"), std::string::npos)
-      << s.failure();
+  EXPECT_NE(s.failure().find("rudder (no answer)"), std::string::npos) << s.failure();
   EXPECT_EQ(s.failure().find("aileron"), std::string::npos) << s.failure();
 }
 

@@ -92,7 +92,8 @@ TEST(ServoSide, StepsUpToTheWindowAheadAreAcceptedOneMoreIsNot) {
 }
 
 // A sender that really jumped (not a single bad frame) is followed again after the silence: its
-// out-of-window commands are not applied, so after command_timeout_s the next one is taken as it is.
+// out-of-window commands are not applied, so after command_timeout_s the next one is taken as it
+// is.
 TEST(ServoSide, ASenderThatReallyJumpedIsFollowedAfterTheCommandTimeout) {
   ServoSideRig rig;
   rig.Build();

@@ -33,7 +33,8 @@ std::string ExternalServoBench() {
 // Starts the servo the launcher asks for, once: it then serves every run of the session.
 pid_t StartServoOnce(const std::string& out, const std::string& log_file) {
   const std::string log = ReadText(out + ".log");
-  const std::string marker = "participant 'servo_emulator' is external; waiting for it. Start it with: ";
+  const std::string marker =
+      "participant 'servo_emulator' is external; waiting for it. Start it with: ";
   const auto at = log.find(marker);
   if (at == std::string::npos) return -1;
   const auto end = log.find(" (or servos of your own", at);
@@ -98,8 +99,8 @@ TEST(LauncherPersistentServo, BothRunsOnOneExternalServoMatchModelInTheLoop) {
   };
   EXPECT_GT(commands("baseline"), commands("proposed") + 10);
   // The servo saw two run starts and never a stale or out-of-window step.
-  const nlohmann::json stats = nlohmann::json::parse(
-      ReadText(out + "/logs/can_servo_emulator_proposed.json"));
+  const nlohmann::json stats =
+      nlohmann::json::parse(ReadText(out + "/logs/can_servo_emulator_proposed.json"));
   for (const char* surface : surfaces) {
     EXPECT_EQ(stats[surface]["run_starts"], 2) << stats.dump(1);
     EXPECT_EQ(stats[surface]["stale_commands"], 0);
@@ -145,7 +146,8 @@ TEST(LauncherPersistentServo, AServoThatIsNotTheConfiguredModelStopsTheRunWhenFa
       << r.output;
   const nlohmann::json s = nlohmann::json::parse(ReadText(out + "/summary.json"));
   EXPECT_FALSE(s["complete"].get<bool>());
-  const nlohmann::json& model = s["controllers"]["proposed"]["bench"]["can"]["bridge"]["model_check"];
+  const nlohmann::json& model =
+      s["controllers"]["proposed"]["bench"]["can"]["bridge"]["model_check"];
   EXPECT_FALSE(model["first_divergence"].is_null()) << model.dump(1);
 }
 

@@ -12,8 +12,8 @@ std::string ModelCheckResult::Describe() const {
   if (!Diverged()) return "";
   char buf[160];
   std::snprintf(buf, sizeof buf, "%s at step %lld: %.3f deg, the servo model %.3f deg",
-                SurfaceName(first_surface), static_cast<long long>(first_step),
-                first_feedback_deg, first_model_deg);
+                SurfaceName(first_surface), static_cast<long long>(first_step), first_feedback_deg,
+                first_model_deg);
   return buf;
 }
 

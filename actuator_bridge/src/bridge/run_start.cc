@@ -41,7 +41,8 @@ void RunStarter::Fail() {
   for (int i = 0; i < kSurfaceCount; ++i) {
     const SurfaceFeedback& fb = bridge_.Feedback()[i];
     const double err_deg = (fb.position_rad - target_rad_[i]) / kDegToRad;
-    if (std::fabs(err_deg) <= c.tolerance_deg && std::fabs(fb.rate_radps) <= c.still_degps * kDegToRad)
+    if (std::fabs(err_deg) <= c.tolerance_deg &&
+        std::fabs(fb.rate_radps) <= c.still_degps * kDegToRad)
       continue;
     std::snprintf(buf, sizeof buf, " %s at %.2f deg moving %.2f deg/s (initial %.2f +- %.2f deg)",
                   SurfaceName(i), fb.position_rad / kDegToRad, fb.rate_radps / kDegToRad,

@@ -86,12 +86,13 @@ ControllerStatus SocketCanBus::QueryController() {
        h = NLMSG_NEXT(h, n)) {
     if (h->nlmsg_type != RTM_NEWLINK) continue;
     const auto* info = static_cast<const ifinfomsg*>(NLMSG_DATA(h));
-    ForEachAttr(IFLA_RTA(info), static_cast<int>(IFLA_PAYLOAD(h)), [&out](int t, const void* p, int l) {
-      if (t != IFLA_LINKINFO) return;
-      ForEachAttr(p, l, [&out](int t2, const void* p2, int l2) {
-        if (t2 == IFLA_INFO_DATA) ParseCanInfo(p2, l2, &out);
-      });
-    });
+    ForEachAttr(IFLA_RTA(info), static_cast<int>(IFLA_PAYLOAD(h)),
+                [&out](int t, const void* p, int l) {
+                  if (t != IFLA_LINKINFO) return;
+                  ForEachAttr(p, l, [&out](int t2, const void* p2, int l2) {
+                    if (t2 == IFLA_INFO_DATA) ParseCanInfo(p2, l2, &out);
+                  });
+                });
   }
   return out;
 }

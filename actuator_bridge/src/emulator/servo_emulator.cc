@@ -171,9 +171,10 @@ void ServoEmulator::HandleCommand(int surface, const CanFrame& f, int64_t now) {
     if (!n.step_synced) ++n.counters.step_resyncs;
     n.status.command_rad = m.deflection_rad;
     n.status.last_step =
-        !n.step_synced ? m.step
-                       : n.status.last_step + static_cast<int16_t>(
-                                                  m.step - static_cast<uint16_t>(n.status.last_step));
+        !n.step_synced
+            ? m.step
+            : n.status.last_step +
+                  static_cast<int16_t>(m.step - static_cast<uint16_t>(n.status.last_step));
     n.step_synced = true;
   }
   ++n.counters.commands_accepted;

@@ -124,8 +124,7 @@ DecodeStatus ServoCodec::DecodeCommand(const uint8_t* data, CommandMessage* m) c
   m->deflection_rad = deg / kRadToDeg;
   m->step = GetU16(data + 4, s.byte_order);
   m->mode = static_cast<CommandMode>(data[6]);
-  if (data[6] > static_cast<uint8_t>(CommandMode::kRunStart))
-    return DecodeStatus::kOutOfRange;
+  if (data[6] > static_cast<uint8_t>(CommandMode::kRunStart)) return DecodeStatus::kOutOfRange;
   if (!InRange(deg, c_.command_min_deg, c_.command_max_deg, s.deflection_deg_per_bit)) {
     return DecodeStatus::kOutOfRange;
   }

@@ -77,8 +77,8 @@ can::EmulatorConfig ReadEmulatorConfig(YamlReader& root) {
 can::EmulatorConfig LoadEmulatorConfigFile(const std::string& file) {
   YamlReader root = YamlReader::LoadFile(file);
   const can::EmulatorConfig c = ReadEmulatorConfig(root);
-  for (const char* other : {"bus", "e2e", "timing", "failsafe", "run_start", "model_check", "defaults",
-                            "servos"}) {
+  for (const char* other :
+       {"bus", "e2e", "timing", "failsafe", "run_start", "model_check", "defaults", "servos"}) {
     root.Has(other);  // the mapping's sections (LoadCanMappingFile)
   }
   root.Finish();

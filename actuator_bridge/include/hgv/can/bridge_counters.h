@@ -30,7 +30,7 @@ struct BridgeCounters {
   uint64_t tx_would_block = 0;  // ENOBUFS/EAGAIN: frame kept and retried
   uint64_t tx_superseded = 0;   // a kept frame replaced by a newer command before it went out
   uint64_t tx_errors = 0;
-  uint64_t bus_errors = 0;  // error frames
+  uint64_t bus_errors = 0;           // error frames
   uint64_t bus_off_events = 0;       // bus-off confirmed by the interface (a fail-safe cause)
   uint64_t bus_off_frames = 0;       // error frames claiming bus-off
   uint64_t bus_off_unconfirmed = 0;  // ... that the interface's own state did not confirm

@@ -55,11 +55,19 @@ struct BusStats {
 // The CAN controller's own state, as the interface reports it (SocketCAN: netlink
 // IFLA_CAN_STATE and the error counters), not as an error frame claims it: any node (or a
 // cansend on vcan) can put an error frame on the bus.
-enum class ControllerState { kUnknown, kErrorActive, kErrorWarning, kErrorPassive, kBusOff, kStopped };
+enum class ControllerState {
+  kUnknown,
+  kErrorActive,
+  kErrorWarning,
+  kErrorPassive,
+  kBusOff,
+  kStopped
+};
 const char* ControllerStateName(ControllerState state);
 struct ControllerStatus {
-  ControllerState state = ControllerState::kUnknown;  // kUnknown: the interface has none (vcan, UDP)
-  int tx_errors = -1;  // transmit / receive error counters; -1 where not reported
+  ControllerState state =
+      ControllerState::kUnknown;  // kUnknown: the interface has none (vcan, UDP)
+  int tx_errors = -1;             // transmit / receive error counters; -1 where not reported
   int rx_errors = -1;
 };
 

@@ -1,7 +1,7 @@
 #pragma once
 // The CAN mapping of the three surface servos: IDs, data IDs, scaling, byte order, E2E profile,
-// timeouts and fail-safe. Loaded from YAML by hgv/config/can_mapping_loader.h; the defaults below are the
-// protocol of actuator_bridge/README.md and config/hgv_actuators.dbc.
+// timeouts and fail-safe. Loaded from YAML by hgv/config/can_mapping_loader.h; the defaults below
+// are the protocol of actuator_bridge/README.md and config/hgv_actuators.dbc.
 
 #include <array>
 #include <cmath>
@@ -83,10 +83,10 @@ struct FailSafeConfig {
 // commands (mode 3) and reports ready only when every surface is there and still.
 struct RunStartConfig {
   bool enabled = true;
-  double tolerance_deg = 0.05;  // |position - initial| at most this
-  double still_degps = 0.5;     // |rate| at most this
-  int settle_commands = 10;     // ... in this many consecutive answers
-  int max_commands = 3000;      // then the start fails, naming the surface and its position
+  double tolerance_deg = 0.05;    // |position - initial| at most this
+  double still_degps = 0.5;       // |rate| at most this
+  int settle_commands = 10;       // ... in this many consecutive answers
+  int max_commands = 3000;        // then the start fails, naming the surface and its position
   double answer_timeout_s = 0.1;  // a run-start command unanswered this long is sent again
 };
 

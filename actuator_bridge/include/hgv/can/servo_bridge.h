@@ -39,7 +39,7 @@ namespace failsafe_cause {
 constexpr uint32_t kCommandsStopped = 0x1;  // no SendCommand for command_timeout_s
 constexpr uint32_t kServoSilent = 0x2;      // a servo's heartbeat timed out
 constexpr uint32_t kFeedbackStopped = 0x4;  // a servo stopped answering commands
-constexpr uint32_t kBusOff = 0x8;  // the interface reported bus-off for bus_off_confirm_s
+constexpr uint32_t kBusOff = 0x8;           // the interface reported bus-off for bus_off_confirm_s
 }  // namespace failsafe_cause
 
 struct SurfaceFeedback {

@@ -79,8 +79,8 @@ class ServoEmulator {
     actuator::SurfaceFault fault{};
     EmulatedServoStatus status{};
     EmulatorCounters counters{};
-    bool started = false;      // a command was applied
-    bool step_synced = false;  // last_step is the reference for the next command's step
+    bool started = false;       // a command was applied
+    bool step_synced = false;   // last_step is the reference for the next command's step
     bool in_run_start = false;  // the last command applied was a run-start command
     int64_t last_command_ns = 0;
     int64_t next_heartbeat_ns = 0;
