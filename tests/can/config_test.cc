@@ -84,6 +84,19 @@ TEST(CanConfig, ShippedEmulatorSection) {
   EXPECT_DOUBLE_EQ(rudder.gain.At(2.0), 0.5);
   EXPECT_NEAR(rudder.bias_rad.At(2.0), 2.0 * kDegToRad, 1e-12);
   EXPECT_NEAR(e.params.rate_limit_radps, 200.0 * kDegToRad, 1e-12);
+  EXPECT_EQ(e.step_window, 100);
+}
+
+TEST(CanConfig, ShippedRunStartModelCheckAndBusOff) {
+  const CanMappingConfig c = LoadCanMappingFile(kShipped);
+  EXPECT_TRUE(c.run_start.enabled);
+  EXPECT_DOUBLE_EQ(c.run_start.tolerance_deg, 0.05);
+  EXPECT_EQ(c.run_start.settle_commands, 10);
+  EXPECT_EQ(c.run_start.max_commands, 3000);
+  EXPECT_DOUBLE_EQ(c.servos[1].InitialDeg(), 0.0);  // neutral
+  EXPECT_TRUE(c.model_check.enabled);
+  EXPECT_FALSE(c.model_check.fatal);
+  EXPECT_DOUBLE_EQ(c.timing.bus_off_confirm_s, 0.1);
 }
 
 struct BadCase {
@@ -141,6 +154,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"gain: {before: 1, start: 0.5", "gain: {before: 1, start: 0.5, start: 7",
                 "emulator.fault_profiles[1].surfaces.rudder.gain.start: duplicate key"},
         BadCase{"  latch: false", "  latch: false\n  latch: true", "failsafe.latch: duplicate key"},
+        BadCase{"settle_commands: 10", "settle_commands: 5000", "run_start.settle_commands"},
+        BadCase{"max_commands: 3000", "max_commands: 5", "run_start.max_commands"},
+        BadCase{"tolerance_deg: 0.05             # each", "tolerance_deg: -1 #",
+                "run_start.tolerance_deg"},
+        BadCase{"  # initial_deg: 0", "  initial_deg: 31", "initial_deg"},
+        BadCase{"  fatal: false", "  fatal: maybe", "model_check.fatal"},
+        BadCase{"bus_off_confirm_s: 0.1", "bus_off_confirm_s: 0", "timing.bus_off_confirm_s"},
         BadCase{"neutral_deg: 0", "neutral_deg: .inf", "defaults.neutral_deg: must be finite"}));
 
 TEST(CanConfig, MissingServoIsNamed) {

@@ -113,8 +113,10 @@ TEST(LauncherPersistentServo, BothRunsOnOneExternalServoMatchModelInTheLoop) {
 TEST(LauncherPersistentServo, AServoThatIsNotTheConfiguredModelStopsTheRunWhenFatal) {
   const std::string dir = TestDir("persistent_servo_mismatch");
   const std::string mapping = dir + "/mapping.yaml";
-  WriteText(mapping, ReadText(std::string(HGV_SOURCE_DIR) + "/config/can/emulated_servos.yaml") +
-                         "\nmodel_check:\n  tolerance_deg: 0.05\n  fatal: true\n");
+  const std::string shipped =
+      ReadText(std::string(HGV_SOURCE_DIR) + "/config/can/emulated_servos.yaml");
+  WriteText(mapping,
+            std::regex_replace(shipped, std::regex("\n  fatal: false"), "\n  fatal: true"));
   std::string bench = ExternalServoBench();
   bench = std::regex_replace(bench, std::regex("mapping: [^\n]*"), "mapping: " + mapping);
   const std::string config = dir + "/scenario.yaml";
