@@ -84,9 +84,10 @@ std::uint64_t PlannedSteps(const bench::ScenarioConfig& config);
 // Real-time mode: where participant `name` of run `tag` leaves its latency hops and figures.
 std::string LatencyLogPath(const std::string& out_dir, const std::string& name,
                            const std::string& tag);
-std::string CanReportPath(const std::string& out_dir, const std::string& name,
-                          const std::string& tag);
 std::string RtStatsPath(const std::string& out_dir, const std::string& name,
                         const std::string& tag);
+// The CAN side's exit reports of run `tag` (bridge, servo_emulator): logs/can_<name>_<tag>.json.
+std::string CanReportPath(const std::string& out_dir, const std::string& name,
+                          const std::string& tag);
 
 }  // namespace hgv::launcher
