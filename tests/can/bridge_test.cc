@@ -212,25 +212,69 @@ TEST(Bridge, WriteRefusedWithEnobufsIsRetriedWithConsecutiveCounters) {
   }
 }
 
-TEST(Bridge, BusOffIsAFailSafeCauseUntilTheControllerRestarts) {
-  Rig rig;
-  rig.BringUp();
-  rig.Step(0, {1, 1, 1});
+BusErrorReport BusOffFrame() {
   BusErrorReport off;
   off.error_class = CAN_ERR_BUSOFF;
   off.bus_off = true;
-  rig.hub.InjectError(off);
+  return off;
+}
+
+// README "Bus-off": the interface's own state, confirmed for bus_off_confirm_s, not a frame.
+TEST(Bridge, BusOffIsAFailSafeCauseOnceTheInterfaceConfirmsItUntilItRecovers) {
+  Rig rig;
+  rig.BringUp();
+  rig.Step(0, {1, 1, 1});
+  rig.hub.SetControllerStatus({ControllerState::kBusOff, 256, 0});
+  rig.hub.InjectError(BusOffFrame());
   rig.bridge->Poll(nanoseconds(0));
+  EXPECT_EQ(rig.bridge->state(), BridgeState::kOperational);  // not yet confirmed
+  rig.Idle(0.12);                                             // > bus_off_confirm_s (0.1 s)
   EXPECT_EQ(rig.bridge->state(), BridgeState::kFailSafe);
   EXPECT_EQ(rig.bridge->failsafe_causes(), failsafe_cause::kBusOff);
   EXPECT_EQ(rig.bridge->Counters().bus_off_events, 1u);
+  EXPECT_EQ(rig.bridge->controller_status().tx_errors, 256);
   BusErrorReport restarted;
   restarted.error_class = CAN_ERR_RESTARTED;
   restarted.restarted = true;
-  rig.hub.InjectError(restarted);
+  rig.hub.InjectError(restarted);  // the frame alone changes nothing either
+  rig.Idle(0.05);
+  EXPECT_EQ(rig.bridge->failsafe_causes(), failsafe_cause::kBusOff);
+  rig.hub.SetControllerStatus({ControllerState::kErrorActive, 0, 0});
+  rig.Idle(0.05);
   rig.Step(1, {1, 1, 1});
   EXPECT_EQ(rig.bridge->state(), BridgeState::kOperational);
   EXPECT_EQ(rig.bridge->Counters().bus_errors, 2u);
+  EXPECT_EQ(rig.bridge->Counters().bus_off_unconfirmed, 0u);
+}
+
+// Issue 12: one unprotected error frame claiming bus-off forced the fail-safe.
+TEST(Bridge, ASpoofedBusOffFrameIsCountedButNoFailSafe) {
+  for (ControllerState st : {ControllerState::kUnknown, ControllerState::kErrorActive}) {
+    Rig rig;
+    rig.BringUp();
+    rig.Step(0, {1, 1, 1});
+    rig.hub.SetControllerStatus({st, -1, -1});
+    rig.hub.InjectError(BusOffFrame());
+    rig.Idle(0.2);
+    rig.Step(1, {1, 1, 1});
+    EXPECT_EQ(rig.bridge->state(), BridgeState::kOperational) << ControllerStateName(st);
+    EXPECT_EQ(rig.bridge->Counters().bus_off_frames, 1u);
+    EXPECT_EQ(rig.bridge->Counters().bus_off_unconfirmed, 1u);
+    EXPECT_EQ(rig.bridge->Counters().bus_off_events, 0u);
+  }
+}
+
+TEST(Bridge, ABusOffShorterThanTheConfirmationTimeIsNoFailSafe) {
+  Rig rig;
+  rig.BringUp();
+  rig.Step(0, {1, 1, 1});
+  rig.hub.SetControllerStatus({ControllerState::kBusOff, 256, 0});
+  rig.hub.InjectError(BusOffFrame());
+  rig.Idle(0.05);
+  rig.hub.SetControllerStatus({ControllerState::kErrorActive, 0, 0});
+  rig.Idle(0.2);
+  EXPECT_EQ(rig.bridge->state(), BridgeState::kOperational);
+  EXPECT_EQ(rig.bridge->Counters().failsafe_entries, 0u);
 }
 
 class Injector {
@@ -295,6 +339,34 @@ TEST(Bridge, CountsEveryRejectedFrameByReason) {
   EXPECT_EQ(rig.bridge->Counters().RejectedTotal(), 8u);
   EXPECT_DOUBLE_EQ(rig.PositionDeg(2), position);  // none of them was taken
   EXPECT_EQ(rig.bridge->Counters().surfaces[2].feedback_accepted, 4u);
+}
+
+TEST(Bridge, FeedbackOlderThanTheOneTakenIsRejectedAsStep) {
+  Rig rig;
+  rig.BringUp();
+  for (uint32_t k = 0; k < 5; ++k) rig.Step(k, {1, 2, 3});
+  Injector in(rig);
+  const uint8_t c = in.Last().data[1] & 0x0F;
+  in.Send(in.Valid((c + 1) % 15, 1.0, 2, in.ch().feedback));  // good E2E, step 2 after step 4
+  EXPECT_EQ(Rejected(*rig.bridge, 2, RejectReason::kStep), 1);
+  EXPECT_EQ(rig.bridge->Feedback()[2].step, 4u);
+}
+
+// A servo that was silent (rebooted) starts its counters anywhere: taken as they are.
+TEST(Bridge, AfterASilentServoItsRestartedCountersAreTakenAsTheyAre) {
+  Rig rig;
+  rig.BringUp();
+  for (uint32_t k = 0; k < 7; ++k) rig.Step(k, {1, 2, 3});
+  rig.Idle(0.3, /*service_emulator=*/false);  // > heartbeat_timeout_s: silent
+  ASSERT_TRUE(rig.bridge->Feedback()[0].silent);
+  rig.emu = std::make_unique<ServoEmulator>(rig.map, rig.emu_config, *rig.emu_bus, 0x7);
+  rig.emu->Start();  // a new servo process: its counters start at 0
+  rig.Idle(0.06);
+  rig.Step(7, {1, 2, 3});
+  EXPECT_FALSE(rig.bridge->Feedback()[0].silent);
+  EXPECT_EQ(rig.bridge->Counters().Rejected(RejectReason::kCounterSkipped), 0u);
+  EXPECT_EQ(rig.bridge->Counters().Rejected(RejectReason::kCounterRepeated), 0u);
+  EXPECT_EQ(rig.bridge->Feedback()[0].step, 7u);
 }
 
 TEST(Bridge, FeedbackBeforeAnyCommandIsRejectedAsStep) {

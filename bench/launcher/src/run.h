@@ -55,6 +55,8 @@ class Run {
   std::string CheckHealth(bool running);
   bool StopRequested();
   void StopAll(bool failed);
+  // The CAN side's exit reports of run `tag` (bridge, servo emulator), where they were written.
+  nlohmann::json ReadCanReports(const std::string& tag) const;
   std::string InjectFaults(std::uint32_t run_id, RunStats& stats);
   // Supervision (supervisor.cc): each returns "" when all is well, else what went wrong.
   std::string WaitReady(Clock::time_point t0);
@@ -84,5 +86,8 @@ std::string LatencyLogPath(const std::string& out_dir, const std::string& name,
                            const std::string& tag);
 std::string RtStatsPath(const std::string& out_dir, const std::string& name,
                         const std::string& tag);
+// The CAN side's exit reports of run `tag` (bridge, servo_emulator): logs/can_<name>_<tag>.json.
+std::string CanReportPath(const std::string& out_dir, const std::string& name,
+                          const std::string& tag);
 
 }  // namespace hgv::launcher
