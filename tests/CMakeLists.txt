@@ -23,9 +23,10 @@ if(HGV_PCH)
                             <vector>)
 endif()
 
-# hgv_add_test(<name> LABEL <unit|integration|vcan> SOURCES ... LIBS ...)
+# hgv_add_test(<name> LABEL <unit|integration|vcan> [SERIAL] [TIMEOUT s] SOURCES ... LIBS ...)
+# SERIAL: ctest runs its tests alone (nothing else in parallel).
 function(hgv_add_test name)
-  cmake_parse_arguments(T "" "LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "SERIAL" "LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} hgv_units GTest::gtest GTest::gtest_main
                                         hgv_warnings)
@@ -38,7 +39,7 @@ function(hgv_add_test name)
     set(T_TIMEOUT 300)
   endif()
   gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}
-                       DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
+                       RUN_SERIAL ${T_SERIAL} DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
 endfunction()
 
 foreach(area plant controller actuator can cannelloni config loop realtime mil report dds node launcher tools layers)

@@ -32,8 +32,10 @@ foreach(t launcher_host_test launcher_can_host_test launcher_persistent_servo_te
 endforeach()
 
 # DDS-Security through the launcher: the keys the build makes (bench/dds, hgv_security_keys).
+# Serial: the secured runs' authentication handshakes are CPU-heavy; beside the user-mode-Linux
+# tests on 2 cores they should not also compete with each other.
 if(TARGET hgv_security_keys)
-  hgv_add_test(launcher_security_test LABEL integration TIMEOUT 600
+  hgv_add_test(launcher_security_test LABEL integration TIMEOUT 600 SERIAL
     SOURCES launcher_security_test.cc
     LIBS hgv_report hgv_dds)
   target_compile_definitions(launcher_security_test PRIVATE

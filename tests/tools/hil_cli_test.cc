@@ -66,8 +66,11 @@ TEST(HilCliSim, ADivergedRunSaysWhenAndExitsThree) {
               std::string::npos)
         << r.output;
   }
-  // No flattering 0.0000 in the table for a run that did not fly.
-  EXPECT_EQ(r.output.find("0.0000"), std::string::npos) << r.output;
+  // No flattering 0.0000 sigma for a run that did not fly: each sigma line says so instead.
+  for (const char* line : {"sigma_1 (mu   )     diverged    diverged", "sigma_2 (alpha)     diverged    diverged",
+                           "sigma_3 (beta )     diverged    diverged"}) {
+    EXPECT_NE(r.output.find(line), std::string::npos) << r.output;
+  }
   EXPECT_TRUE(fs::exists(fs::temp_directory_path() / "hgv_cli_diverged/out/summary.json"));
 }
 
