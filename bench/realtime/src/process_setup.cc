@@ -9,10 +9,22 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fstream>
 #include <stdexcept>
+#include <string>
 
 namespace hgv::realtime {
 namespace {
+
+// VmLck of /proc/self/status: what the kernel has locked for this process; -1 if unreadable.
+long LockedKilobytes() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmLck:", 0) == 0) return std::stol(line.substr(6));
+  }
+  return -1;
+}
 
 std::string Why(int err) {
   std::string s = std::strerror(err);
@@ -65,10 +77,14 @@ RealtimeReport ApplyRealtimeOptions(const RealtimeOptions& options) {
   ValidateRealtimeOptions(options);
   RealtimeReport r;
   if (options.lock_memory) {
-    if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0) {
-      r.memory_locked = true;
-    } else {
+    if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
       r.warnings.push_back("mlockall refused: " + Why(errno));
+    } else if (LockedKilobytes() == 0) {
+      // AddressSanitizer's mlockall returns 0 and locks nothing: believe the kernel, not the call.
+      r.warnings.push_back("mlockall refused: it returned 0 but the kernel shows no locked page "
+                           "(VmLck 0 kB; a sanitizer build?)");
+    } else {
+      r.memory_locked = true;
     }
   }
   PrefaultStack(options.prefault_stack_bytes);
