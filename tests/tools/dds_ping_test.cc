@@ -17,6 +17,18 @@ namespace {
 
 const std::string kQos = std::string(HGV_SOURCE_DIR) + "/config/qos/hgv_qos.xml";
 
+// 200 WaitSet pings (20 warm-up) on a domain of its own: domain_base + pid % 50.
+DdsPingOptions WaitSetOptions(int domain_base) {
+  DdsPingOptions o;
+  o.qos_file = kQos;
+  o.domain_id = domain_base + static_cast<int>(getpid() % 50);
+  o.count = 200;
+  o.warmup = 20;
+  o.timeout_s = 1.0;
+  o.wait = DdsWait::kWaitSet;
+  return o;
+}
+
 // Runs the ping with `o` against a pong in another thread; *answers: the pings the pong answered.
 DdsPingResult PingAgainstPong(const DdsPingOptions& o, uint64_t* answers) {
   std::atomic<bool> stop{false};
@@ -54,13 +66,7 @@ TEST(DdsPing, EveryPingIsAnsweredOrCountedLostAndBothDirectionsAreTimed) {
 // The minimal ping-pong (WaitSet, no listener) on an alternative profile of the file: the same
 // accounting, and the write call is timed apart (inside the round trip).
 TEST(DdsPing, WaitSetPingPongOnANamedProfileAccountsForEveryPingToo) {
-  DdsPingOptions o;
-  o.qos_file = kQos;
-  o.domain_id = 100 + static_cast<int>(getpid() % 50);
-  o.count = 200;
-  o.warmup = 20;
-  o.timeout_s = 1.0;
-  o.wait = DdsWait::kWaitSet;
+  DdsPingOptions o = WaitSetOptions(100);
   o.ping_profile = o.pong_profile = "alt_shm";
   uint64_t answers = 0;
   const DdsPingResult r = PingAgainstPong(o, &answers);
@@ -78,13 +84,7 @@ TEST(DdsPing, WaitSetPingPongOnANamedProfileAccountsForEveryPingToo) {
 // the unsecured one does; the benchmark's secured rows are exactly these, each paired with the
 // unsecured row it is the ratio to.
 TEST(DdsPing, SecuredPingPongAccountsForEveryPingAndIsPairedWithItsUnsecuredRow) {
-  DdsPingOptions o;
-  o.qos_file = kQos;
-  o.domain_id = 50 + static_cast<int>(getpid() % 50);
-  o.count = 200;
-  o.warmup = 20;
-  o.timeout_s = 1.0;
-  o.wait = DdsWait::kWaitSet;
+  DdsPingOptions o = WaitSetOptions(50);
   o.ping_profile = "measurement_secured";
   o.pong_profile = "surface_command_secured";
   o.security_dir = std::string(HGV_TEST_WORK_DIR) + "/secured_ping";
