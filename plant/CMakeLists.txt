@@ -10,6 +10,7 @@ add_library(hgv_plant
   src/atmosphere.cc
   src/aerodynamics.cc
   src/hgv_model.cc
-  src/measurement.cc)
+  src/measurement.cc
+  src/ziggurat_normal.cc)
 target_include_directories(hgv_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hgv_plant PUBLIC hgv_units Eigen3::Eigen PRIVATE hgv_warnings)

@@ -12,6 +12,7 @@
 #include "hgv/controller/ftc_controller.h"
 #include "hgv/plant/hgv_model.h"
 #include "hgv/plant/rk4.h"
+#include "hgv/plant/ziggurat_normal.h"
 
 namespace {
 
@@ -76,6 +77,19 @@ void BM_ActuatorStep(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ActuatorStep);
+
+// The measurement noise's unit normal deviate: the standard library's (libstdc++: polar method)
+// against the ziggurat the plant uses, on the same engine, in the same run.
+void BM_UnitNormal(benchmark::State& state) {
+  std::mt19937_64 rng(1);
+  std::normal_distribution<double> library(0.0, 1.0);
+  const hgv::plant::ZigguratNormal ziggurat;
+  const bool use_ziggurat = state.range(0) != 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(use_ziggurat ? ziggurat(rng) : library(rng));
+  }
+}
+BENCHMARK(BM_UnitNormal)->Arg(0)->Arg(1)->ArgName("ziggurat");
 
 void BM_WholeScenario(benchmark::State& state) {
   const ScenarioConfig& c = PaperConfig();

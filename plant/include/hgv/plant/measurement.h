@@ -7,6 +7,7 @@
 #include <random>
 
 #include "hgv/plant/hgv_model.h"
+#include "hgv/plant/ziggurat_normal.h"
 #include "hgv/units.h"
 
 namespace hgv::plant {
@@ -37,7 +38,7 @@ class MeasurementNoise {
  private:
   NoiseParams params_;
   std::mt19937_64 rng_;
-  std::normal_distribution<double> unit_normal_{0.0, 1.0};
+  ZigguratNormal unit_normal_;
 };
 
 }  // namespace hgv::plant
