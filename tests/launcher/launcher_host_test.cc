@@ -283,6 +283,9 @@ TEST(LauncherHost, KilledParticipantEndsTheRunNamingItAndKeepsTheRecord) {
   ExpectPartialRecord(dir + "/out", "controller");
 }
 
+// The silence timeout leaves room for a starved machine: with 1 s, the ASan suite run in parallel
+// once named the controller (which beats every 0.1 s from its waiting loop) instead of the
+// stopped plant; alone under ASan it passes. On a starved host 1 s of silence can be scheduling.
 TEST(LauncherHost, SilentParticipantEndsTheRunNamingIt) {
   const std::string dir = TestDir("silent");
   const std::string config = dir + "/scenario.yaml";
@@ -291,7 +294,7 @@ TEST(LauncherHost, SilentParticipantEndsTheRunNamingIt) {
                 20.0, "[proposed]",
                 BenchSection(
                     kPlantPath +
-                    "  supervision:\n    heartbeat_period_s: 0.1\n    silence_timeout_s: 1.0\n")));
+                    "  supervision:\n    heartbeat_period_s: 0.1\n    silence_timeout_s: 3.0\n")));
   pid_t victim = -1;
   const LauncherRun r =
       RunLauncher(config, dir + "/out",
