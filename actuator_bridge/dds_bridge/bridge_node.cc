@@ -10,6 +10,7 @@
 #include "hgv/can/servo_message_map.h"
 #include "hgv/can/write_hook_bus.h"
 #include "hgv/dds/fault_messages.h"
+#include "hgv/dds/sample_checks.h"
 #include "hgv/units.h"
 
 namespace hgv::participants {
@@ -108,8 +109,20 @@ void BridgeNode::ServeFaultCommands(std::uint64_t step) {
       continue;
     }
     msg::FaultAck ack = dds::ApplyFaultCommand(fault_msg_, injector_, "bridge (command path)");
-    dds::FillStamp(ack.stamp(), step, step * bridge_.config().timing.command_period_s,
-                   node_.options().run_id, fault_ack_seq_);
+    const double t_s = step * bridge_.config().timing.command_period_s;
+    dds::FillStamp(ack.stamp(), step, t_s, node_.options().run_id, fault_ack_seq_);
+    // The record of who asked for what and when it acts (rare: not per step).
+    node_.integrity_extra()["faults"].push_back(
+        {{"command_id", fault_msg_.command_id()},
+         {"surface", fault_msg_.surface()},
+         {"accepted", ack.accepted()},
+         {"reason", ack.reason().to_string()},
+         {"mode", ack.applied().mode()},
+         {"applied_by", ack.injector().to_string()},
+         {"requested_by", fault_command_.last_origin()},
+         {"requested_by_guid_prefix", dds::ToString(fault_command_.last_writer())},
+         {"step", step},
+         {"sim_time_s", t_s}});
     if (!fault_ack_.Write(ack)) {
       throw dds::NodeError("fault_ack write refused for command " +
                            std::to_string(fault_msg_.command_id()));
@@ -146,7 +159,9 @@ void BridgeNode::RunSteps(std::uint64_t steps) {
     const auto ready = [&] {
       while (!have && command_.Take(u_msg_)) {
         // Real time: a newer command replaces one we missed (keep-last-1); go on from it.
-        have = u_msg_.stamp().step() == k || (rt_.enabled() && u_msg_.stamp().step() > k);
+        if (u_msg_.stamp().run_id() != run) continue;  // an earlier run's controller
+        have = dds::IsAnswerOf(u_msg_.stamp(), k, run) ||
+               (rt_.enabled() && u_msg_.stamp().step() > k);
         // The controller re-sent the command of the step we answered: our feedback was lost.
         if (k > 0 && u_msg_.stamp().step() == k - 1) feedback_.Write(fb_msg_);
       }

@@ -4,9 +4,12 @@ add_library(hgv_dds
   src/participant.cc
   src/topics.cc
   src/fault_messages.cc
-  src/security.cc)
+  src/security.cc
+  src/writer_guard.cc
+  src/sample_checks.cc)
 target_include_directories(hgv_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hgv_dds PUBLIC hgv_dds_types hgv_actuator_model Eigen3::Eigen
+                              nlohmann_json::nlohmann_json
                               PRIVATE hgv_warnings)
 
 

@@ -11,3 +11,9 @@ target_compile_definitions(dds_pubsub_test PRIVATE HGV_SOURCE_DIR="${PROJECT_SOU
 hgv_add_test(fault_messages_test LABEL unit
   SOURCES fault_messages_test.cc
   LIBS hgv_dds)
+
+# Integrity without security: writer grants, name binding, drop counts, sample checks. Its own
+# executable: the allocation counter replaces operator new.
+hgv_add_test(writer_guard_test LABEL unit
+  SOURCES writer_guard_test.cc ../support/allocation_counter.cc
+  LIBS hgv_dds)

@@ -25,7 +25,7 @@ int TestDomain(int offset) {
 
 TEST(DdsPubSub, MeasurementCrossesBetweenParticipantsIntact) {
   Wakeup wakeup;
-  DdsParticipant a(kQos, kParticipantProfileShm, TestDomain(0), "test_writer");
+  DdsParticipant a(kQos, kParticipantProfileShm, TestDomain(0), "plant");  // measurement's writer
   DdsParticipant b(kQos, kParticipantProfileShm, TestDomain(0), "test_reader");
   TopicWriter<msg::MeasurementPubSubType> writer(a, kMeasurementTopic, &wakeup);
   TopicReader<msg::MeasurementPubSubType> reader(b, kMeasurementTopic, &wakeup);
@@ -96,7 +96,7 @@ TEST(DdsPubSub, IncompatibleQosIsReportedWithThePolicy) {
 </profiles></dds>)";
   LoadQosProfiles(file);
   Wakeup wakeup;
-  DdsParticipant a(kQos, kParticipantProfileShm, TestDomain(3), "test_be_writer");
+  DdsParticipant a(kQos, kParticipantProfileShm, TestDomain(3), "plant");
   DdsParticipant b(kQos, kParticipantProfileShm, TestDomain(3), "test_reliable_reader");
   TopicWriter<msg::MeasurementPubSubType> writer(a, kMeasurementTopic, &wakeup,
                                                  "best_effort_measurement");

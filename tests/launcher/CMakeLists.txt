@@ -43,3 +43,13 @@ if(TARGET hgv_security_keys)
     HGV_LAUNCHER_EXE="$<TARGET_FILE:hil_launcher>" HGV_SECURITY_KEYS_DIR="${HGV_SECURITY_KEYS_DIR}")
   add_dependencies(launcher_security_test hil_launcher hgv_security_keys)
 endif()
+
+# Integrity without security: rogue participants (no security) on the bench's domain. Serial: the
+# plant-path test's rogue is named "bridge", which another test's bench on the same domain holds.
+hgv_add_test(launcher_integrity_test LABEL integration TIMEOUT 600 SERIAL
+  SOURCES launcher_integrity_test.cc
+  LIBS hgv_report hgv_dds)
+target_compile_definitions(launcher_integrity_test PRIVATE
+  HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HGV_TEST_WORK_DIR="${HGV_LAUNCHER_TEST_WORK}"
+  HGV_LAUNCHER_EXE="$<TARGET_FILE:hil_launcher>")
+add_dependencies(launcher_integrity_test hil_launcher)

@@ -1,5 +1,6 @@
 #include "hgv/dds/participant.h"
 
+#include <algorithm>
 #include <mutex>
 #include <set>
 
@@ -57,7 +58,9 @@ DdsParticipant::DdsParticipant(const std::string& qos_file, const std::string& p
   }
   qos.name(name);
   if (security.enabled()) AddSecurityProperties(security, qos);
-  participant_ = factory->create_participant(domain_id, qos);
+  // Discovery only: every entity has its own listener for its statuses.
+  participant_ = factory->create_participant(domain_id, qos, &discovery_,
+                                             fdds::StatusMask::none());
   if (participant_ == nullptr) {
     throw DdsError("cannot create the DDS participant '" + name + "' on domain " +
                    std::to_string(domain_id) +
@@ -66,6 +69,7 @@ DdsParticipant::DdsParticipant(const std::string& qos_file, const std::string& p
                                              security.file + ")"
                                        : std::string()));
   }
+  directory_.Discovered(guid_prefix(), name);  // its own readers may read its own writers
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr) {
@@ -78,6 +82,36 @@ DdsParticipant::~DdsParticipant() {
   // Writers and readers belong to their owners and are gone by now; the rest goes here.
   participant_->delete_contained_entities();
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+namespace {
+GuidPrefix PrefixOf(const eprosima::fastrtps::rtps::GuidPrefix_t& p) {
+  GuidPrefix out;
+  std::copy(std::begin(p.value), std::end(p.value), out.begin());
+  return out;
+}
+}  // namespace
+
+GuidPrefix DdsParticipant::guid_prefix() const {
+  return PrefixOf(participant_->guid().guidPrefix);
+}
+
+void DdsParticipant::DiscoveryListener::on_participant_discovery(
+    fdds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) {
+  using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo::DISCOVERY_STATUS;
+  const GuidPrefix prefix = PrefixOf(info.info.m_guid.guidPrefix);
+  switch (info.status) {
+    case Status::DISCOVERED_PARTICIPANT:
+    case Status::CHANGED_QOS_PARTICIPANT:
+      directory_.Discovered(prefix, info.info.m_participantName.to_string());
+      break;
+    case Status::REMOVED_PARTICIPANT:
+    case Status::DROPPED_PARTICIPANT:
+      directory_.Removed(prefix);
+      break;
+    default:
+      break;
+  }
 }
 
 std::string DdsParticipant::WriterProfile(const std::string& topic,

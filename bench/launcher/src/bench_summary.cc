@@ -8,6 +8,36 @@
 
 namespace hgv::launcher {
 
+namespace {
+
+// Over the session: samples dropped per topic (every participant of every run; the launcher's
+// own readers once, their counts span the session) and the name conflicts seen.
+nlohmann::json IntegrityTotals(const std::vector<RunStats>& stats) {
+  nlohmann::json per_topic = nlohmann::json::object();
+  std::uint64_t total = 0;
+  nlohmann::json conflicts = nlohmann::json::array();
+  const auto add = [&](const nlohmann::json& report) {
+    if (!report.is_object()) return;
+    for (const auto& [topic, t] : report.value("dropped", nlohmann::json::object()).items()) {
+      const std::uint64_t n = t.value("dropped", std::uint64_t{0});
+      per_topic[topic] = per_topic.value(topic, std::uint64_t{0}) + n;
+      total += n;
+    }
+    for (const auto& c : report.value("name_conflicts", nlohmann::json::array())) {
+      conflicts.push_back(c);
+    }
+  };
+  for (std::size_t i = 0; i < stats.size(); ++i) {
+    if (!stats[i].integrity.is_object()) continue;
+    for (const auto& [name, report] : stats[i].integrity.items()) {
+      if (name != "launcher" || i + 1 == stats.size()) add(report);
+    }
+  }
+  return {{"dropped_total", total}, {"dropped_per_topic", per_topic}, {"name_conflicts", conflicts}};
+}
+
+}  // namespace
+
 nlohmann::json WriteSummary(const config::RunPlan& plan, const SessionOptions& options,
                             const std::vector<bench::RunResult>& results,
                             const std::vector<RunStats>& stats, double wall_s) {
@@ -43,6 +73,7 @@ nlohmann::json WriteSummary(const config::RunPlan& plan, const SessionOptions& o
     r["participants_last_detail"] = s.last_detail;
     if (!s.fault_injection.is_null()) r["fault_injection"] = s.fault_injection;
     if (!s.can.is_null()) r["can"] = s.can;
+    if (!s.integrity.is_null()) r["integrity"] = s.integrity;
     j["controllers"][bench::ToString(s.controller)]["bench"] = r;
     if (!s.error.empty()) complete = false;
   }
@@ -50,6 +81,7 @@ nlohmann::json WriteSummary(const config::RunPlan& plan, const SessionOptions& o
   const std::uint64_t planned = PlannedSteps(config);
   for (const auto& r : results) complete = complete && !r.diverged && r.control_steps == planned;
   j["complete"] = complete;
+  j["integrity"] = IntegrityTotals(stats);
   j["planned_steps"] = planned;
   for (const auto& r : results) {
     if (r.control_steps == 0)

@@ -36,6 +36,23 @@ std::string CanReportPath(const std::string& out_dir, const std::string& name,
   return out_dir + "/logs/can_" + name + "_" + tag + ".json";
 }
 
+// Where a DDS node leaves what its readers dropped and whose start/stop/faults it obeyed.
+std::string IntegrityReportPath(const std::string& out_dir, const std::string& name,
+                                const std::string& tag) {
+  return out_dir + "/logs/integrity_" + name + "_" + tag + ".json";
+}
+
+nlohmann::json Run::ReadIntegrityReports(const std::string& tag) const {
+  nlohmann::json j;
+  for (const Participant& p : parts_) {
+    if (!p.dds) continue;
+    std::ifstream in(IntegrityReportPath(options_.out_dir, p.name, tag));
+    // Absent where the participant is external without the option, or was killed.
+    j[p.name] = in ? nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false) : nullptr;
+  }
+  return j;
+}
+
 // The servo emulator runs the plan's can_mapping (lockstep clock, the scenario's faults); it
 // takes the other end of the link (cannelloni: local and remote swapped) and, where candump
 // cannot watch the bus, records it itself.
@@ -68,7 +85,10 @@ void Run::Start(std::uint32_t run_id, const std::string& tag) {
   const bool can = bench_.actuator_path == bench::ActuatorPath::kCan;
   const bool rt = bench_.realtime_mode();
   if (rt) fs::create_directories(options_.out_dir + "/latency");
+  // Every DDS node: its integrity report; real time: its latency hops and figures.
   const auto rt_args = [&](const std::string& name, std::vector<std::string> argv) {
+    argv.insert(argv.end(),
+                {"--integrity-report", IntegrityReportPath(options_.out_dir, name, tag)});
     if (!rt) return argv;
     argv.insert(argv.end(), {"--latency-log", LatencyLogPath(options_.out_dir, name, tag),
                              "--rt-stats", RtStatsPath(options_.out_dir, name, tag)});

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "hgv/actuator/fault_profile.h"
+#include "hgv/dds/sample_checks.h"
 
 namespace hgv::launcher {
 
@@ -22,8 +23,10 @@ Recorder::Recorder(const bench::ScenarioConfig& config, const bench::BenchConfig
       true_state_(participant_, dds::kTrueStateTopic, &wakeup_),
       estimate_(participant_, dds::kObserverEstimateTopic, &wakeup_) {}
 
-void Recorder::BeginRun(std::uint32_t run_id, bench::ControllerKind kind) {
+void Recorder::BeginRun(std::uint32_t run_id, bench::ControllerKind kind,
+                        std::uint64_t planned_steps) {
   run_id_ = run_id;
+  planned_steps_ = planned_steps;
   kind_ = kind;
   status_.clear();
   pending_x_.clear();
@@ -35,6 +38,16 @@ void Recorder::BeginRun(std::uint32_t run_id, bench::ControllerKind kind) {
   diverged_reason_.clear();
   record_.emplace(kind, loop::RecordParams{dt_s_, bench_.record.history_period_s, true}, 0);
   saturation_.emplace(config_.servo, dt_s_, position_resolution_rad_);
+}
+
+nlohmann::json Recorder::IntegrityReport() const {
+  nlohmann::json j;
+  j["participant"] = "launcher";
+  j["guid_prefix"] = dds::ToString(participant_.guid_prefix());
+  j["dropped"] = participant_.ledger().Report();
+  j["dropped_total"] = participant_.ledger().dropped();
+  j["name_conflicts"] = participant_.directory().Conflicts();
+  return j;
 }
 
 void Recorder::SendStart(std::uint64_t steps) {
@@ -70,7 +83,15 @@ std::uint64_t Recorder::deadline_misses() const {
 void Recorder::Poll() {
   msg::Heartbeat hb;
   while (heartbeat_.Take(hb)) {
-    if (hb.stamp().run_id() != run_id_) continue;
+    // A heartbeat speaks only for its own writer: one in another's name could fail the run or
+    // put its text into another participant's mouth.
+    const dds::HeartbeatDecision d = dds::AcceptHeartbeat(hb, heartbeat_.last_origin(), run_id_);
+    if (d == dds::HeartbeatDecision::kForgedName) {
+      heartbeat_.Refuse("heartbeat in another participant's name");
+    } else if (d == dds::HeartbeatDecision::kInvalidState) {
+      heartbeat_.Refuse("heartbeat with a state outside 0..4");
+    }
+    if (d != dds::HeartbeatDecision::kAccept) continue;
     ParticipantStatus& s = status_[hb.participant().to_string()];
     s.state = static_cast<dds::NodeState>(hb.state());
     s.step = hb.stamp().step();
@@ -81,7 +102,11 @@ void Recorder::Poll() {
   msg::TrueStateBatch xb;
   while (true_state_.Take(xb)) {
     if (xb.stamp().run_id() != run_id_) continue;
-    for (const msg::TrueState& x : xb.samples()) pending_x_.emplace(x.stamp().step(), x);
+    for (const msg::TrueState& x : xb.samples()) {
+      if (dds::AcceptRecordStep(x.stamp().step(), joined_, planned_steps_)) {
+        pending_x_.emplace(x.stamp().step(), x);
+      }
+    }
     if (xb.end_of_run()) {
       end_seen_ = true;
       end_step_ = xb.end_step();
@@ -92,7 +117,11 @@ void Recorder::Poll() {
   msg::ObserverEstimateBatch eb;
   while (estimate_.Take(eb)) {
     if (eb.stamp().run_id() != run_id_) continue;
-    for (const msg::ObserverEstimate& e : eb.samples()) pending_e_.emplace(e.stamp().step(), e);
+    for (const msg::ObserverEstimate& e : eb.samples()) {
+      if (dds::AcceptRecordStep(e.stamp().step(), joined_, planned_steps_)) {
+        pending_e_.emplace(e.stamp().step(), e);
+      }
+    }
   }
   Join();
 }

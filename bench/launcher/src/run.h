@@ -57,6 +57,8 @@ class Run {
   void StopAll(bool failed);
   // The CAN side's exit reports of run `tag` (bridge, servo emulator), where they were written.
   nlohmann::json ReadCanReports(const std::string& tag) const;
+  // Each DDS node's integrity report of run `tag` (dropped samples, start/stop origins, faults).
+  nlohmann::json ReadIntegrityReports(const std::string& tag) const;
   std::string InjectFaults(std::uint32_t run_id, RunStats& stats);
   // Supervision (supervisor.cc): each returns "" when all is well, else what went wrong.
   std::string WaitReady(Clock::time_point t0);
@@ -86,6 +88,9 @@ std::string LatencyLogPath(const std::string& out_dir, const std::string& name,
                            const std::string& tag);
 std::string RtStatsPath(const std::string& out_dir, const std::string& name,
                         const std::string& tag);
+// Participant `name`'s integrity report of run `tag`: logs/integrity_<name>_<tag>.json.
+std::string IntegrityReportPath(const std::string& out_dir, const std::string& name,
+                                const std::string& tag);
 // The CAN side's exit reports of run `tag` (bridge, servo_emulator): logs/can_<name>_<tag>.json.
 std::string CanReportPath(const std::string& out_dir, const std::string& name,
                           const std::string& tag);

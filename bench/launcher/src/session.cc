@@ -27,7 +27,7 @@ std::uint64_t PlannedSteps(const bench::ScenarioConfig& config) {
 
 std::string Run::Execute(std::uint32_t run_id, bench::ControllerKind kind, RunStats& stats) {
   const std::string tag = bench::ToString(kind);
-  recorder_.BeginRun(run_id, kind);
+  recorder_.BeginRun(run_id, kind, PlannedSteps(config_));
   const auto t0 = Clock::now();
   std::string error;
   try {
@@ -61,6 +61,8 @@ std::string Run::Execute(std::uint32_t run_id, bench::ControllerKind kind, RunSt
   recorder_.Poll();
   stats.steps = recorder_.steps_recorded();
   if (bench_.actuator_path == bench::ActuatorPath::kCan) stats.can = ReadCanReports(tag);
+  stats.integrity = ReadIntegrityReports(tag);
+  stats.integrity["launcher"] = recorder_.IntegrityReport();
   stats.deadline_misses = recorder_.deadline_misses();
   for (const auto& [name, s] : recorder_.participants()) stats.last_detail[name] = s.detail;
   parts_.clear();
@@ -145,6 +147,7 @@ int RunSession(const config::RunPlan& plan, const SessionOptions& options) {
   const can::BusConfig& bus = plan.mapping.bus;
   PrintSessionLine(config, bench, options, bus, wall_s);
   PrintSigmas(config, results, stats);
+  PrintIntegrity(summary);
   if (bench.realtime_mode()) {
     const std::string latency_error = MergeRunLatency(bench, options, bus, stats);
     if (error.empty()) error = latency_error;

@@ -44,6 +44,24 @@ void PrintSigmas(const bench::ScenarioConfig& config, const std::vector<bench::R
   }
 }
 
+void PrintIntegrity(const nlohmann::json& summary) {
+  const nlohmann::json& t = summary["integrity"];
+  if (t.value("dropped_total", std::uint64_t{0}) == 0 && t["name_conflicts"].empty()) return;
+  std::cout << "integrity: " << t["dropped_total"].get<std::uint64_t>()
+            << " sample(s) from writers the bench does not expect were dropped (";
+  bool first = true;
+  for (const auto& [topic, n] : t["dropped_per_topic"].items()) {
+    std::cout << (first ? "" : ", ") << topic << " " << n.get<std::uint64_t>();
+    first = false;
+  }
+  std::cout << "); see summary.json \"integrity\"\n";
+  for (const auto& c : t["name_conflicts"]) {
+    std::cout << "WARNING: participant name conflict: " << c.get<std::string>()
+              << " (without DDS-Security the bench cannot tell which is its own)\n";
+  }
+  std::cout << std::flush;
+}
+
 std::string MergeRunLatency(const bench::BenchConfig& bench, const SessionOptions& options,
                             const can::BusConfig& bus, const std::vector<RunStats>& stats) {
   const bool can = bench.actuator_path == bench::ActuatorPath::kCan;

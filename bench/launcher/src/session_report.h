@@ -19,6 +19,10 @@ void PrintSessionLine(const bench::ScenarioConfig& config, const bench::BenchCon
 void PrintSigmas(const bench::ScenarioConfig& config, const std::vector<bench::RunResult>& results,
                  const std::vector<RunStats>& stats);
 
+// One line when any reader dropped samples of a writer the bench does not expect (integrity
+// without security), and a warning per participant name announced twice.
+void PrintIntegrity(const nlohmann::json& summary);
+
 // Real-time mode: every hop of every run merged into latency.json, the histogram and its PNG,
 // the table. Returns "" or what failed (printed too).
 std::string MergeRunLatency(const bench::BenchConfig& bench, const SessionOptions& options,

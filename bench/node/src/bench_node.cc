@@ -1,8 +1,11 @@
 #include "hgv/node/bench_node.h"
 
+#include <cstdio>
+#include <fstream>
 #include <iostream>
 
 #include "hgv/config/run_plan.h"
+#include "hgv/dds/sample_checks.h"
 
 namespace hgv::dds {
 
@@ -36,14 +39,49 @@ BenchNode::~BenchNode() {
 
 void BenchNode::PollControl() {
   msg::BenchControl c;
-  while (control_->Take(c)) {
-    if (c.stamp().run_id() != options_.run_id) continue;  // an earlier run's command
-    if (c.command() == kCommandStop) stop_commanded_ = true;
-    if (c.command() == kCommandStart && !started_) {
+  while (control_->Take(c)) {  // only the launcher's (writer_guard.h)
+    const ControlDecision d = AcceptControl(c, options_.run_id, started_, stop_commanded_);
+    if (d == ControlDecision::kOtherRun) ++control_other_run_;
+    // Who sent it and when: rare (one start, one stop), so the record may allocate.
+    const auto origin = [&] {
+      return nlohmann::json{{"from", control_->last_origin()},
+                            {"guid_prefix", ToString(control_->last_writer())},
+                            {"step", c.stamp().step()},
+                            {"steps", c.steps()},
+                            {"seq", c.stamp().seq()}};
+    };
+    if (d == ControlDecision::kStop) {
+      stop_commanded_ = true;
+      stop_origin_ = origin();
+    }
+    if (d == ControlDecision::kStart) {
       started_ = true;
       start_ = c;
+      start_origin_ = origin();
     }
   }
+}
+
+nlohmann::json BenchNode::IntegrityReport() const {
+  nlohmann::json j = integrity_extra_;
+  j["participant"] = name_;
+  j["guid_prefix"] = ToString(participant_->guid_prefix());
+  j["dropped"] = participant_->ledger().Report();
+  j["dropped_total"] = participant_->ledger().dropped();
+  j["start"] = start_origin_;
+  j["stop"] = stop_origin_;
+  j["control_of_other_runs"] = control_other_run_;
+  j["name_conflicts"] = participant_->directory().Conflicts();
+  return j;
+}
+
+void BenchNode::WriteIntegrityReport() const {
+  const nlohmann::json j = IntegrityReport();
+  std::cerr << name_ << ": integrity exit summary: " << j.dump() << "\n" << std::flush;
+  if (options_.integrity_report.empty()) return;
+  const std::string tmp = options_.integrity_report + ".tmp";
+  std::ofstream(tmp) << j.dump(2) << "\n";
+  std::rename(tmp.c_str(), options_.integrity_report.c_str());  // whole or absent
 }
 
 bool BenchNode::stop_requested() {
@@ -107,9 +145,14 @@ int BenchNode::Run(const NodeLifecycle& lifecycle) {
     } else {
       WaitForStop(step, 3600.0);
     }
+    WriteIntegrityReport();
     return 0;
   } catch (const std::exception& e) {
     Fail(e.what(), step);
+    try {
+      WriteIntegrityReport();
+    } catch (...) {
+    }
     return 1;
   }
 }

@@ -2,6 +2,7 @@
 
 #include "hgv/loop/controller_stepper.h"
 #include "hgv/config/loop_params.h"
+#include "hgv/dds/sample_checks.h"
 
 namespace hgv::participants {
 
@@ -64,7 +65,9 @@ void ControllerNode::RunSteps(std::uint64_t steps, bench::ControllerKind kind) {
     const auto ready = [&] {
       while (!have && measurement_.Take(m_msg_)) {
         // Real time: a newer measurement replaces one we missed (keep-last-1); go on from it.
-        have = m_msg_.stamp().step() == k || (rt_.enabled() && m_msg_.stamp().step() > k);
+        if (m_msg_.stamp().run_id() != run) continue;  // an earlier run's plant
+        have = dds::IsAnswerOf(m_msg_.stamp(), k, run) ||
+               (rt_.enabled() && m_msg_.stamp().step() > k);
         // The plant re-sent the measurement it has no answer to: our command was lost.
         if (k > 0 && m_msg_.stamp().step() == k - 1) command_.Write(u_msg_);
       }

@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "hgv/config/loop_params.h"
+#include "hgv/dds/sample_checks.h"
 
 namespace hgv::participants {
 
@@ -53,7 +54,9 @@ Eigen::Vector3d PlantNode::AwaitPositions(std::uint64_t k, double t_s) {
   bool have = false;
   if (feedback_) {
     const auto ready = [&] {
-      while (!have && feedback_->Take(fb_msg_)) have = fb_msg_.stamp().step() == k;
+      while (!have && feedback_->Take(fb_msg_)) {
+        have = dds::IsAnswerOf(fb_msg_.stamp(), k, node_.options().run_id);
+      }
       return have;
     };
     if (!node_.WaitUntil(ready, node_.supervision().step_timeout_s, dds::NodeState::kRunning, k,
@@ -64,7 +67,9 @@ Eigen::Vector3d PlantNode::AwaitPositions(std::uint64_t k, double t_s) {
     return dds::ToVector(fb_msg_.position_rad());
   }
   const auto ready = [&] {
-    while (!have && command_->Take(cmd_msg_)) have = cmd_msg_.stamp().step() == k;
+    while (!have && command_->Take(cmd_msg_)) {
+      have = dds::IsAnswerOf(cmd_msg_.stamp(), k, node_.options().run_id);
+    }
     return have;
   };
   if (!node_.WaitUntil(ready, node_.supervision().step_timeout_s, dds::NodeState::kRunning, k,

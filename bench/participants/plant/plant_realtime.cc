@@ -14,6 +14,7 @@
 
 #include <cmath>
 
+#include "hgv/dds/sample_checks.h"
 #include "hgv/realtime/clock.h"
 #include "hgv/realtime/periodic_scheduler.h"
 #include "plant_node.h"
@@ -29,13 +30,13 @@ constexpr int64_t kCollectMarginNs = 20'000;
 bool PlantNode::TakeAnswer(std::uint64_t step, std::uint64_t& stale) {
   if (feedback_) {
     while (feedback_->Take(fb_msg_)) {
-      if (fb_msg_.stamp().step() == step) return true;
+      if (dds::IsAnswerOf(fb_msg_.stamp(), step, node_.options().run_id)) return true;
       ++stale;
     }
     return false;
   }
   while (command_->Take(cmd_msg_)) {
-    if (cmd_msg_.stamp().step() == step) return true;
+    if (dds::IsAnswerOf(cmd_msg_.stamp(), step, node_.options().run_id)) return true;
     ++stale;
   }
   return false;

@@ -31,7 +31,8 @@ class ListenerLink {
                const std::string& write_profile, const std::string& read_topic,
                const std::string& read_profile)
       : writer_(p, write_topic, &wakeup_, write_profile),
-        reader_(p, read_topic, &wakeup_, read_profile) {}
+        // The ping and the pong borrow the loop's topics under their own names.
+        reader_(p, read_topic, &wakeup_, read_profile, dds::ExpectedWriters::Any()) {}
   bool Write(typename WriteType::type& s) { return writer_.Write(s); }
   bool Take(typename ReadType::type& s) { return reader_.Take(s); }
   bool Matched() const { return writer_.matched() > 0 && reader_.matched() > 0; }

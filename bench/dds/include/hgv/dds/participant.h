@@ -9,12 +9,14 @@
 #include <string>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "hgv/dds/security.h"
+#include "hgv/dds/writer_guard.h"
 
 namespace hgv::dds {
 
@@ -70,7 +72,25 @@ class DdsParticipant {
   // What to add to "cannot create the writer/reader" messages: with security, why it may be.
   std::string RefusalHint() const;
 
+  // Who announced which name on the domain (writer_guard.h); this participant is in it too.
+  const ParticipantDirectory& directory() const { return directory_; }
+  // What its readers dropped, for the exit summary.
+  IntegrityLedger& ledger() { return ledger_; }
+  const IntegrityLedger& ledger() const { return ledger_; }
+  GuidPrefix guid_prefix() const;
+
  private:
+  // Participant discovery into the directory (Fast DDS's threads).
+  class DiscoveryListener : public eprosima::fastdds::dds::DomainParticipantListener {
+   public:
+    explicit DiscoveryListener(ParticipantDirectory& directory) : directory_(directory) {}
+    void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
+                                  eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
+
+   private:
+    ParticipantDirectory& directory_;
+  };
+
   eprosima::fastdds::dds::Topic* CreateTopic(const std::string& topic_name,
                                              eprosima::fastdds::dds::TypeSupport type);
 
@@ -78,6 +98,9 @@ class DdsParticipant {
   std::string qos_file_;
   int domain_id_;
   bool secured_ = false;
+  ParticipantDirectory directory_;
+  IntegrityLedger ledger_;
+  DiscoveryListener discovery_{directory_};
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

@@ -1,7 +1,9 @@
 #pragma once
 // One DataReader of the bench: QoS from the profile named after the topic; its listener wakes the
 // node's loop on data, matches, liveliness changes and QoS problems, and counts missed deadlines.
+// Samples of writers the bench does not expect on the topic are dropped in Take (writer_guard.h).
 
+#include <algorithm>
 #include <atomic>
 #include <mutex>
 #include <string>
@@ -13,6 +15,7 @@
 
 #include "hgv/dds/participant.h"
 #include "hgv/dds/wakeup.h"
+#include "hgv/dds/writer_guard.h"
 
 namespace hgv::dds {
 
@@ -23,9 +26,15 @@ class TopicReader {
 
   // Throws DdsError if the profile `profile` (default: the topic's, DdsParticipant::ReaderProfile)
   // is not in the QoS file, or if the reader is refused (QoS, or DDS-Security permissions).
+  // `expected`: whose samples pass (default: the bench's grants of the topic).
   TopicReader(DdsParticipant& participant, const std::string& topic, Wakeup* wakeup,
-              const std::string& profile = "")
-      : participant_(participant), topic_(topic), listener_(this, wakeup) {
+              const std::string& profile = "",
+              const ExpectedWriters& expected = ExpectedWriters{{}, false, true})
+      : participant_(participant),
+        topic_(topic),
+        listener_(this, wakeup),
+        guard_(&participant.directory(), participant.name(), topic,
+               expected.use_grants ? ExpectedWritersOf(topic) : expected) {
     const std::string name = participant.ReaderProfile(topic, profile);
     eprosima::fastdds::dds::DataReaderQos qos;
     if (participant.subscriber()->get_datareader_qos_from_profile(name, qos) !=
@@ -40,19 +49,34 @@ class TopicReader {
       throw DdsError("cannot create the reader of topic " + topic + " with profile '" + name + "'" +
                      participant.RefusalHint());
     }
+    participant.ledger().Register(&guard_);
   }
-  ~TopicReader() { participant_.subscriber()->delete_datareader(reader_); }
+  ~TopicReader() {
+    participant_.subscriber()->delete_datareader(reader_);
+    participant_.ledger().Unregister(&guard_);
+  }
   TopicReader(const TopicReader&) = delete;
   TopicReader& operator=(const TopicReader&) = delete;
 
-  // Takes the next valid sample, if any. Never blocks.
+  // Takes the next valid sample of an expected writer, if any; the others are dropped and
+  // counted. Never blocks, allocates nothing.
   bool Take(Sample& out) {
     eprosima::fastdds::dds::SampleInfo info;
     while (reader_->take_next_sample(&out, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) return true;
+      if (!info.valid_data) continue;
+      const auto& prefix = info.sample_identity.writer_guid().guidPrefix.value;
+      std::copy(std::begin(prefix), std::end(prefix), last_writer_.begin());
+      last_origin_ = guard_.Admit(last_writer_);
+      if (last_origin_ != nullptr) return true;
     }
     return false;
   }
+  // The participant name of the writer of the sample Take returned last.
+  const char* last_origin() const { return last_origin_ != nullptr ? last_origin_ : ""; }
+  const GuidPrefix& last_writer() const { return last_writer_; }
+  // The sample Take returned last says what its writer may not say: counted against its writer.
+  void Refuse(const char* why) { guard_.Refuse(last_writer_, why); }
+  const ReaderGuard& guard() const { return guard_; }
 
   int matched() const { return matched_.load(); }
   std::uint64_t deadlines_missed() const { return deadlines_missed_.load(); }
@@ -104,6 +128,9 @@ class TopicReader {
   DdsParticipant& participant_;
   std::string topic_;
   Listener listener_;
+  ReaderGuard guard_;
+  GuidPrefix last_writer_{};
+  const char* last_origin_ = nullptr;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   std::atomic<int> matched_{0};
   std::atomic<std::uint64_t> deadlines_missed_{0};

@@ -25,6 +25,9 @@ struct RunStats {
   std::map<std::string, std::string> last_detail;  // each participant's last heartbeat detail
   nlohmann::json fault_injection;  // what the injector acknowledged (FaultCommander::Summary)
   nlohmann::json can;  // the CAN side's exit reports: bridge (counters, run start), servo emulator
+  // Integrity without security, per participant: samples dropped per topic and origin, the
+  // origin of the start and stop each obeyed, the faults applied and who asked for them.
+  nlohmann::json integrity;
 };
 
 // Writes <out_dir>/summary.json and returns it.

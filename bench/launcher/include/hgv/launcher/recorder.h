@@ -11,6 +11,8 @@
 
 #include <optional>
 
+#include <nlohmann/json.hpp>
+
 #include "hgv/config/bench_config.h"
 #include "hgv/dds/participant.h"
 #include "hgv/dds/topic_reader.h"
@@ -40,8 +42,9 @@ class Recorder {
            const std::array<double, 3>& position_resolution_rad,
            const dds::SecurityProfile& security = {});
 
-  // Starts recording run `run_id` with `kind` (clears the previous run's record).
-  void BeginRun(std::uint32_t run_id, bench::ControllerKind kind);
+  // Starts recording run `run_id` with `kind` (clears the previous run's record); steps beyond
+  // planned_steps are never stored.
+  void BeginRun(std::uint32_t run_id, bench::ControllerKind kind, std::uint64_t planned_steps);
   void SendStart(std::uint64_t steps);
   void SendStop();
 
@@ -66,6 +69,9 @@ class Recorder {
   // The launcher's one participant, shared with its fault commander.
   dds::DdsParticipant& participant() { return participant_; }
   std::uint64_t deadline_misses() const;
+  // What the launcher's own readers dropped (heartbeats, record, fault acks) and the name
+  // conflicts its discovery saw, since the session started.
+  nlohmann::json IntegrityReport() const;
 
  private:
   void Join();
@@ -86,6 +92,7 @@ class Recorder {
   std::uint64_t control_seq_ = 0;
 
   std::uint32_t run_id_ = 0;
+  std::uint64_t planned_steps_ = 0;
   bench::ControllerKind kind_ = bench::ControllerKind::kProposed;
   std::map<std::string, ParticipantStatus> status_;
   std::map<std::uint64_t, msg::TrueState> pending_x_;

@@ -11,6 +11,8 @@
 #include <memory>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "hgv/config/bench_config.h"
 #include "hgv/dds/participant.h"
 #include "hgv/dds/topic_reader.h"
@@ -29,6 +31,7 @@ struct NodeOptions {
   std::uint32_t run_id = 1;  // only the launcher's start/stop of this run is obeyed
   std::string latency_log;   // real-time mode: this node's hops (bench/realtime/latency_log.h)
   std::string rt_stats;      // real-time mode: its figures file (hgv/realtime/rt_stats.h)
+  std::string integrity_report;  // where its integrity report goes at exit (empty: only stderr)
 };
 
 // The process-wide stop flag (hgv/realtime/stop_signal.h), named here for the nodes' mains.
@@ -105,8 +108,15 @@ class BenchNode {
   // How often the chain re-sent a sample (reported on the heartbeat).
   std::uint64_t resends() const { return resends_; }
 
+  // Integrity without security: what its readers dropped (per topic and origin), who sent the
+  // start and the stop it obeyed, and what the node adds (`extra`: the bridge's faults applied).
+  // Printed on stderr at exit and written to options.integrity_report.
+  nlohmann::json IntegrityReport() const;
+  nlohmann::json& integrity_extra() { return integrity_extra_; }
+
  private:
   void PollControl();
+  void WriteIntegrityReport() const;
   // Reports `starting` until every endpoint is matched and the node is ready, then `ready` until
   // the launcher's start command for this run arrives; returns it. Throws NodeError on timeout
   // (naming what is missing) or stop, and at once on a QoS error: QoS that cannot match never
@@ -129,6 +139,9 @@ class BenchNode {
   std::uint64_t resends_ = 0;
   bool started_ = false;
   msg::BenchControl start_;
+  nlohmann::json start_origin_, stop_origin_;
+  std::uint64_t control_other_run_ = 0;  // start/stop commands of another run, ignored
+  nlohmann::json integrity_extra_ = nlohmann::json::object();
 };
 
 }  // namespace hgv::dds

@@ -14,7 +14,7 @@
 
 namespace hgv::dds {
 
-// --plan, --run-id, --latency-log, --rt-stats. Here, not in bench_node.h: CLI11 is the heaviest
+// --plan, --run-id, --latency-log, --rt-stats, --integrity-report. Here, not in bench_node.h: CLI11 is the heaviest
 // header of the build, so only the mains include it.
 inline void AddNodeOptions(CLI::App& app, NodeOptions& o) {
   app.add_option("--plan", o.plan_path, "the run plan the launcher wrote (<run>/plan.yaml)")
@@ -23,6 +23,8 @@ inline void AddNodeOptions(CLI::App& app, NodeOptions& o) {
   app.add_option("--run-id", o.run_id, "run id whose start/stop commands are obeyed");
   app.add_option("--latency-log", o.latency_log, "real-time mode: write this node's latency hops");
   app.add_option("--rt-stats", o.rt_stats, "real-time mode: write its real-time figures (JSON)");
+  app.add_option("--integrity-report", o.integrity_report,
+                 "write what its readers dropped and whose commands it obeyed (JSON)");
 }
 
 // The hooks of a node built from (the plan's scenario and bench section, options) alone.

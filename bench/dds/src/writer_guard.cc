@@ -1,0 +1,239 @@
+#include "hgv/dds/writer_guard.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+
+#include "hgv/dds/topics.h"
+
+namespace hgv::dds {
+
+namespace {
+
+void CopyName(const std::string& from, char (&to)[kOriginNameSize]) {
+  const std::size_t n = std::min(from.size(), kOriginNameSize - 1);
+  std::memcpy(to, from.data(), n);
+  to[n] = '\0';
+}
+
+std::string OriginKey(const char* name, const GuidPrefix& prefix) {
+  return std::string(name[0] != '\0' ? name : "?") + " " + ToString(prefix);
+}
+
+}  // namespace
+
+std::string ToString(const GuidPrefix& prefix) {
+  char text[3 * sizeof(GuidPrefix)] = {};
+  for (std::size_t i = 0; i < prefix.size(); ++i) {
+    std::snprintf(text + 3 * i, 4, i + 1 < prefix.size() ? "%02x." : "%02x", prefix[i]);
+  }
+  return text;
+}
+
+bool ExpectedWriters::Allows(const char* name) const {
+  if (any) return true;
+  for (const std::string& n : names) {
+    if (n == name) return true;
+  }
+  return false;
+}
+
+ExpectedWriters ExpectedWritersOf(const std::string& topic) {
+  static const std::map<std::string, std::vector<std::string>> kGrants = {
+      {kMeasurementTopic, {"plant"}},
+      {kTrueStateTopic, {"plant"}},
+      {kSurfaceCommandTopic, {"controller"}},
+      {kObserverEstimateTopic, {"controller"}},
+      {kActuatorFeedbackTopic, {"bridge"}},
+      {kFaultAckTopic, {"bridge"}},
+      {kBenchControlTopic, {"launcher"}},
+      {kFaultCommandTopic, {"launcher"}},
+      {kHeartbeatTopic, {"plant", "controller", "bridge"}},
+  };
+  auto it = kGrants.find(topic);
+  if (it == kGrants.end()) return ExpectedWriters::Any();
+  return {it->second, false, false};
+}
+
+void ParticipantDirectory::Discovered(const GuidPrefix& prefix, const std::string& name) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  names_[prefix] = name;
+  auto [it, inserted] = bound_.emplace(name, prefix);
+  if (!inserted && it->second != prefix) {
+    conflicts_.push_back("'" + name + "' announced by " + ToString(prefix) + " while " +
+                         ToString(it->second) + " holds it");
+  }
+}
+
+void ParticipantDirectory::Removed(const GuidPrefix& prefix) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = names_.find(prefix);
+  if (it == names_.end()) return;
+  auto b = bound_.find(it->second);
+  if (b != bound_.end() && b->second == prefix) bound_.erase(b);
+  names_.erase(it);
+}
+
+OriginName ParticipantDirectory::Find(const GuidPrefix& prefix) const {
+  OriginName o;
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = names_.find(prefix);
+  if (it == names_.end()) return o;
+  CopyName(it->second, o.name);
+  auto b = bound_.find(it->second);
+  o.kind = b != bound_.end() && b->second == prefix ? OriginKind::kBound : OriginKind::kImpostor;
+  return o;
+}
+
+std::vector<std::string> ParticipantDirectory::Conflicts() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return conflicts_;
+}
+
+ReaderGuard::ReaderGuard(const ParticipantDirectory* directory, std::string reader,
+                         std::string topic, ExpectedWriters expected)
+    : directory_(directory),
+      reader_(std::move(reader)),
+      topic_(std::move(topic)),
+      expected_(std::move(expected)) {}
+
+ReaderGuard::Origin* ReaderGuard::FindOrigin(const GuidPrefix& writer) {
+  for (std::size_t i = 0; i < origin_count_; ++i) {
+    if (origins_[i].prefix == writer) return &origins_[i];
+  }
+  return nullptr;
+}
+
+ReaderGuard::Origin ReaderGuard::Classify(const GuidPrefix& writer) const {
+  Origin o;
+  o.prefix = writer;
+  if (directory_ == nullptr) {
+    o.admitted = true;
+    return o;
+  }
+  o.name = directory_->Find(writer);
+  if (o.name.kind == OriginKind::kImpostor) {
+    o.reason = "announces a participant name another participant holds";
+  } else if (!expected_.Allows(o.name.name)) {
+    o.reason = "not a writer the bench expects on this topic";
+  } else {
+    o.admitted = true;
+  }
+  return o;
+}
+
+void ReaderGuard::Drop(Origin& origin) {
+  ++origin.dropped;
+  ++dropped_;
+  if (origin.logged) return;
+  origin.logged = true;
+  // stderr is unbuffered and fprintf allocates nothing: once per origin, from the loop.
+  std::fprintf(stderr, "%s: %s: dropping samples of participant '%s' (GUID prefix %s): %s\n",
+               reader_.c_str(), topic_.c_str(), origin.name.name[0] ? origin.name.name : "?",
+               ToString(origin.prefix).c_str(), origin.reason);
+}
+
+const char* ReaderGuard::Admit(const GuidPrefix& writer) {
+  if (Origin* o = FindOrigin(writer)) {
+    if (o->admitted) return o->name.name;
+    Drop(*o);
+    return nullptr;
+  }
+  Origin o = Classify(writer);
+  if (directory_ != nullptr && o.name.kind == OriginKind::kUnknown) {
+    // Not cached: its discovery may still be on the way.
+    ++unknown_dropped_;
+    ++dropped_;
+    if (!unknown_logged_) {
+      unknown_logged_ = true;
+      std::fprintf(stderr, "%s: %s: dropping samples of an undiscovered participant (%s)\n",
+                   reader_.c_str(), topic_.c_str(), ToString(writer).c_str());
+    }
+    return nullptr;
+  }
+  Origin* slot = origin_count_ < kOrigins ? &origins_[origin_count_++] : &overflow_;
+  if (slot == &overflow_) {
+    // Full table: admitted writers are still admitted (looked up each time), the rest counted.
+    if (o.admitted) {
+      overflow_admitted_ = o.name;
+      return overflow_admitted_.name;
+    }
+    overflow_.reason = "(more origins than the table holds)";
+    Drop(overflow_);
+    return nullptr;
+  }
+  *slot = o;
+  if (slot->admitted) return slot->name.name;
+  Drop(*slot);
+  return nullptr;
+}
+
+void ReaderGuard::Refuse(const GuidPrefix& writer, const char* why) {
+  Origin* o = FindOrigin(writer);
+  if (o == nullptr) o = &overflow_;
+  if (!o->logged) o->reason = why;
+  Drop(*o);
+}
+
+nlohmann::json ReaderGuard::Report() const {
+  nlohmann::json j;
+  j["dropped"] = dropped_;
+  j["origins"] = nlohmann::json::object();
+  const auto add = [&](const Origin& o) {
+    if (o.dropped == 0) return;
+    j["origins"][OriginKey(o.name.name, o.prefix)] = {{"dropped", o.dropped}, {"reason", o.reason}};
+  };
+  for (std::size_t i = 0; i < origin_count_; ++i) add(origins_[i]);
+  if (overflow_.dropped > 0) {
+    j["origins"]["(others)"] = {{"dropped", overflow_.dropped}, {"reason", overflow_.reason}};
+  }
+  if (unknown_dropped_ > 0) {
+    j["origins"]["(undiscovered)"] = {{"dropped", unknown_dropped_},
+                                      {"reason", "participant not discovered"}};
+  }
+  return j;
+}
+
+void MergeIntegrity(nlohmann::json& a, const nlohmann::json& b) {
+  for (const auto& [topic, r] : b.items()) {
+    nlohmann::json& t = a[topic];
+    if (!t.is_object()) t = nlohmann::json::object();
+    t["dropped"] = t.value("dropped", std::uint64_t{0}) + r.value("dropped", std::uint64_t{0});
+    if (!t.contains("origins")) t["origins"] = nlohmann::json::object();
+    for (const auto& [origin, o] : r["origins"].items()) {
+      nlohmann::json& to = t["origins"][origin];
+      if (!to.is_object()) to = nlohmann::json::object();
+      to["dropped"] = to.value("dropped", std::uint64_t{0}) + o.value("dropped", std::uint64_t{0});
+      to["reason"] = o.value("reason", std::string());
+    }
+  }
+}
+
+void IntegrityLedger::Register(const ReaderGuard* guard) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  live_.push_back(guard);
+}
+
+void IntegrityLedger::Unregister(const ReaderGuard* guard) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  live_.erase(std::remove(live_.begin(), live_.end(), guard), live_.end());
+  if (guard->dropped() > 0) MergeIntegrity(archived_, {{guard->topic(), guard->Report()}});
+}
+
+nlohmann::json IntegrityLedger::Report() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  nlohmann::json j = archived_;
+  for (const ReaderGuard* g : live_) {
+    if (g->dropped() > 0) MergeIntegrity(j, {{g->topic(), g->Report()}});
+  }
+  return j;
+}
+
+std::uint64_t IntegrityLedger::dropped() const {
+  std::uint64_t n = 0;
+  const nlohmann::json report = Report();
+  for (const auto& [topic, r] : report.items()) n += r.value("dropped", std::uint64_t{0});
+  return n;
+}
+
+}  // namespace hgv::dds
