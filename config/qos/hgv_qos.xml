@@ -19,7 +19,12 @@
     run of ./bench/hil run config/paper-realtime.yaml (participants at their last step, record
     at 0); with it off both runs recorded. Not a latency path: the batches travel every 50 steps.
   - fault_command, fault_ack, bench_control: commands and their answers. Reliable and
-    transient-local, so a participant that joins late still gets them.
+    transient-local, so a participant that joins late still gets them. Their readers (and the
+    heartbeat's) keep all: with keep-last, samples of a foreign writer, which the reader drops
+    only when it takes them (integrity without security, writer_guard.h), pushed the launcher's
+    start out of the history before the node took it (a rogue writing bench_control every 20 ms
+    stalled the run at step 0); the heartbeat reader's max_instances bounds the names a rogue can
+    invent before the bench's own participants announce themselves.
   - heartbeat: keyed by participant; manual-by-topic liveliness asserted by each heartbeat, lease
     3 s: a participant whose loop stops writing falls silent and the launcher names it.
 -->
@@ -345,7 +350,10 @@
       </qos>
     </data_writer>
     <data_reader profile_name="fault_command">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos><max_samples>1024</max_samples><allocated_samples>16</allocated_samples></resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
@@ -361,7 +369,10 @@
       </qos>
     </data_writer>
     <data_reader profile_name="fault_ack">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos><max_samples>1024</max_samples><allocated_samples>16</allocated_samples></resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
@@ -377,7 +388,10 @@
       </qos>
     </data_writer>
     <data_reader profile_name="bench_control">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos></topic>
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos><max_samples>1024</max_samples><allocated_samples>16</allocated_samples></resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
@@ -394,7 +408,10 @@
       </qos>
     </data_writer>
     <data_reader profile_name="heartbeat">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos><max_samples>1024</max_samples><max_instances>64</max_instances><max_samples_per_instance>16</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>

@@ -1,6 +1,6 @@
 # Fuzz targets (issue 12). Each target is one LLVMFuzzerTestOneInput over the code that reads
-# untrusted bytes: cannelloni datagrams, servo frames through the E2E check and the codec, and
-# the config loaders. Two builds of each:
+# untrusted bytes: cannelloni datagrams, servo frames through the E2E check and the codec, the
+# config loaders, and the DDS samples the participants take. Two builds of each:
 #  - fuzz_replay_<target>, with the normal compiler, linked with replay_main.cc: the suite
 #    replays the seed corpus and every regression input (corpus/<target>/) on every build;
 #  - fuzz_<target>, with clang's libFuzzer + ASan + UBSan, when configured with -DHGV_FUZZ=ON and
@@ -9,6 +9,11 @@ set(HGV_FUZZ_TARGETS cannelloni_datagram servo_codec config_loaders)
 set(fuzz_libs_cannelloni_datagram hgv_can_cannelloni)
 set(fuzz_libs_servo_codec hgv_can_protocol)
 set(fuzz_libs_config_loaders hgv_config)
+# The participants' sample handling needs the topic types (a build with HGV_BUILD_DDS).
+if(TARGET hgv_dds)
+  list(APPEND HGV_FUZZ_TARGETS dds_samples)
+  set(fuzz_libs_dds_samples hgv_dds)
+endif()
 
 foreach(target ${HGV_FUZZ_TARGETS})
   if(HGV_BUILD_TESTS)

@@ -18,7 +18,8 @@ nlohmann::json IntegrityTotals(const std::vector<RunStats>& stats) {
   nlohmann::json conflicts = nlohmann::json::array();
   const auto add = [&](const nlohmann::json& report) {
     if (!report.is_object()) return;
-    for (const auto& [topic, t] : report.value("dropped", nlohmann::json::object()).items()) {
+    const nlohmann::json dropped = report.value("dropped", nlohmann::json::object());
+    for (const auto& [topic, t] : dropped.items()) {
       const std::uint64_t n = t.value("dropped", std::uint64_t{0});
       per_topic[topic] = per_topic.value(topic, std::uint64_t{0}) + n;
       total += n;
