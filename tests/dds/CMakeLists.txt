@@ -17,3 +17,8 @@ hgv_add_test(fault_messages_test LABEL unit
 hgv_add_test(writer_guard_test LABEL unit
   SOURCES writer_guard_test.cc ../support/allocation_counter.cc
   LIBS hgv_dds)
+
+hgv_add_test(dds_integrity_test LABEL integration TIMEOUT 120
+  SOURCES dds_integrity_test.cc
+  LIBS hgv_dds)
+target_compile_definitions(dds_integrity_test PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,6 +4,8 @@
 // surface as it was.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "hgv/dds/fault_messages.h"
 
 namespace hgv::dds {
@@ -77,6 +79,25 @@ TEST(FaultMessages, RefusalsNameTheReasonAndChangeNothing) {
   EXPECT_NE(ack.reason().to_string().find("surface 5"), std::string::npos) << ack.reason();
 
   EXPECT_NEAR(injector.Applied(6.5)[1].gain, 0.6, 1e-12);  // the paper's elevator fault, intact
+}
+
+// Found by the dds_samples fuzz target (corpus/dds_samples/regression_fault_gain_1e300): the
+// command-path injector accepted any finite gain, and lambda 1e300 with rho near the largest double turned a
+// 0.1 rad command into inf. From the wire, the scenario's bounds hold.
+TEST(FaultMessages, AFaultThatWouldMakeTheCommandNonFiniteIsRefused) {
+  actuator::CommandFaultInjector injector;
+  actuator::SurfaceFault huge = actuator::PaperFaults()[0];
+  huge.gain = {1e300, 1e300, 1e300, 0.0, 1.0};
+  msg::FaultAck ack = ApplyFaultCommand(Command(1, 0, huge), injector, "b");
+  EXPECT_FALSE(ack.accepted());
+  EXPECT_NE(ack.reason().to_string().find("(0, 1]"), std::string::npos) << ack.reason();
+  actuator::SurfaceFault biased = actuator::PaperFaults()[0];
+  const double max = std::numeric_limits<double>::max();
+  biased.bias_rad = {0.0, max, max, 0.0, 1.0};
+  ack = ApplyFaultCommand(Command(2, 0, biased), injector, "b");
+  EXPECT_FALSE(ack.accepted());
+  EXPECT_NE(ack.reason().to_string().find("pi rad"), std::string::npos) << ack.reason();
+  EXPECT_EQ(injector.Apply({0.1, 0, 0}, 5.43, {0, 0, 0})[0], 0.1) << "nothing was applied";
 }
 
 }  // namespace

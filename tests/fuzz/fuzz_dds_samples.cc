@@ -93,7 +93,7 @@ struct State {
   actuator::CommandFaultInjector injector;
   dds::ParticipantDirectory directory;
   dds::ReaderGuard guard{&directory, "fuzz", dds::kSurfaceCommandTopic,
-                         dds::ExpectedWritersOf(dds::kSurfaceCommandTopic)};
+                         dds::ExpectedWritersOf(dds::kSurfaceCommandTopic), /*log=*/false};
   uint64_t joined = 0;
 };
 

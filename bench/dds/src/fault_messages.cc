@@ -1,10 +1,13 @@
 #include "hgv/dds/fault_messages.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace hgv::dds {
 
 namespace {
+
+constexpr double kMaxWireBiasRad = 3.141592653589793;
 
 msg::FaultRamp ToMessage(const actuator::PiecewiseRamp& r) {
   msg::FaultRamp m;
@@ -18,6 +21,21 @@ msg::FaultRamp ToMessage(const actuator::PiecewiseRamp& r) {
 
 actuator::PiecewiseRamp FromMessage(const msg::FaultRamp& m) {
   return {m.before(), m.start_value(), m.end_value(), m.t_start_s(), m.t_end_s()};
+}
+
+// A fault from the wire must keep a finite command finite: the scenario's own bounds (the
+// config's fault reader), which every fault the launcher sends meets. The command-path injector
+// alone accepts any finite gain > 0 and bias, and a gain of 1e300 turned a 0.1 rad command into
+// inf (found by the dds_samples fuzz target).
+std::string CheckWireFault(const actuator::SurfaceFault& f) {
+  if (f.mode != actuator::FaultMode::kGainBias) return "";
+  for (double g : {f.gain.before, f.gain.start_value, f.gain.end_value}) {
+    if (!(g > 0.0 && g <= 1.0)) return "gain: lambda must lie in (0, 1] (eq. 14)";
+  }
+  for (double b : {f.bias_rad.before, f.bias_rad.start_value, f.bias_rad.end_value}) {
+    if (!(std::fabs(b) <= kMaxWireBiasRad)) return "bias: |rho| must be <= pi rad";
+  }
+  return "";
 }
 
 }  // namespace
@@ -62,7 +80,9 @@ msg::FaultAck ApplyFaultCommand(const msg::FaultCommand& command,
     reason = "surface " + std::to_string(command.surface()) + " is not 0, 1 or 2";
   } else {
     try {
-      reason = injector.Set(command.surface(), FromMessage(command.fault()));
+      const actuator::SurfaceFault fault = FromMessage(command.fault());
+      reason = CheckWireFault(fault);
+      if (reason.empty()) reason = injector.Set(command.surface(), fault);
     } catch (const std::invalid_argument& e) {
       reason = e.what();
     }

@@ -30,6 +30,10 @@ std::string ToString(const GuidPrefix& prefix) {
   return text;
 }
 
+std::uint16_t PrefixProcessId(const GuidPrefix& prefix) {
+  return static_cast<std::uint16_t>(prefix[4] | (prefix[5] << 8));
+}
+
 bool ExpectedWriters::Allows(const char* name) const {
   if (any) return true;
   for (const std::string& n : names) {
@@ -85,17 +89,35 @@ OriginName ParticipantDirectory::Find(const GuidPrefix& prefix) const {
   return o;
 }
 
+bool ParticipantDirectory::Holder(const std::string& name, GuidPrefix& prefix) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = bound_.find(name);
+  if (it == bound_.end()) return false;
+  prefix = it->second;
+  return true;
+}
+
+bool ParticipantDirectory::AnnouncedBy(const std::string& name, std::uint16_t pid) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const auto& [prefix, n] : names_) {
+    if (n == name && PrefixProcessId(prefix) == pid) return true;
+  }
+  return false;
+}
+
 std::vector<std::string> ParticipantDirectory::Conflicts() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return conflicts_;
 }
 
 ReaderGuard::ReaderGuard(const ParticipantDirectory* directory, std::string reader,
-                         std::string topic, ExpectedWriters expected)
+                         std::string topic, ExpectedWriters expected, bool log)
     : directory_(directory),
       reader_(std::move(reader)),
       topic_(std::move(topic)),
-      expected_(std::move(expected)) {}
+      expected_(std::move(expected)),
+      unknown_logged_(!log),
+      log_(log) {}
 
 ReaderGuard::Origin* ReaderGuard::FindOrigin(const GuidPrefix& writer) {
   for (std::size_t i = 0; i < origin_count_; ++i) {
@@ -125,7 +147,7 @@ ReaderGuard::Origin ReaderGuard::Classify(const GuidPrefix& writer) const {
 void ReaderGuard::Drop(Origin& origin) {
   ++origin.dropped;
   ++dropped_;
-  if (origin.logged) return;
+  if (origin.logged || !log_) return;
   origin.logged = true;
   // stderr is unbuffered and fprintf allocates nothing: once per origin, from the loop.
   std::fprintf(stderr, "%s: %s: dropping samples of participant '%s' (GUID prefix %s): %s\n",

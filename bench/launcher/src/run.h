@@ -65,6 +65,7 @@ class Run {
   bool AllReady() const;
   std::string StartFailure();
   std::string DiedBeforeStart(const Participant& p);
+  std::string NameTaken() const;
   std::string NotReadyReport() const;
   std::string Supervise(const std::string& tag, std::uint64_t steps);
   std::string StallReport(std::uint64_t step) const;

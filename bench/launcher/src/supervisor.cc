@@ -129,6 +129,26 @@ std::string Run::StartFailure() {
   for (const auto& p : parts_) {
     if (p.process && !p.process->Running()) return DiedBeforeStart(p);
   }
+  return NameTaken();
+}
+
+// A participant the launcher started whose name another process holds: its samples would all be
+// dropped as an impostor's (writer_guard.h), so the run could only stall. Said at once instead.
+std::string Run::NameTaken() const {
+  for (const auto& p : parts_) {
+    if (!p.process || !p.dds) continue;
+    const dds::ParticipantDirectory& directory = recorder_.participant().directory();
+    dds::GuidPrefix holder;
+    if (!directory.Holder(p.name, holder)) continue;
+    const auto pid = static_cast<std::uint16_t>(p.process->pid() & 0xffff);
+    // Only when the child itself announced the name too: a child started through a wrapper
+    // (another pid) that holds its name is still the bench's.
+    if (dds::PrefixProcessId(holder) == pid || !directory.AnnouncedBy(p.name, pid)) continue;
+    return "the participant name '" + p.name + "' is held by another process on DDS domain " +
+           std::to_string(bench_.dds.domain_id) + " (GUID prefix " + dds::ToString(holder) +
+           ", not pid " + std::to_string(p.process->pid()) +
+           " the launcher started): without DDS-Security the bench cannot trust that name";
+  }
   return "";
 }
 

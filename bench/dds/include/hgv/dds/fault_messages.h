@@ -16,7 +16,10 @@ msg::FaultSpec ToMessage(const actuator::SurfaceFault& fault);
 actuator::SurfaceFault FromMessage(const msg::FaultSpec& spec);
 
 // The bridge's answer to a fault command: applies it to `injector` if it can and says what now
-// acts on that surface, or why nothing changed. The ack's stamp is left to the caller.
+// acts on that surface, or why nothing changed. Beyond the injector's own checks a gain/bias
+// fault must meet the scenario's bounds (lambda in (0, 1], |rho| <= pi rad), so that no command
+// from the wire turns a finite surface command into a non-finite one. The ack's stamp is left to
+// the caller.
 msg::FaultAck ApplyFaultCommand(const msg::FaultCommand& command,
                                 actuator::CommandFaultInjector& injector,
                                 const std::string& injector_name);

@@ -31,6 +31,11 @@ inline constexpr std::size_t kOriginNameSize = 32;
 // "01.0f.3a.7c...": a prefix in logs and reports.
 std::string ToString(const GuidPrefix& prefix);
 
+// The low 16 bits of the process id Fast DDS (2.x) puts into the prefixes it makes (bytes 4 and
+// 5, little-endian): lets the launcher tell its own children from a participant that took their
+// name. Only a hint: a participant may choose its prefix.
+std::uint16_t PrefixProcessId(const GuidPrefix& prefix);
+
 // The bench participants that may write a topic. `any`: no restriction (topics of the latency
 // benchmark's ping-pong, test topics).
 struct ExpectedWriters {
@@ -68,6 +73,10 @@ class ParticipantDirectory {
   OriginName Find(const GuidPrefix& prefix) const;
   // "'controller' announced by <prefix> while <prefix> holds it", one per impostor seen.
   std::vector<std::string> Conflicts() const;
+  // The participant that holds `name`; false if nobody does.
+  bool Holder(const std::string& name, GuidPrefix& prefix) const;
+  // Whether a live participant announced `name` from process `pid` (PrefixProcessId).
+  bool AnnouncedBy(const std::string& name, std::uint16_t pid) const;
 
  private:
   mutable std::mutex mutex_;
@@ -83,9 +92,9 @@ class ReaderGuard {
  public:
   static constexpr std::size_t kOrigins = 8;
 
-  // `directory` null: every writer is admitted (and still named when known).
+  // `directory` null: every writer is admitted. `log` false: counts only (the fuzz target).
   ReaderGuard(const ParticipantDirectory* directory, std::string reader, std::string topic,
-              ExpectedWriters expected);
+              ExpectedWriters expected, bool log = true);
 
   // The name of the writer's participant if its sample may pass, else null (the sample is
   // counted as dropped and the origin logged once).
@@ -123,6 +132,7 @@ class ReaderGuard {
   std::uint64_t dropped_ = 0;
   std::uint64_t unknown_dropped_ = 0;  // from participants not discovered (yet)
   bool unknown_logged_ = false;
+  bool log_;
 };
 
 // A participant's readers' guards, for the exit summary: live guards are asked, those of readers
