@@ -160,8 +160,8 @@ void BridgeNode::RunSteps(std::uint64_t steps) {
       while (!have && command_.Take(u_msg_)) {
         // Real time: a newer command replaces one we missed (keep-last-1); go on from it.
         if (u_msg_.stamp().run_id() != run) continue;  // an earlier run's controller
-        have = dds::IsAnswerOf(u_msg_.stamp(), k, run) ||
-               (rt_.enabled() && u_msg_.stamp().step() > k);
+        have =
+            dds::IsAnswerOf(u_msg_.stamp(), k, run) || (rt_.enabled() && u_msg_.stamp().step() > k);
         // The controller re-sent the command of the step we answered: our feedback was lost.
         if (k > 0 && u_msg_.stamp().step() == k - 1) feedback_.Write(fb_msg_);
       }

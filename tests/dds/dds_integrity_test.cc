@@ -43,9 +43,8 @@ TEST(DdsIntegrity, OnlyTheGrantedParticipantReachesTheReader) {
   // The impostor announces the name "plant" after the plant did.
   DdsParticipant impostor(kQos, kParticipantProfileShm, domain, "plant");
   TopicWriter<msg::MeasurementPubSubType> fake(impostor, kMeasurementTopic, &wakeup);
-  ASSERT_TRUE(wakeup.WaitFor(std::chrono::seconds(10), [&] {
-    return reader.matched() == 3 && fake.matched() == 1;
-  }));
+  ASSERT_TRUE(wakeup.WaitFor(std::chrono::seconds(10),
+                             [&] { return reader.matched() == 3 && fake.matched() == 1; }));
 
   // One sample at a time: the loop topics keep the last sample only.
   std::vector<std::uint64_t> taken;
@@ -53,14 +52,16 @@ TEST(DdsIntegrity, OnlyTheGrantedParticipantReachesTheReader) {
   const auto send = [&](TopicWriter<msg::MeasurementPubSubType>& w, std::uint64_t step) {
     const std::size_t before = taken.size() + reader.guard().dropped();
     Write(w, step);
-    ASSERT_TRUE(wakeup.WaitFor(std::chrono::seconds(5), [&] {
-      while (reader.Take(m)) {
-        taken.push_back(m.stamp().step());
-        EXPECT_STREQ(reader.last_origin(), "plant");
-        EXPECT_EQ(reader.last_writer(), plant.guid_prefix());
-      }
-      return taken.size() + reader.guard().dropped() > before;
-    })) << "sample " << step << " neither taken nor dropped";
+    ASSERT_TRUE(wakeup.WaitFor(std::chrono::seconds(5),
+                               [&] {
+                                 while (reader.Take(m)) {
+                                   taken.push_back(m.stamp().step());
+                                   EXPECT_STREQ(reader.last_origin(), "plant");
+                                   EXPECT_EQ(reader.last_writer(), plant.guid_prefix());
+                                 }
+                                 return taken.size() + reader.guard().dropped() > before;
+                               }))
+        << "sample " << step << " neither taken nor dropped";
   };
   for (std::uint64_t k = 0; k < 3; ++k) {
     send(bad, 100 + k);

@@ -82,8 +82,8 @@ TEST(FaultMessages, RefusalsNameTheReasonAndChangeNothing) {
 }
 
 // Found by the dds_samples fuzz target (corpus/dds_samples/regression_fault_gain_1e300): the
-// command-path injector accepted any finite gain, and lambda 1e300 with rho near the largest double turned a
-// 0.1 rad command into inf. From the wire, the scenario's bounds hold.
+// command-path injector accepted any finite gain, and lambda 1e300 with rho near the largest double
+// turned a 0.1 rad command into inf. From the wire, the scenario's bounds hold.
 TEST(FaultMessages, AFaultThatWouldMakeTheCommandNonFiniteIsRefused) {
   actuator::CommandFaultInjector injector;
   actuator::SurfaceFault huge = actuator::PaperFaults()[0];

@@ -136,9 +136,9 @@ TEST(WriterGuard, LedgerKeepsTheReportsOfDestroyedReaders) {
   ledger.Register(&g2);
   g2.Admit(Prefix(2));
   EXPECT_EQ(ledger.dropped(), 3u);
-  EXPECT_EQ(ledger.Report()[kSurfaceCommandTopic]["origins"]["rogue " + ToString(Prefix(2))]
-                           ["dropped"],
-            3);
+  EXPECT_EQ(
+      ledger.Report()[kSurfaceCommandTopic]["origins"]["rogue " + ToString(Prefix(2))]["dropped"],
+      3);
   ledger.Unregister(&g2);
 }
 

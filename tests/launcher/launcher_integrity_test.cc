@@ -28,12 +28,13 @@ int TestDomain() {
 
 // paper.yaml for 1 s, proposed controller, security off; `domain` < 0: the launcher's choice.
 std::string Scenario(const std::string& actuator_path, int domain) {
-  std::string bench = "bench:\n  actuator_path: " + actuator_path + "\n  dds:\n    qos_profiles: " +
-                      kQos + "\n";
+  std::string bench =
+      "bench:\n  actuator_path: " + actuator_path + "\n  dds:\n    qos_profiles: " + kQos + "\n";
   if (domain >= 0) bench += "    domain_id: " + std::to_string(domain) + "\n";
   bench +=
       std::string("  can:\n    mapping: ") + HGV_SOURCE_DIR + "/config/can/emulated_servos.yaml\n";
-  if (actuator_path == "can") bench += "    backend: cannelloni\n  faults:\n    injection: bridge\n";
+  if (actuator_path == "can")
+    bench += "    backend: cannelloni\n  faults:\n    injection: bridge\n";
   return PaperVariant(1.0, "[proposed]", bench);
 }
 
@@ -146,7 +147,8 @@ nlohmann::json RunWithRogues(const std::string& dir, const std::string& actuator
               c["controllers"]["proposed"]["sigma_deg"][i].get<double>())
         << "channel " << i;
   }
-  EXPECT_EQ(ReadText(dir + "/run/history_proposed.csv"), ReadText(dir + "/clean/history_proposed.csv"))
+  EXPECT_EQ(ReadText(dir + "/run/history_proposed.csv"),
+            ReadText(dir + "/clean/history_proposed.csv"))
       << "the rogues changed the run";
   EXPECT_EQ(c["integrity"]["dropped_total"].get<std::uint64_t>(), 0u) << c["integrity"].dump();
   // Every participant obeyed the launcher's start and stop only.

@@ -59,8 +59,7 @@ DdsParticipant::DdsParticipant(const std::string& qos_file, const std::string& p
   qos.name(name);
   if (security.enabled()) AddSecurityProperties(security, qos);
   // Discovery only: every entity has its own listener for its statuses.
-  participant_ = factory->create_participant(domain_id, qos, &discovery_,
-                                             fdds::StatusMask::none());
+  participant_ = factory->create_participant(domain_id, qos, &discovery_, fdds::StatusMask::none());
   if (participant_ == nullptr) {
     throw DdsError("cannot create the DDS participant '" + name + "' on domain " +
                    std::to_string(domain_id) +

@@ -34,7 +34,8 @@ nlohmann::json IntegrityTotals(const std::vector<RunStats>& stats) {
       if (name != "launcher" || i + 1 == stats.size()) add(report);
     }
   }
-  return {{"dropped_total", total}, {"dropped_per_topic", per_topic}, {"name_conflicts", conflicts}};
+  return {
+      {"dropped_total", total}, {"dropped_per_topic", per_topic}, {"name_conflicts", conflicts}};
 }
 
 }  // namespace

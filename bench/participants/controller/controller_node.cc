@@ -1,8 +1,8 @@
 #include "controller_node.h"
 
-#include "hgv/loop/controller_stepper.h"
 #include "hgv/config/loop_params.h"
 #include "hgv/dds/sample_checks.h"
+#include "hgv/loop/controller_stepper.h"
 
 namespace hgv::participants {
 
@@ -66,8 +66,8 @@ void ControllerNode::RunSteps(std::uint64_t steps, bench::ControllerKind kind) {
       while (!have && measurement_.Take(m_msg_)) {
         // Real time: a newer measurement replaces one we missed (keep-last-1); go on from it.
         if (m_msg_.stamp().run_id() != run) continue;  // an earlier run's plant
-        have = dds::IsAnswerOf(m_msg_.stamp(), k, run) ||
-               (rt_.enabled() && m_msg_.stamp().step() > k);
+        have =
+            dds::IsAnswerOf(m_msg_.stamp(), k, run) || (rt_.enabled() && m_msg_.stamp().step() > k);
         // The plant re-sent the measurement it has no answer to: our command was lost.
         if (k > 0 && m_msg_.stamp().step() == k - 1) command_.Write(u_msg_);
       }

@@ -84,8 +84,9 @@ class DdsParticipant {
   class DiscoveryListener : public eprosima::fastdds::dds::DomainParticipantListener {
    public:
     explicit DiscoveryListener(ParticipantDirectory& directory) : directory_(directory) {}
-    void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
-                                  eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
+    void on_participant_discovery(
+        eprosima::fastdds::dds::DomainParticipant*,
+        eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
 
    private:
     ParticipantDirectory& directory_;

@@ -127,7 +127,7 @@ class ReaderGuard {
   ExpectedWriters expected_;
   std::array<Origin, kOrigins> origins_{};
   std::size_t origin_count_ = 0;
-  Origin overflow_;  // origins beyond the table, counted together
+  Origin overflow_;               // origins beyond the table, counted together
   OriginName overflow_admitted_;  // the name of an admitted writer beyond the table
   std::uint64_t dropped_ = 0;
   std::uint64_t unknown_dropped_ = 0;  // from participants not discovered (yet)

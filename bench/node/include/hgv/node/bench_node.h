@@ -27,10 +27,10 @@ namespace hgv::dds {
 // What a participant's command line adds to the run plan (hgv/config/run_plan.h), which holds
 // everything else: DDS domain, QoS, supervision periods and timeouts (bench.supervision).
 struct NodeOptions {
-  std::string plan_path;     // <run>/plan.yaml, written by the launcher
-  std::uint32_t run_id = 1;  // only the launcher's start/stop of this run is obeyed
-  std::string latency_log;   // real-time mode: this node's hops (bench/realtime/latency_log.h)
-  std::string rt_stats;      // real-time mode: its figures file (hgv/realtime/rt_stats.h)
+  std::string plan_path;         // <run>/plan.yaml, written by the launcher
+  std::uint32_t run_id = 1;      // only the launcher's start/stop of this run is obeyed
+  std::string latency_log;       // real-time mode: this node's hops (bench/realtime/latency_log.h)
+  std::string rt_stats;          // real-time mode: its figures file (hgv/realtime/rt_stats.h)
   std::string integrity_report;  // where its integrity report goes at exit (empty: only stderr)
 };
 

@@ -14,8 +14,8 @@
 
 namespace hgv::dds {
 
-// --plan, --run-id, --latency-log, --rt-stats, --integrity-report. Here, not in bench_node.h: CLI11 is the heaviest
-// header of the build, so only the mains include it.
+// --plan, --run-id, --latency-log, --rt-stats, --integrity-report. Here, not in bench_node.h: CLI11
+// is the heaviest header of the build, so only the mains include it.
 inline void AddNodeOptions(CLI::App& app, NodeOptions& o) {
   app.add_option("--plan", o.plan_path, "the run plan the launcher wrote (<run>/plan.yaml)")
       ->required()
