@@ -91,11 +91,18 @@ int BridgeNode::Run() {
   return node_.Run({[this] { return CanReady(); }, [this] { return CanMissing(); },
                     [this](const msg::BenchControl& start) { RunSteps(start.steps()); },
                     [this](std::uint64_t step) {
-                      // Keep serving the bus (heartbeats) until the launcher stops the run.
+                      // Keep serving the bus (heartbeats) until the launcher stops the run,
+                      // and answer a re-sent last command (our last feedback was lost).
                       node_.WaitUntil(
                           [this, step] {
                             bridge_.Poll(std::chrono::nanoseconds(0));
                             ServeFaultCommands(step);
+                            while (command_.Take(u_msg_)) {
+                              if (step > 0 && dds::IsAnswerOf(u_msg_.stamp(), step - 1,
+                                                              node_.options().run_id)) {
+                                feedback_.Write(fb_msg_);
+                              }
+                            }
                             return false;
                           },
                           3600.0, dds::NodeState::kDone, step, "stop");
@@ -117,7 +124,7 @@ void BridgeNode::ServeFaultCommands(std::uint64_t step) {
          {"surface", fault_msg_.surface()},
          {"accepted", ack.accepted()},
          {"reason", ack.reason().to_string()},
-         {"mode", ack.applied().mode()},
+         {"mode", dds::FaultModeName(static_cast<actuator::FaultMode>(ack.applied().mode()))},
          {"applied_by", ack.injector().to_string()},
          {"requested_by", fault_command_.last_origin()},
          {"requested_by_guid_prefix", dds::ToString(fault_command_.last_writer())},

@@ -53,6 +53,10 @@ TEST(WriterGuard, TheFirstParticipantOfANameHoldsItUntilItLeaves) {
   d.Removed(Prefix(2));
   d.Discovered(Prefix(4), "controller");
   EXPECT_EQ(d.Find(Prefix(4)).kind, OriginKind::kBound);
+  // What the one that left wrote before it left is still its own (a last record batch waiting in
+  // a reader's history); the impostor stays one.
+  EXPECT_EQ(d.Find(Prefix(1)).kind, OriginKind::kBound);
+  EXPECT_EQ(d.Find(Prefix(2)).kind, OriginKind::kImpostor);
 }
 
 TEST(WriterGuard, ForeignWritersAreDroppedAndCountedPerOrigin) {

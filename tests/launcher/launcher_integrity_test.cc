@@ -179,6 +179,16 @@ TEST(LauncherIntegrity, RoguesOnThePlantPathChangeNothingAndAreCounted) {
     }
   }
   EXPECT_TRUE(claim_refused) << hb.dump();
+  // The scenario's three faults, in the plant's actuator model from 4 s: not within this 1 s run.
+  const nlohmann::json& applied = s["integrity"]["faults_applied"]["proposed"];
+  ASSERT_EQ(applied.size(), 3u) << applied.dump();
+  for (const auto& f : applied) {
+    EXPECT_EQ(f["applied_by"], "plant (actuator model)") << f.dump();
+    EXPECT_EQ(f["requested_by"].get<std::string>().rfind("scenario (", 0), 0u) << f.dump();
+    EXPECT_EQ(f["sim_time_s"].get<double>(), 4.0) << f.dump();
+    EXPECT_EQ(f["step"].get<std::uint64_t>(), 4000u) << f.dump();
+    EXPECT_FALSE(f["acted"].get<bool>()) << f.dump();
+  }
 }
 
 TEST(LauncherIntegrity, RoguesOverCannelloniForgeNoFaultAndNoFeedback) {
@@ -199,6 +209,7 @@ TEST(LauncherIntegrity, RoguesOverCannelloniForgeNoFaultAndNoFeedback) {
     EXPECT_TRUE(f["accepted"].get<bool>()) << f.dump();
     EXPECT_LT(f["command_id"].get<std::uint32_t>(), 1000u) << f.dump();
   }
+  EXPECT_EQ(s["integrity"]["faults_applied"]["proposed"], faults);
 }
 
 }  // namespace

@@ -61,21 +61,24 @@ ExpectedWriters ExpectedWritersOf(const std::string& topic) {
 
 void ParticipantDirectory::Discovered(const GuidPrefix& prefix, const std::string& name) {
   std::lock_guard<std::mutex> lock(mutex_);
-  names_[prefix] = name;
   auto [it, inserted] = bound_.emplace(name, prefix);
-  if (!inserted && it->second != prefix) {
+  const bool holds = it->second == prefix;
+  if (!holds) {
     conflicts_.push_back("'" + name + "' announced by " + ToString(prefix) + " while " +
                          ToString(it->second) + " holds it");
   }
+  names_[prefix] = {name, holds, true};
 }
 
 void ParticipantDirectory::Removed(const GuidPrefix& prefix) {
   std::lock_guard<std::mutex> lock(mutex_);
   auto it = names_.find(prefix);
   if (it == names_.end()) return;
-  auto b = bound_.find(it->second);
+  // The name is free for the next participant; the entry stays, because samples it wrote before
+  // it left may still wait in a reader's history (the controller's last record batch).
+  auto b = bound_.find(it->second.name);
   if (b != bound_.end() && b->second == prefix) bound_.erase(b);
-  names_.erase(it);
+  it->second.live = false;
 }
 
 OriginName ParticipantDirectory::Find(const GuidPrefix& prefix) const {
@@ -83,9 +86,8 @@ OriginName ParticipantDirectory::Find(const GuidPrefix& prefix) const {
   std::lock_guard<std::mutex> lock(mutex_);
   auto it = names_.find(prefix);
   if (it == names_.end()) return o;
-  CopyName(it->second, o.name);
-  auto b = bound_.find(it->second);
-  o.kind = b != bound_.end() && b->second == prefix ? OriginKind::kBound : OriginKind::kImpostor;
+  CopyName(it->second.name, o.name);
+  o.kind = it->second.held ? OriginKind::kBound : OriginKind::kImpostor;
   return o;
 }
 
@@ -99,8 +101,8 @@ bool ParticipantDirectory::Holder(const std::string& name, GuidPrefix& prefix) c
 
 bool ParticipantDirectory::AnnouncedBy(const std::string& name, std::uint16_t pid) const {
   std::lock_guard<std::mutex> lock(mutex_);
-  for (const auto& [prefix, n] : names_) {
-    if (n == name && PrefixProcessId(prefix) == pid) return true;
+  for (const auto& [prefix, e] : names_) {
+    if (e.live && e.name == name && PrefixProcessId(prefix) == pid) return true;
   }
   return false;
 }

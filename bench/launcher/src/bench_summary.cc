@@ -1,5 +1,8 @@
 #include "hgv/launcher/bench_summary.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "hgv/config/can_placement.h"
 #include "hgv/launcher/host_can.h"
 #include "hgv/report/mil_comparison.h"
@@ -36,6 +39,59 @@ nlohmann::json IntegrityTotals(const std::vector<RunStats>& stats) {
   }
   return {
       {"dropped_total", total}, {"dropped_per_topic", per_topic}, {"name_conflicts", conflicts}};
+}
+
+// Every fault and who asked for it. On the bridge's command path: what the bridge accepted (its
+// integrity report: requested by whom, at which step). Otherwise the scenario's faults, applied by
+// the plant's actuator model or the servo emulator from the plan, from the time each starts to
+// act (`acted`: within the steps the run recorded).
+nlohmann::json ScenarioFaults(const config::RunPlan& plan, const RunStats& s) {
+  const bench::ScenarioConfig& config = plan.scenario;
+  const bench::BenchConfig& bench = plan.bench;
+  const bool can = bench.actuator_path == bench::ActuatorPath::kCan;
+  const bool own_emulator = bench.participants.servo_emulator == bench::Launch::kLaunch &&
+                            bench.can.actuator_command.empty();
+  const char* by = !can           ? "plant (actuator model)"
+                   : own_emulator ? "servo_emulator (servo model)"
+                                  : "external servos (not checked)";
+  const double dt_s = config.steps.control_period_s;
+  nlohmann::json list = nlohmann::json::array();
+  for (int i = 0; i < 3; ++i) {
+    const actuator::SurfaceFault& f = config.faults[i];
+    if (f.mode == actuator::FaultMode::kNone) continue;
+    const double t_s = f.mode == actuator::FaultMode::kGainBias
+                           ? std::min(f.gain.t_start_s, f.bias_rad.t_start_s)
+                           : f.t_start_s;
+    nlohmann::json e;
+    e["surface"] = actuator::SurfaceName(i);
+    e["mode"] = actuator::FaultModeName(f.mode);
+    e["applied_by"] = by;
+    e["requested_by"] = "scenario (" + config.source_path + ")";
+    e["sim_time_s"] = t_s;
+    e["step"] = static_cast<std::uint64_t>(std::max(0.0, std::ceil(t_s / dt_s - 1e-9)));
+    e["acted"] = t_s < static_cast<double>(s.steps) * dt_s;
+    list.push_back(e);
+  }
+  return list;
+}
+
+nlohmann::json FaultsApplied(const config::RunPlan& plan, const std::vector<RunStats>& stats) {
+  const bool bridge_injects = plan.bench.actuator_path == bench::ActuatorPath::kCan &&
+                              plan.bench.faults.injection == bench::FaultInjection::kBridge;
+  nlohmann::json j = nlohmann::json::object();
+  for (const RunStats& s : stats) {
+    nlohmann::json list = nlohmann::json::array();
+    if (!bridge_injects) {
+      list = ScenarioFaults(plan, s);
+    } else if (s.integrity.is_object() && s.integrity.contains("bridge") &&
+               s.integrity["bridge"].is_object()) {
+      for (const auto& f : s.integrity["bridge"].value("faults", nlohmann::json::array())) {
+        if (f.value("accepted", false)) list.push_back(f);
+      }
+    }
+    j[bench::ToString(s.controller)] = list;
+  }
+  return j;
 }
 
 }  // namespace
@@ -84,6 +140,7 @@ nlohmann::json WriteSummary(const config::RunPlan& plan, const SessionOptions& o
   for (const auto& r : results) complete = complete && !r.diverged && r.control_steps == planned;
   j["complete"] = complete;
   j["integrity"] = IntegrityTotals(stats);
+  j["integrity"]["faults_applied"] = FaultsApplied(plan, stats);
   j["planned_steps"] = planned;
   for (const auto& r : results) {
     if (r.control_steps == 0)

@@ -52,7 +52,22 @@ int ControllerNode::Run() {
                     [this](const msg::BenchControl& start) {
                       RunSteps(start.steps(), StartedController(start));
                     },
-                    nullptr});
+                    [this](std::uint64_t steps) { AnswerResends(steps); }});
+}
+
+// Until the stop: the plant re-sends the last step's measurement while it waits for that step's
+// answer, so a last command that never arrived (a keep-last reader's sample pushed out by a
+// foreign writer's flood) is sent again, as within the run.
+void ControllerNode::AnswerResends(std::uint64_t steps) {
+  const std::uint32_t run = node_.options().run_id;
+  node_.WaitUntil(
+      [&] {
+        while (measurement_.Take(m_msg_)) {
+          if (steps > 0 && dds::IsAnswerOf(m_msg_.stamp(), steps - 1, run)) command_.Write(u_msg_);
+        }
+        return false;
+      },
+      3600.0, dds::NodeState::kDone, steps, "stop");
 }
 
 void ControllerNode::RunSteps(std::uint64_t steps, bench::ControllerKind kind) {

@@ -21,6 +21,7 @@ class ControllerNode {
  private:
   void RunSteps(std::uint64_t steps, bench::ControllerKind kind);
   void FlushRecord();
+  void AnswerResends(std::uint64_t steps);
 
   const bench::ScenarioConfig& config_;
   // Real-time mode: set-up before node_ (its threads inherit it), hops, slow knob, figures.

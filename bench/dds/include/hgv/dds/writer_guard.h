@@ -64,7 +64,8 @@ struct OriginName {
 };
 
 // Every participant discovered on the domain, by GUID prefix. Thread-safe: discovery writes it
-// from Fast DDS's threads, readers look up new origins from the loop.
+// from Fast DDS's threads, readers look up new origins from the loop. A participant that left
+// keeps its entry (what it wrote may still be read) but frees its name.
 class ParticipantDirectory {
  public:
   void Discovered(const GuidPrefix& prefix, const std::string& name);
@@ -79,9 +80,14 @@ class ParticipantDirectory {
   bool AnnouncedBy(const std::string& name, std::uint16_t pid) const;
 
  private:
+  struct Entry {
+    std::string name;
+    bool held = false;  // it held its name when it announced it
+    bool live = true;   // not removed (yet)
+  };
   mutable std::mutex mutex_;
-  std::map<GuidPrefix, std::string> names_;  // alive participants
-  std::map<std::string, GuidPrefix> bound_;  // name -> the participant that holds it
+  std::map<GuidPrefix, Entry> names_;        // every participant discovered, also those gone
+  std::map<std::string, GuidPrefix> bound_;  // name -> the live participant that holds it
   std::vector<std::string> conflicts_;
 };
 
