@@ -71,6 +71,9 @@ nlohmann::json BenchNode::IntegrityReport() const {
   j["start"] = start_origin_;
   j["stop"] = stop_origin_;
   j["control_of_other_runs"] = control_other_run_;
+  // Lockstep re-sends: a foreign writer's flood pushing samples out of keep-last readers shows
+  // here.
+  j["resends"] = resends_;
   j["name_conflicts"] = participant_->directory().Conflicts();
   return j;
 }
