@@ -1,7 +1,8 @@
 #include "controller_node.h"
 
-#include "hgv/loop/controller_stepper.h"
 #include "hgv/config/loop_params.h"
+#include "hgv/dds/sample_checks.h"
+#include "hgv/loop/controller_stepper.h"
 
 namespace hgv::participants {
 
@@ -51,7 +52,22 @@ int ControllerNode::Run() {
                     [this](const msg::BenchControl& start) {
                       RunSteps(start.steps(), StartedController(start));
                     },
-                    nullptr});
+                    [this](std::uint64_t steps) { AnswerResends(steps); }});
+}
+
+// Until the stop: the plant re-sends the last step's measurement while it waits for that step's
+// answer, so a last command that never arrived (a keep-last reader's sample pushed out by a
+// foreign writer's flood) is sent again, as within the run.
+void ControllerNode::AnswerResends(std::uint64_t steps) {
+  const std::uint32_t run = node_.options().run_id;
+  node_.WaitUntil(
+      [&] {
+        while (measurement_.Take(m_msg_)) {
+          if (steps > 0 && dds::IsAnswerOf(m_msg_.stamp(), steps - 1, run)) command_.Write(u_msg_);
+        }
+        return false;
+      },
+      3600.0, dds::NodeState::kDone, steps, "stop");
 }
 
 void ControllerNode::RunSteps(std::uint64_t steps, bench::ControllerKind kind) {
@@ -64,7 +80,9 @@ void ControllerNode::RunSteps(std::uint64_t steps, bench::ControllerKind kind) {
     const auto ready = [&] {
       while (!have && measurement_.Take(m_msg_)) {
         // Real time: a newer measurement replaces one we missed (keep-last-1); go on from it.
-        have = m_msg_.stamp().step() == k || (rt_.enabled() && m_msg_.stamp().step() > k);
+        if (m_msg_.stamp().run_id() != run) continue;  // an earlier run's plant
+        have =
+            dds::IsAnswerOf(m_msg_.stamp(), k, run) || (rt_.enabled() && m_msg_.stamp().step() > k);
         // The plant re-sent the measurement it has no answer to: our command was lost.
         if (k > 0 && m_msg_.stamp().step() == k - 1) command_.Write(u_msg_);
       }
