@@ -15,10 +15,22 @@ namespace hgv::dds {
 
 namespace fdds = eprosima::fastdds::dds;
 
+namespace {
+
+// Fast DDS's factory is not safe to use from two threads at once: creating two participants
+// concurrently in one process (the latency benchmark's ping and pong threads) races in its XML
+// profile manager and in getpwuid (found by ThreadSanitizer). Every factory call of this file
+// holds this lock; it is recursive because a participant's creation loads profiles too.
+std::recursive_mutex& FactoryMutex() {
+  static std::recursive_mutex mutex;
+  return mutex;
+}
+
+}  // namespace
+
 void LoadQosProfiles(const std::string& qos_file) {
-  static std::mutex mutex;
   static std::set<std::string> loaded;
-  std::lock_guard<std::mutex> lock(mutex);
+  std::lock_guard<std::recursive_mutex> lock(FactoryMutex());
   if (loaded.count(qos_file)) return;
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   if (factory->load_XML_profiles_file(qos_file) != ReturnCode_t::RETCODE_OK) {
@@ -50,6 +62,7 @@ DdsParticipant::DdsParticipant(const std::string& qos_file, const std::string& p
                                int domain_id, const std::string& name,
                                const SecurityProfile& security)
     : name_(name), qos_file_(qos_file), domain_id_(domain_id), secured_(security.enabled()) {
+  std::lock_guard<std::recursive_mutex> lock(FactoryMutex());
   LoadQosProfiles(qos_file);
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipantQos qos;
@@ -80,6 +93,7 @@ DdsParticipant::~DdsParticipant() {
   if (participant_ == nullptr) return;
   // Writers and readers belong to their owners and are gone by now; the rest goes here.
   participant_->delete_contained_entities();
+  std::lock_guard<std::recursive_mutex> lock(FactoryMutex());
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
