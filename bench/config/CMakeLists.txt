@@ -14,8 +14,10 @@ add_library(hgv_config
   src/loop_params.cc
   src/can_mapping_document.cc
   src/run_plan.cc
-  src/can_placement.cc)
-target_include_directories(hgv_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  src/can_placement.cc
+  src/host_placement.cc)
+target_include_directories(hgv_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(hgv_config PUBLIC hgv_plant hgv_controller hgv_actuator_model hgv_loop
                                         hgv_can_protocol hgv_servo_emulator_core yaml-cpp
                                  PRIVATE hgv_can_cannelloni hgv_warnings)

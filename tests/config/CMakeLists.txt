@@ -4,7 +4,7 @@ hgv_add_test(scenario_config_test LABEL unit
 target_compile_definitions(scenario_config_test PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 hgv_add_test(bench_config_test LABEL unit
-  SOURCES bench_config_test.cc
+  SOURCES bench_config_test.cc host_placement_test.cc
   LIBS hgv_config)
 target_compile_definitions(bench_config_test PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                      HGV_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/work")

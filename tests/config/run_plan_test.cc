@@ -225,6 +225,7 @@ TEST(RunPlan, BenchSectionHasEveryKey) {
                                     "dds.participant_profile",
                                     "dds.security",
                                     "dds.security_keys",
+                                    "dds.discovery_server_port",
                                     "can.backend",
                                     "can.interface",
                                     "can.environment",

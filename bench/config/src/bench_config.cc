@@ -7,6 +7,7 @@
 #include "hgv/can/cannelloni_spec.h"
 #include "hgv/config/enum_table.h"
 #include "hgv/config/yaml_reader.h"
+#include "host_reader.h"
 
 namespace hgv::bench {
 
@@ -52,6 +53,8 @@ void ReadDds(YamlReader dds, BenchConfig::Dds& d) {
     dds.Fail("security_keys", "security is on but the keys folder " + d.security_keys +
                                   " does not exist (the build makes it: ninja hgv_security_keys)");
   }
+  d.discovery_server_port = static_cast<int>(dds.IntegerIn("discovery_server_port", 11811, 1024,
+                                                           65535));
   dds.Finish();
 }
 
@@ -190,6 +193,7 @@ BenchConfig ParseBenchConfig(const ScenarioConfig& config) {
   ReadRecord(root.OptionalMap("record"), b.record);
   ReadRealtime(root.OptionalMap("realtime"), config, b.realtime_mode(), b.realtime);
   ReadUml(root.OptionalMap("uml"), b.uml);
+  b.hosts = ReadHosts(root, b);
   root.Finish();
 
   const double ratio = config.steps.control_period_s / config.steps.plant_step_s;

@@ -1,6 +1,7 @@
 // The bench section written back as YAML, every key explicit: the resolved run plan's `bench:`
 // (hgv/config/run_plan.h), which ParseBenchConfig reads back to the same BenchConfig.
 #include "hgv/config/bench_config.h"
+#include "host_reader.h"
 
 namespace hgv::bench {
 
@@ -55,6 +56,7 @@ YAML::Node BenchConfigDocument(const BenchConfig& b) {
   dds["participant_profile"] = b.dds.participant_profile;
   dds["security"] = OffOn(b.dds.security);
   dds["security_keys"] = b.dds.security_keys;
+  dds["discovery_server_port"] = b.dds.discovery_server_port;
   YAML::Node can = n["can"];
   can["backend"] = b.can.backend;
   can["interface"] = b.can.interface;
@@ -79,6 +81,7 @@ YAML::Node BenchConfigDocument(const BenchConfig& b) {
   n["realtime"] = Realtime(b.realtime);
   n["uml"]["kernel"] = b.uml.kernel;
   n["uml"]["memory_mb"] = b.uml.memory_mb;
+  n["hosts"] = HostsDocument(b.hosts);
   return n;
 }
 

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "hgv/config/host_placement.h"
 #include "hgv/config/realtime_config.h"
 #include "hgv/config/scenario_config.h"
 
@@ -64,6 +65,8 @@ struct BenchConfig {
     // The keys folder: CA, certificates and keys, signed governance and permissions, the profile
     // template. Absolute; default the build's (made by the build's target hgv_security_keys).
     std::string security_keys;
+    // The Fast DDS Discovery Server's UDP port, where bench.hosts places one (discovery_server).
+    int discovery_server_port = 11811;
   } dds;
 
   struct Can {
@@ -110,6 +113,8 @@ struct BenchConfig {
   } record;
 
   RealtimeConfig realtime;
+
+  HostsConfig hosts;  // where each participant runs (host_placement.h); default: all here
 
   struct Uml {
     std::string kernel = "linux.uml";
