@@ -15,6 +15,7 @@ add_library(hgv_launcher
   src/guest_boot.cc
   src/run_namespace.cc
   src/host_can.cc
+  src/host_network.cc
   src/launcher_app.cc)
 target_include_directories(hgv_launcher PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -52,7 +52,12 @@ void ReadAddress(YamlReader& host, int netns_index, HostConfig& h) {
                                " for this one, in " + kNetnsSubnet + "): leave it out");
     }
   } else if (host.Has("address") && !host.String("address").empty()) {
-    host.Fail("address", "the local host is the launcher's: it has no address of its own here");
+    // The launcher's machine as the remote hosts reach it (where the discovery server listens).
+    h.address = host.String("address");
+    if (!RemoteAddress(h.address)) {
+      host.Fail("address", "must be this machine's unicast IPv4 address on the hosts' network "
+                           "(got '" + h.address + "')");
+    }
   }
 }
 
@@ -104,6 +109,11 @@ void CheckPlacement(YamlReader& root, const BenchConfig& b, const HostsConfig& h
                            "): CAN is a local bus");
   }
   if (!hosts.cross_host()) return;
+  const HostConfig* local = hosts.HostOf("discovery_server");
+  if (local && AddressOf(hosts, "discovery_server").empty()) {
+    root.Fail("hosts", "the discovery server on host " + local->name +
+                           " needs that host's address (address: its IPv4 on the hosts' network)");
+  }
   if (b.can.environment == CanEnvironment::kSplit ||
       b.can.environment == CanEnvironment::kAllInGuest) {
     root.Fail("hosts", "several hosts need bench.can.environment host (got " +
@@ -138,6 +148,12 @@ HostsConfig ReadHosts(YamlReader& root, const BenchConfig& b) {
     hosts.hosts.push_back(std::move(h));
   }
   if (netns > 200) map.FailHere("at most 200 netns hosts");
+  for (const HostConfig& h : hosts.hosts) {
+    if (netns > 0 && h.kind == HostKind::kLocal && !h.address.empty()) {
+      map.Map(h.name).Fail("address", std::string("with netns hosts the launcher's host is ") +
+                                          kNetnsHubAddress + " (the hub's): leave it out");
+    }
+  }
   map.Finish();
   if (!hosts.hosts.empty()) CheckPlacement(root, b, hosts, placed);
   return hosts;
@@ -184,7 +200,11 @@ std::string NetnsHostAddress(int index) {
 }
 
 std::string LauncherHostAddress(const HostsConfig& hosts) {
-  return hosts.any_netns() ? kNetnsHubAddress : "";
+  if (hosts.any_netns()) return kNetnsHubAddress;
+  for (const HostConfig& h : hosts.hosts) {
+    if (h.kind == HostKind::kLocal) return h.address;
+  }
+  return "";
 }
 
 std::string AddressOf(const HostsConfig& hosts, const std::string& participant) {

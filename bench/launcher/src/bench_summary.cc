@@ -2,6 +2,7 @@
 
 #include "hgv/config/can_placement.h"
 #include "hgv/launcher/host_can.h"
+#include "hgv/launcher/host_network.h"
 #include "hgv/report/mil_comparison.h"
 #include "hgv/report/report.h"
 #include "run.h"
@@ -27,6 +28,7 @@ nlohmann::json WriteSummary(const config::RunPlan& plan, const SessionOptions& o
   j["environment"] = options.environment;
   if (!options.network_namespace.empty()) j["network_namespace"] = options.network_namespace;
   j["dds_domain_id"] = bench.dds.domain_id;
+  j["placement"] = PlacementSummary(bench);
   // Where the scenario's faults act: the model-in-the-loop comparison applies them in the servo
   // model; the bridge applies the same eq. (14) on the command path (the same positions).
   j["fault_injection"] = can ? bench::ToString(bench.faults.injection) : "plant";
@@ -43,6 +45,7 @@ nlohmann::json WriteSummary(const config::RunPlan& plan, const SessionOptions& o
     r["participants_last_detail"] = s.last_detail;
     if (!s.fault_injection.is_null()) r["fault_injection"] = s.fault_injection;
     if (!s.can.is_null()) r["can"] = s.can;
+    if (!s.discovery_server.is_null()) r["discovery_server"] = s.discovery_server;
     j["controllers"][bench::ToString(s.controller)]["bench"] = r;
     if (!s.error.empty()) complete = false;
   }

@@ -1,6 +1,7 @@
 #include "hgv/launcher/child_process.h"
 
 #include <fcntl.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -13,7 +14,8 @@
 namespace hgv::launcher {
 
 ChildProcess::ChildProcess(std::string name, std::vector<std::string> argv,
-                           const std::string& stdout_path, const std::string& stderr_path)
+                           const std::string& stdout_path, const std::string& stderr_path,
+                           const std::string& netns)
     : name_(std::move(name)), argv_(std::move(argv)), log_path_(stderr_path) {
   std::vector<char*> args;
   for (auto& a : argv_) args.push_back(a.data());
@@ -37,6 +39,15 @@ ChildProcess::ChildProcess(std::string name, std::vector<std::string> argv,
     if (err >= 0) dup2(err, STDERR_FILENO);
     const int null_in = open("/dev/null", O_RDONLY);
     if (null_in >= 0) dup2(null_in, STDIN_FILENO);
+    if (!netns.empty()) {
+      const int ns = open(netns.c_str(), O_RDONLY | O_CLOEXEC);
+      if (ns < 0 || setns(ns, CLONE_NEWNET) != 0) {
+        dprintf(STDERR_FILENO, "cannot enter the network namespace %s: %s\n", netns.c_str(),
+                strerror(errno));
+        _exit(126);
+      }
+      close(ns);
+    }
     execv(args[0], args.data());
     dprintf(STDERR_FILENO, "cannot exec %s: %s\n", args[0], strerror(errno));
     _exit(127);

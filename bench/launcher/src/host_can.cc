@@ -44,7 +44,9 @@ bench::CanEnvironment ChooseCanEnvironment(const bench::BenchConfig& bench) {
   return geteuid() == 0 ? bench::CanEnvironment::kSplit : bench::CanEnvironment::kAllInGuest;
 }
 
-std::string DescribeCanPath(const config::RunPlan& plan) {
+namespace {
+
+std::string CanPath(const config::RunPlan& plan) {
   const bench::BenchConfig& b = plan.bench;
   if (b.actuator_path != bench::ActuatorPath::kCan) {
     return "no CAN (actuator model in the plant); DDS participants on the host";
@@ -65,6 +67,19 @@ std::string DescribeCanPath(const config::RunPlan& plan) {
            "), no CAN interface; DDS participants on the host";
   }
   return "CAN: " + iface + " on this host; DDS participants on the host";
+}
+
+}  // namespace
+
+std::string DescribeCanPath(const config::RunPlan& plan) {
+  std::string s = CanPath(plan);
+  const bench::HostConfig* rig = plan.bench.hosts.HostOf("bridge");
+  if (!plan.bench.hosts.cross_host()) return s;
+  // Across hosts the CAN side is the bridge's host's, and the DDS participants are where
+  // bench.hosts puts them (the lines that follow).
+  s = s.substr(0, s.rfind("; DDS participants"));
+  if (rig) s += " on host " + rig->name;
+  return s + "; DDS participants on the hosts below";
 }
 
 }  // namespace hgv::launcher

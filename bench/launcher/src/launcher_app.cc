@@ -4,10 +4,12 @@
 
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 #include "hgv/dds/participant.h"
 #include "hgv/dds/security.h"
 #include "hgv/launcher/host_can.h"
+#include "hgv/launcher/host_network.h"
 #include "hgv/launcher/run_namespace.h"
 #include "hgv/launcher/session.h"
 #include "hgv/launcher/uml_guest.h"
@@ -34,7 +36,11 @@ bool LauncherApp::LoadConfig() {
                                          ChooseCanEnvironment);
       plan_ = resolved_.plan;
     }
-    dds::CheckQosProfiles(plan_.bench.dds.qos_profiles, plan_.bench.dds.participant_profile);
+    // Across hosts the run's own QoS file (host_network.h) holds this one's profiles and is
+    // checked once written: one process loads a profile name once.
+    if (!plan_.bench.hosts.cross_host()) {
+      dds::CheckQosProfiles(plan_.bench.dds.qos_profiles, plan_.bench.dds.participant_profile);
+    }
     for (const char* name : kSecuredParticipants) {
       if (plan_.bench.dds.security) dds::CheckSecurityKeys(plan_.bench.dds.security_keys, name);
     }
@@ -86,15 +92,33 @@ int LauncherApp::Run() {
   if (!LoadConfig()) return 2;
   try {
     MakeRunFolder();
+    if (!options_.inside_uml && plan_.bench.hosts.cross_host()) {
+      UseHostsQos(resolved_, options_.out);
+    }
     if (!options_.inside_uml) WritePlan();
+    if (plan_.bench.hosts.cross_host()) {
+      dds::CheckQosProfiles(plan_.bench.dds.qos_profiles, plan_.bench.dds.participant_profile);
+    }
     SessionOptions session{options_.out, bench::ToString(plan_.bench.can.environment),
-                           options_.stop_file, ""};
+                           options_.stop_file, "", {}};
     // Said once, by the launcher the user started.
-    if (!options_.inside_uml) std::cout << DescribeCanPath(plan_) << "\n" << std::flush;
+    if (!options_.inside_uml) {
+      std::cout << DescribeCanPath(plan_) << "\n" << DescribePlacement(plan_.bench) << std::flush;
+    }
     if (NeedsUmlGuest()) return RunInsideUml(plan_, options_.out);
     if (plan_.bench.can.environment == bench::CanEnvironment::kSplit) {
       EnterRunNetworkNamespace();  // before the recorder's DDS participant exists
       session.network_namespace = CurrentNetworkNamespace();
+    }
+    std::unique_ptr<HostNamespaces> hosts;
+    if (plan_.bench.hosts.any_netns()) {
+      EnterLauncherNetworkNamespace();  // before any participant, like the split placement's
+      hosts = std::make_unique<HostNamespaces>(plan_.bench.hosts,
+                                               plan_.bench.hosts.discovery_server());
+      session.network_namespace = CurrentNetworkNamespace();
+      for (const bench::HostConfig& h : plan_.bench.hosts.hosts) {
+        if (!hosts->Path(h.name).empty()) session.host_netns[h.name] = hosts->Path(h.name);
+      }
     }
     return RunSession(plan_, session);
   } catch (const std::exception& e) {

@@ -9,6 +9,7 @@
 #include "executables.h"
 #include "hgv/can/bus_factory.h"
 #include "hgv/launcher/can_guest.h"
+#include "hgv/launcher/host_network.h"
 #include "run.h"
 
 namespace hgv::launcher {
@@ -77,10 +78,16 @@ void Run::Start(std::uint32_t run_id, const std::string& tag) {
   const auto add = [&](const std::string& name, bool dds, bench::Launch launch,
                        std::vector<std::string> argv, std::string out = "") {
     Participant p{name, dds, nullptr};
-    if (launch == bench::Launch::kLaunch) {
+    // bench.hosts: a remote host's participants are started there by hand; a netns host's here,
+    // inside its namespace.
+    const bench::HostConfig* host = bench_.hosts.HostOf(PlacementName(name));
+    const bool remote = host != nullptr && host->kind == bench::HostKind::kRemote;
+    if (launch == bench::Launch::kLaunch && !remote) {
       const std::string log = logs + name + "_" + tag + ".log";
-      p.process =
-          std::make_unique<ChildProcess>(name, std::move(argv), out.empty() ? log : out, log);
+      const auto ns = host ? options_.host_netns.find(host->name) : options_.host_netns.end();
+      p.process = std::make_unique<ChildProcess>(
+          name, std::move(argv), out.empty() ? log : out, log,
+          ns == options_.host_netns.end() ? "" : ns->second);
     } else {
       PrintExternalStart(tag, name, dds, argv);
     }
@@ -131,7 +138,14 @@ void Run::PrintExternalStart(const std::string& tag, const std::string& name, bo
                              const std::vector<std::string>& argv) const {
   std::string line;
   for (const std::string& a : argv) line += (line.empty() ? "'" : " '") + a + "'";
-  std::cout << tag << ": participant '" << name << "' is external; waiting for it"
+  const bench::HostConfig* host = bench_.hosts.HostOf(PlacementName(name));
+  const std::string where =
+      host != nullptr && host->kind == bench::HostKind::kRemote
+          ? " on remote host " + host->name + " (" + host->address + "; with a copy of " +
+                options_.out_dir + "'s plan.yaml" + (bench_.hosts.cross_host() ? " and dds/" : "") +
+                " at the same path there)"
+          : std::string();
+  std::cout << tag << ": participant '" << name << "' is external" << where << "; waiting for it"
             << (dds ? " (its heartbeat)" : "") << ". Start it with: " << line
             << (name == "servo_emulator" ? " (or servos of your own: their CAN mapping is " +
                                                ExternalCanMappingPath(options_.out_dir) + ")"

@@ -1,6 +1,9 @@
 #include "hgv/launcher/run_namespace.h"
 
 #include <sched.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -15,15 +18,31 @@ namespace hgv::launcher {
 
 namespace {
 
-void Ip(const std::string& args) {
-  const std::string cmd = "ip " + args + " 2>&1";
+// `prefix` is the command run before ip (nsenter into a host's namespace), `what` names the
+// placement for the error.
+void Ip(const std::string& args, const std::string& what = "split placement",
+        const std::string& prefix = "") {
+  const std::string cmd = prefix + "ip " + args + " 2>&1";
   if (std::system(cmd.c_str()) != 0) {
-    throw std::runtime_error("split placement: 'ip " + args +
+    throw std::runtime_error(what + ": 'ip " + args +
                              "' failed inside the run's network namespace; nothing was started");
   }
 }
 
+void Unshare(const std::string& what, const std::string& instead) {
+  if (unshare(CLONE_NEWNET) != 0) {
+    throw std::runtime_error(what + ": cannot make the run's network namespace (unshare: " +
+                             strerror(errno) + "; it needs root)" + instead +
+                             "; nothing was started");
+  }
+}
+
 }  // namespace
+
+void EnterLauncherNetworkNamespace() {
+  Unshare("bench.hosts (netns hosts)", "");
+  Ip("link set lo up", "bench.hosts");
+}
 
 void EnterRunNetworkNamespace() {
   if (!std::filesystem::exists("/dev/net/tun")) {
@@ -31,13 +50,7 @@ void EnterRunNetworkNamespace() {
         "split placement needs /dev/net/tun (the guest's tap); use bench.can.environment: "
         "all_in_guest; nothing was started");
   }
-  if (unshare(CLONE_NEWNET) != 0) {
-    throw std::runtime_error(std::string("split placement: cannot make the run's network "
-                                         "namespace (unshare: ") +
-                             strerror(errno) +
-                             "; it needs root): use bench.can.environment: all_in_guest; "
-                             "nothing was started");
-  }
+  Unshare("split placement", ": use bench.can.environment: all_in_guest");
   // The host side's address sits on lo, not on the tap: Fast DDS derives each participant's host
   // id (GUID prefix) from the interfaces that are up and running when it starts, and the tap
   // runs only while a guest holds it, so an address there would give participants started
@@ -52,6 +65,75 @@ void EnterRunNetworkNamespace() {
   Ip("link set " + tap + " addrgenmode none");
   Ip("link set " + tap + " up");
   Ip("route add " + std::string(config::kSplitGuestAddress) + "/32 dev " + tap + " src " + host);
+}
+
+HostNamespaces::HostNamespaces(const bench::HostsConfig& hosts, bool block_multicast) {
+  const std::string hub = "hgvhub0";
+  Ip("link add " + hub + " type bridge forward_delay 0", "bench.hosts");
+  Ip("addr add " + std::string(bench::kNetnsHubAddress) + "/" +
+         std::to_string(bench::kNetnsPrefixLength) + " dev " + hub,
+     "bench.hosts");
+  if (block_multicast) Ip("link set " + hub + " multicast off", "bench.hosts");
+  Ip("link set " + hub + " up", "bench.hosts");
+  int index = 0;
+  for (const bench::HostConfig& h : hosts.hosts) {
+    if (h.kind == bench::HostKind::kNetns) AddHost(h, index++, block_multicast);
+  }
+}
+
+// The holder: a child that only holds its new namespace until it is killed (or the launcher dies).
+void HostNamespaces::AddHost(const bench::HostConfig& host, int index, bool block_multicast) {
+  int ready[2];
+  if (pipe(ready) != 0) throw std::runtime_error("bench.hosts: pipe: " + std::string(strerror(errno)));
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("bench.hosts: fork: " + std::string(strerror(errno)));
+  if (pid == 0) {
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    close(ready[0]);
+    const char ok = unshare(CLONE_NEWNET) == 0 ? 1 : 0;
+    (void)!write(ready[1], &ok, 1);
+    close(ready[1]);
+    while (true) pause();
+  }
+  holders_[host.name] = pid;
+  close(ready[1]);
+  char ok = 0;
+  const bool got = read(ready[0], &ok, 1) == 1;
+  close(ready[0]);
+  const std::string what = "bench.hosts." + host.name;
+  if (!got || ok != 1) throw std::runtime_error(what + ": cannot make its network namespace");
+  const std::string veth = "hgvh" + std::to_string(index);
+  const std::string in = "nsenter --net=" + Path(host.name) + " ";
+  Ip("link add " + veth + " type veth peer name eth0 netns " + std::to_string(pid), what);
+  Ip("link set " + veth + " master hgvhub0", what);
+  if (block_multicast) Ip("link set " + veth + " multicast off", what);
+  Ip("link set " + veth + " up", what);
+  Ip("link set lo up", what, in);
+  Ip("addr add " + host.address + "/" + std::to_string(bench::kNetnsPrefixLength) + " dev eth0",
+     what, in);
+  if (block_multicast) Ip("link set eth0 multicast off", what, in);
+  Ip("link set eth0 up", what, in);
+  if (!host.netem.any()) return;
+  const std::string tc = in + "tc qdisc add dev eth0 root netem delay " +
+                         std::to_string(host.netem.delay_ms) + "ms loss " +
+                         std::to_string(host.netem.loss_pct) + "% 2>&1";
+  if (std::system(tc.c_str()) != 0) {
+    throw std::runtime_error(what + ".netem: '" + tc.substr(in.size()) +
+                             "' failed (a kernel without sch_netem answers 'Specified qdisc "
+                             "kind is unknown'); nothing was started");
+  }
+}
+
+HostNamespaces::~HostNamespaces() {
+  for (const auto& [name, pid] : holders_) {
+    kill(pid, SIGKILL);
+    waitpid(pid, nullptr, 0);
+  }
+}
+
+std::string HostNamespaces::Path(const std::string& host) const {
+  auto it = holders_.find(host);
+  return it == holders_.end() ? "" : "/proc/" + std::to_string(it->second) + "/ns/net";
 }
 
 std::string CurrentNetworkNamespace() {

@@ -10,6 +10,7 @@
 #include "hgv/launcher/bench_summary.h"
 #include "hgv/launcher/fault_commander.h"
 #include "hgv/launcher/host_can.h"
+#include "hgv/launcher/host_network.h"
 #include "hgv/launcher/recorder.h"
 #include "hgv/node/bench_node.h"
 #include "hgv/report/exit_code.h"
@@ -82,6 +83,28 @@ std::array<double, 3> FedBackResolution(bool over_can, const can::CanMappingConf
 
 }  // namespace
 
+// bench.hosts' discovery server, before any participant of the session (the launcher's recorder
+// is a client too); on a remote host the command to start there. Not supervised: a bench whose
+// participants have matched runs on without it (they keep their endpoints; a newcomer cannot join).
+std::unique_ptr<ChildProcess> StartDiscoveryServer(const bench::BenchConfig& bench,
+                                                   const SessionOptions& options) {
+  const bench::HostConfig* host = bench.hosts.HostOf("discovery_server");
+  if (host == nullptr || !bench.hosts.cross_host()) return nullptr;
+  const std::vector<std::string> argv = DiscoveryServerArgv(bench);
+  if (host->kind == bench::HostKind::kRemote) {
+    std::string line;
+    for (const std::string& a : argv) line += (line.empty() ? "" : " ") + a;
+    std::cout << "the discovery server is on remote host " << host->name << " (" << host->address
+              << "); start it there with: " << line << "\n"
+              << std::flush;
+    return nullptr;
+  }
+  const auto ns = options.host_netns.find(host->name);
+  const std::string log = options.out_dir + "/logs/discovery_server.log";
+  return std::make_unique<ChildProcess>("discovery_server", argv, log, log,
+                                        ns == options.host_netns.end() ? "" : ns->second);
+}
+
 std::string ExternalCanMappingPath(const std::string& out_dir) {
   return out_dir + "/can_mapping.yaml";
 }
@@ -111,6 +134,7 @@ int RunSession(const config::RunPlan& plan, const SessionOptions& options) {
     std::cerr << "warning: the scenario's faults are left to the external servos (bench.faults."
                  "injection: servo_emulator); real servos do not run them: use injection: bridge\n";
   }
+  const std::unique_ptr<ChildProcess> discovery_server = StartDiscoveryServer(bench, options);
   Recorder recorder(config, bench, bench.dds.domain_id, FedBackResolution(can, plan.mapping),
                     dds::ParticipantSecurity(bench, plan.path, "launcher"));
   std::unique_ptr<FaultCommander> faults;
@@ -130,6 +154,10 @@ int RunSession(const config::RunPlan& plan, const SessionOptions& options) {
     s.controller = kind;
     error = run.Execute(static_cast<std::uint32_t>(i + 1), kind, s);
     interrupted = run.interrupted();
+    if (discovery_server) {
+      s.discovery_server = discovery_server->Running() ? std::string("running")
+                                                       : discovery_server->ExitDescription();
+    }
     results.push_back(recorder.Result());
     s.error = error;
     stats.push_back(s);

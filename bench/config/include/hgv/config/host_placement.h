@@ -27,7 +27,9 @@ enum class HostKind { kLocal, kNetns, kRemote };
 struct HostConfig {
   std::string name;
   HostKind kind = HostKind::kLocal;
-  std::string address;  // remote: as given; netns: decided (kNetnsSubnet); local: "" (the hub's)
+  // remote: as given; netns: decided (kNetnsSubnet); local: as given (how remote hosts reach
+  // the launcher's machine) or "" (with netns hosts: the hub's, kNetnsHubAddress).
+  std::string address;
   struct Netem {
     double delay_ms = 0.0;  // added to every packet the host sends on its link
     double loss_pct = 0.0;
@@ -56,7 +58,7 @@ inline constexpr int kNetnsPrefixLength = 24;
 std::string NetnsHostAddress(int index);
 
 // The address the launcher's host is reached at by the others: the hub's when netns hosts exist,
-// else "" (remote hosts reach the launcher's machine at an address the user knows).
+// else the local host's address if given, else "".
 std::string LauncherHostAddress(const HostsConfig& hosts);
 // The address of the host of `participant`: its host's, or the launcher host's.
 std::string AddressOf(const HostsConfig& hosts, const std::string& participant);

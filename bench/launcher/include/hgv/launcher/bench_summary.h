@@ -25,6 +25,8 @@ struct RunStats {
   std::map<std::string, std::string> last_detail;  // each participant's last heartbeat detail
   nlohmann::json fault_injection;  // what the injector acknowledged (FaultCommander::Summary)
   nlohmann::json can;  // the CAN side's exit reports: bridge (counters, run start), servo emulator
+  // bench.hosts' discovery server at the end of the run: "running", or how it ended; null: none
+  nlohmann::json discovery_server;
 };
 
 // Writes <out_dir>/summary.json and returns it.

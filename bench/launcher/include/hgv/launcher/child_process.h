@@ -13,10 +13,11 @@ namespace hgv::launcher {
 class ChildProcess {
  public:
   // Starts argv[0] with argv. stdout goes to stdout_path, stderr to stderr_path (the same file if
-  // equal; empty: inherited). Throws std::runtime_error if fork fails; an exec failure shows as
-  // exit code 127.
+  // equal; empty: inherited). With netns (a /proc/<pid>/ns/net path: a bench.hosts netns host)
+  // the child enters that network namespace before exec. Throws std::runtime_error if fork
+  // fails; an exec failure shows as exit code 127, a namespace it cannot enter as 126.
   ChildProcess(std::string name, std::vector<std::string> argv, const std::string& stdout_path,
-               const std::string& stderr_path);
+               const std::string& stderr_path, const std::string& netns = "");
   ~ChildProcess();  // Terminate()s a child still running
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;

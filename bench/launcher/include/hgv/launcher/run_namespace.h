@@ -8,7 +8,12 @@
 // when the run's last process exits, whichever way the run ends (done, Ctrl-C, a participant
 // killed; children also get SIGTERM should the launcher itself die: child_process.cc).
 
+#include <sys/types.h>
+
+#include <map>
 #include <string>
+
+#include "hgv/config/host_placement.h"
 
 namespace hgv::launcher {
 
@@ -17,6 +22,34 @@ inline constexpr const char* kSplitTapName = "hgvtap0";
 // Enters the new namespace and sets up lo and the tap. Throws std::runtime_error saying what
 // failed (not root, no /dev/net/tun, ip failed) and that nothing was started.
 void EnterRunNetworkNamespace();
+
+// The same namespace without the tap, for netns hosts (HostNamespaces): the launcher's own, lo up.
+void EnterLauncherNetworkNamespace();
+
+// bench.hosts' netns hosts: one network namespace each, made by a holder process (forked from the
+// launcher, unshare(CLONE_NEWNET), then it waits; killed with the launcher: PR_SET_PDEATHSIG), so
+// that no namespace has a name or a mount that could outlive the run. Each is joined to the
+// launcher's namespace (EnterLauncherNetworkNamespace first) by a veth pair: its end `eth0` with
+// the host's address (hgv/config/host_placement.h), the other end on the bridge hgvhub0, which
+// carries the hub's address. netem on a host's eth0 (what it sends) when configured; with
+// block_multicast every link has multicast off, so discovery can only go through the server.
+// Nothing is configured outside the launcher's own namespace; the kernel removes every namespace,
+// veth and bridge when their last process exits, however the run ends.
+class HostNamespaces {
+ public:
+  // Throws std::runtime_error naming the host and the command that failed.
+  HostNamespaces(const bench::HostsConfig& hosts, bool block_multicast);
+  ~HostNamespaces();
+  HostNamespaces(const HostNamespaces&) = delete;
+  HostNamespaces& operator=(const HostNamespaces&) = delete;
+
+  // /proc/<holder>/ns/net of netns host `host`; "" for any other host.
+  std::string Path(const std::string& host) const;
+
+ private:
+  void AddHost(const bench::HostConfig& host, int index, bool block_multicast);
+  std::map<std::string, pid_t> holders_;
+};
 
 // This process's network namespace, as the kernel names it ("net:[4026532297]").
 std::string CurrentNetworkNamespace();

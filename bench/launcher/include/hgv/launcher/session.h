@@ -4,6 +4,7 @@
 // start the participants, wait until every one is discovered, matched and ready, start the run,
 // supervise it, stop everyone, and write the record.
 
+#include <map>
 #include <string>
 
 #include "hgv/config/run_plan.h"
@@ -15,6 +16,9 @@ struct SessionOptions {
   std::string environment;        // bench.can.environment as decided: host, split or all_in_guest
   std::string stop_file;          // if it appears, stop as on Ctrl-C (the UML guest's Ctrl-C)
   std::string network_namespace;  // split placement: the run's ("net:[...]"), for the summary
+  // bench.hosts' netns hosts: host name -> its namespace (/proc/<pid>/ns/net), where the
+  // participants placed there are started.
+  std::map<std::string, std::string> host_netns;
 };
 
 // <out_dir>/can_mapping.yaml: with bench.participants.servo_emulator external, the plan's
