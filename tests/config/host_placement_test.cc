@@ -81,8 +81,9 @@ TEST(HostPlacement, ARemoteHostNeedsAUnicastAddress) {
   EXPECT_NE(e.find("bench.hosts.target.address"), std::string::npos) << e;
   for (const char* bad : {"192.0.2", "127.0.0.1", "239.255.0.1", "0.0.0.0", "host.example"}) {
     e = ErrorOf(base + "      address: " + bad + "\n      participants: [controller]\n");
-    EXPECT_NE(e.find(Line(6) + " bench.hosts.target.address: must be the remote machine's unicast IPv4"),
-              std::string::npos)
+    EXPECT_NE(
+        e.find(Line(6) + " bench.hosts.target.address: must be the remote machine's unicast IPv4"),
+        std::string::npos)
         << bad << ": " << e;
   }
 }
@@ -96,8 +97,9 @@ TEST(HostPlacement, EveryParticipantIsPlacedExactlyOnce) {
       "bench:\n  hosts:\n    a:\n      kind: local\n      participants: [plant, controller, "
       "bridge, servo_emulator]\n    b:\n      kind: remote\n      address: 192.0.2.1\n"
       "      participants:\n        - plant\n");
-  EXPECT_NE(e.find(Line(10) + " bench.hosts.b.participants[0]: 'plant' is already placed on host a"),
-            std::string::npos)
+  EXPECT_NE(
+      e.find(Line(10) + " bench.hosts.b.participants[0]: 'plant' is already placed on host a"),
+      std::string::npos)
       << e;
   e = ErrorOf("bench:\n  hosts:\n    a: {kind: local, participants: [plant, controller]}\n");
   EXPECT_NE(e.find("bench.hosts: 'bridge' is on no host"), std::string::npos) << e;
@@ -144,7 +146,8 @@ TEST(HostPlacement, ThePlanStatesThePlacementAndReadsItBack) {
   const std::string text = Paper() + "\n" + kThreeHosts +
                            "  dds:\n    qos_profiles: " + HGV_SOURCE_DIR +
                            "/config/qos/hgv_qos.xml\n  can:\n    backend: cannelloni\n"
-                           "    mapping: " + HGV_SOURCE_DIR + "/config/can/emulated_servos.yaml\n";
+                           "    mapping: " +
+                           HGV_SOURCE_DIR + "/config/can/emulated_servos.yaml\n";
   std::string fixed = text;
   // kThreeHosts' inline can: replaced by the block form above.
   fixed.replace(fixed.find("  can: {backend: cannelloni}\n"),

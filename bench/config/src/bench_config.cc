@@ -53,8 +53,8 @@ void ReadDds(YamlReader dds, BenchConfig::Dds& d) {
     dds.Fail("security_keys", "security is on but the keys folder " + d.security_keys +
                                   " does not exist (the build makes it: ninja hgv_security_keys)");
   }
-  d.discovery_server_port = static_cast<int>(dds.IntegerIn("discovery_server_port", 11811, 1024,
-                                                           65535));
+  d.discovery_server_port =
+      static_cast<int>(dds.IntegerIn("discovery_server_port", 11811, 1024, 65535));
   dds.Finish();
 }
 

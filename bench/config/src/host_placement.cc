@@ -41,8 +41,8 @@ void ReadAddress(YamlReader& host, int netns_index, HostConfig& h) {
   if (h.kind == HostKind::kRemote) {
     h.address = host.String("address");
     if (!RemoteAddress(h.address)) {
-      host.Fail("address", "must be the remote machine's unicast IPv4 address (got '" +
-                               h.address + "')");
+      host.Fail("address",
+                "must be the remote machine's unicast IPv4 address (got '" + h.address + "')");
     }
   } else if (h.kind == HostKind::kNetns) {
     h.address = NetnsHostAddress(netns_index);
@@ -55,8 +55,10 @@ void ReadAddress(YamlReader& host, int netns_index, HostConfig& h) {
     // The launcher's machine as the remote hosts reach it (where the discovery server listens).
     h.address = host.String("address");
     if (!RemoteAddress(h.address)) {
-      host.Fail("address", "must be this machine's unicast IPv4 address on the hosts' network "
-                           "(got '" + h.address + "')");
+      host.Fail("address",
+                "must be this machine's unicast IPv4 address on the hosts' network "
+                "(got '" +
+                    h.address + "')");
     }
   }
 }

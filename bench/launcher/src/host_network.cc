@@ -53,8 +53,12 @@ std::string DiscoveryServerLocator(const bench::BenchConfig& bench) {
 }
 
 std::vector<std::string> DiscoveryServerArgv(const bench::BenchConfig& bench) {
-  return {"/usr/bin/fast-discovery-server", "-i", "0", "-l",
-          bench::AddressOf(bench.hosts, "discovery_server"), "-p",
+  return {"/usr/bin/fast-discovery-server",
+          "-i",
+          "0",
+          "-l",
+          bench::AddressOf(bench.hosts, "discovery_server"),
+          "-p",
           std::to_string(bench.dds.discovery_server_port)};
 }
 
@@ -120,10 +124,10 @@ nlohmann::json PlacementSummary(const bench::BenchConfig& bench) {
   j["participant_profile"] = bench.dds.participant_profile;
   j["qos_profiles"] = bench.dds.qos_profiles;
   // What carries each topic: the profile's transports and the topic's data-sharing setting.
-  for (const char* topic : {dds::kMeasurementTopic, dds::kSurfaceCommandTopic,
-                            dds::kActuatorFeedbackTopic, dds::kTrueStateTopic,
-                            dds::kObserverEstimateTopic, dds::kBenchControlTopic,
-                            dds::kHeartbeatTopic, dds::kFaultCommandTopic, dds::kFaultAckTopic}) {
+  for (const char* topic :
+       {dds::kMeasurementTopic, dds::kSurfaceCommandTopic, dds::kActuatorFeedbackTopic,
+        dds::kTrueStateTopic, dds::kObserverEstimateTopic, dds::kBenchControlTopic,
+        dds::kHeartbeatTopic, dds::kFaultCommandTopic, dds::kFaultAckTopic}) {
     const bool loop = std::string(topic) == dds::kMeasurementTopic ||
                       std::string(topic) == dds::kSurfaceCommandTopic ||
                       std::string(topic) == dds::kActuatorFeedbackTopic;

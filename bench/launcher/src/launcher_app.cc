@@ -99,8 +99,8 @@ int LauncherApp::Run() {
     if (plan_.bench.hosts.cross_host()) {
       dds::CheckQosProfiles(plan_.bench.dds.qos_profiles, plan_.bench.dds.participant_profile);
     }
-    SessionOptions session{options_.out, bench::ToString(plan_.bench.can.environment),
-                           options_.stop_file, "", {}};
+    SessionOptions session{
+        options_.out, bench::ToString(plan_.bench.can.environment), options_.stop_file, "", {}};
     // Said once, by the launcher the user started.
     if (!options_.inside_uml) {
       std::cout << DescribeCanPath(plan_) << "\n" << DescribePlacement(plan_.bench) << std::flush;
@@ -113,8 +113,8 @@ int LauncherApp::Run() {
     std::unique_ptr<HostNamespaces> hosts;
     if (plan_.bench.hosts.any_netns()) {
       EnterLauncherNetworkNamespace();  // before any participant, like the split placement's
-      hosts = std::make_unique<HostNamespaces>(plan_.bench.hosts,
-                                               plan_.bench.hosts.discovery_server());
+      hosts =
+          std::make_unique<HostNamespaces>(plan_.bench.hosts, plan_.bench.hosts.discovery_server());
       session.network_namespace = CurrentNetworkNamespace();
       for (const bench::HostConfig& h : plan_.bench.hosts.hosts) {
         if (!hosts->Path(h.name).empty()) session.host_netns[h.name] = hosts->Path(h.name);

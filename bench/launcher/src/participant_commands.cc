@@ -85,9 +85,9 @@ void Run::Start(std::uint32_t run_id, const std::string& tag) {
     if (launch == bench::Launch::kLaunch && !remote) {
       const std::string log = logs + name + "_" + tag + ".log";
       const auto ns = host ? options_.host_netns.find(host->name) : options_.host_netns.end();
-      p.process = std::make_unique<ChildProcess>(
-          name, std::move(argv), out.empty() ? log : out, log,
-          ns == options_.host_netns.end() ? "" : ns->second);
+      p.process =
+          std::make_unique<ChildProcess>(name, std::move(argv), out.empty() ? log : out, log,
+                                         ns == options_.host_netns.end() ? "" : ns->second);
     } else {
       PrintExternalStart(tag, name, dds, argv);
     }
@@ -139,12 +139,12 @@ void Run::PrintExternalStart(const std::string& tag, const std::string& name, bo
   std::string line;
   for (const std::string& a : argv) line += (line.empty() ? "'" : " '") + a + "'";
   const bench::HostConfig* host = bench_.hosts.HostOf(PlacementName(name));
-  const std::string where =
-      host != nullptr && host->kind == bench::HostKind::kRemote
-          ? " on remote host " + host->name + " (" + host->address + "; with a copy of " +
-                options_.out_dir + "'s plan.yaml" + (bench_.hosts.cross_host() ? " and dds/" : "") +
-                " at the same path there)"
-          : std::string();
+  const std::string where = host != nullptr && host->kind == bench::HostKind::kRemote
+                                ? " on remote host " + host->name + " (" + host->address +
+                                      "; with a copy of " + options_.out_dir + "'s plan.yaml" +
+                                      (bench_.hosts.cross_host() ? " and dds/" : "") +
+                                      " at the same path there)"
+                                : std::string();
   std::cout << tag << ": participant '" << name << "' is external" << where << "; waiting for it"
             << (dds ? " (its heartbeat)" : "") << ". Start it with: " << line
             << (name == "servo_emulator" ? " (or servos of your own: their CAN mapping is " +

@@ -31,9 +31,9 @@ void Ip(const std::string& args, const std::string& what = "split placement",
 
 void Unshare(const std::string& what, const std::string& instead) {
   if (unshare(CLONE_NEWNET) != 0) {
-    throw std::runtime_error(what + ": cannot make the run's network namespace (unshare: " +
-                             strerror(errno) + "; it needs root)" + instead +
-                             "; nothing was started");
+    throw std::runtime_error(
+        what + ": cannot make the run's network namespace (unshare: " + strerror(errno) +
+        "; it needs root)" + instead + "; nothing was started");
   }
 }
 
@@ -84,7 +84,8 @@ HostNamespaces::HostNamespaces(const bench::HostsConfig& hosts, bool block_multi
 // The holder: a child that only holds its new namespace until it is killed (or the launcher dies).
 void HostNamespaces::AddHost(const bench::HostConfig& host, int index, bool block_multicast) {
   int ready[2];
-  if (pipe(ready) != 0) throw std::runtime_error("bench.hosts: pipe: " + std::string(strerror(errno)));
+  if (pipe(ready) != 0)
+    throw std::runtime_error("bench.hosts: pipe: " + std::string(strerror(errno)));
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error("bench.hosts: fork: " + std::string(strerror(errno)));
   if (pid == 0) {

@@ -1,0 +1,176 @@
+// The bench across hosts, simulated: plant, controller and bridge + servo emulator each in a
+// network namespace of its own that the launcher makes (bench.hosts kind netns), joined over veth
+// to the launcher's namespace, discovery through the Fast DDS Discovery Server only. Lockstep
+// there equals the model-in-the-loop runner within 1 % and is identical run to run, also when the
+// discovery server is killed mid-run; without a server nobody is discovered; every namespace is
+// gone after the run, also after Ctrl-C. Needs root (CTest label multihost).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <regex>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "support/launcher_harness.h"
+
+namespace hgv::test {
+namespace {
+
+constexpr double kDurationS = 3.0;
+
+std::string Hosts(const std::string& discovery_host) {
+  return BenchSection(
+      "    backend: cannelloni\n"
+      "  supervision: {start_timeout_s: 20}\n"
+      "  hosts:\n" +
+      discovery_host +
+      "    sim: {kind: netns, participants: [plant]}\n"
+      "    fc: {kind: netns, participants: [controller]}\n"
+      "    rig: {kind: netns, participants: [bridge, servo_emulator]}\n");
+}
+
+const char* kServerHere = "    lab: {kind: local, participants: [discovery_server]}\n";
+
+std::string NetNamespace(pid_t pid) {
+  std::error_code ec;
+  return std::filesystem::read_symlink("/proc/" + std::to_string(pid) + "/ns/net", ec).string();
+}
+
+// Every network namespace some process is in now.
+std::set<std::string> LiveNamespaces() {
+  std::set<std::string> live;
+  for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    live.insert(NetNamespace(std::stoi(name)));
+  }
+  return live;
+}
+
+// What the run's processes were in: the launcher's and each participant's namespace.
+struct Seen {
+  std::string launcher, plant, controller, bridge;
+  bool complete() const { return !plant.empty() && !controller.empty() && !bridge.empty(); }
+};
+
+bool Observe(pid_t launcher, const std::string& out, Seen& seen) {
+  if (!RunStarted(out)) return false;
+  seen.launcher = NetNamespace(launcher);
+  seen.plant = NetNamespace(FindChild(launcher, "hil_plant_node"));
+  seen.controller = NetNamespace(FindChild(launcher, "hil_controller_node"));
+  seen.bridge = NetNamespace(FindChild(launcher, "hil_dds_bridge"));
+  return seen.complete();
+}
+
+void ExpectGone(const Seen& seen) {
+  const std::set<std::string> live = LiveNamespaces();
+  for (const std::string& ns : {seen.launcher, seen.plant, seen.controller, seen.bridge}) {
+    EXPECT_FALSE(ns.empty());
+    EXPECT_EQ(live.count(ns), 0u) << ns << " is still held by a process";
+  }
+}
+
+class Multihost : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (geteuid() != 0) GTEST_SKIP() << "netns hosts need root";
+  }
+};
+
+TEST_F(Multihost, LockstepAcrossThreeNetnsHostsEqualsTheModelInTheLoopRunner) {
+  const std::string dir = TestDir("multihost_lockstep");
+  const std::string config = dir + "/scenario.yaml";
+  WriteText(config, PaperVariant(kDurationS, "[proposed]", Hosts(kServerHere)));
+  Seen seen;
+  const LauncherRun a =
+      RunLauncher(config, dir + "/a", [&](pid_t pid) { return Observe(pid, dir + "/a", seen); });
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  ASSERT_TRUE(seen.complete()) << a.output;
+  // Each participant in a namespace of its own, none the test's (the root namespace here).
+  const std::set<std::string> distinct = {NetNamespace(getpid()), seen.launcher, seen.plant,
+                                          seen.controller, seen.bridge};
+  EXPECT_EQ(distinct.size(), 5u);
+  ExpectGone(seen);
+
+  const nlohmann::json j = nlohmann::json::parse(ReadText(dir + "/a/summary.json"));
+  EXPECT_TRUE(j["complete"].get<bool>());
+  const auto& p = j["placement"];
+  EXPECT_EQ(p["participants"]["plant"]["host"], "sim");
+  EXPECT_EQ(p["participants"]["plant"]["address"], "198.51.100.10");
+  EXPECT_EQ(p["participants"]["servo_emulator"]["host"], "rig");
+  EXPECT_EQ(p["discovery"]["mode"], "server");
+  EXPECT_EQ(p["discovery"]["locator"], "198.51.100.1:11811");
+  EXPECT_EQ(p["participant_profile"], "hgv_participant_hosts_client");
+  EXPECT_EQ(p["transport"]["measurement"], "UDPv4 (data-sharing off, no SHM transport)");
+  EXPECT_EQ(j["controllers"]["proposed"]["bench"]["discovery_server"], "running");
+  ASSERT_EQ(j["model_in_the_loop"]["proposed"]["compared_steps"], 3000);
+  for (const auto& d : j["model_in_the_loop"]["proposed"]["lockstep_minus_mil_pct"]) {
+    EXPECT_LT(std::abs(d.get<double>()), 1.0) << j["model_in_the_loop"].dump();
+  }
+  EXPECT_NE(a.output.find("host rig (netns, 198.51.100.12): bridge servo_emulator"),
+            std::string::npos)
+      << a.output;
+
+  // Established participants keep their matched endpoints when the server dies: the same run
+  // again, the server killed as soon as every participant is ready, gives the same history.
+  const LauncherRun b = RunLauncher(config, dir + "/b", [&](pid_t pid) {
+    if (!RunStarted(dir + "/b")) return false;
+    const pid_t server = FindChild(pid, "fast-discovery-server");
+    return server > 0 && kill(server, SIGKILL) == 0;
+  });
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  EXPECT_EQ(ReadText(dir + "/a/history_proposed.csv"), ReadText(dir + "/b/history_proposed.csv"))
+      << "two lockstep runs across hosts differ";
+  const nlohmann::json jb = nlohmann::json::parse(ReadText(dir + "/b/summary.json"));
+  EXPECT_EQ(jb["controllers"]["proposed"]["bench"]["discovery_server"],
+            "killed by signal 9 (Killed)");
+}
+
+// The participants are discovery-server clients and nothing else: with the server at an address
+// where nobody started one (a "remote" server at the hub's address), nobody is discovered.
+TEST_F(Multihost, WithoutTheServerNobodyIsDiscovered) {
+  const std::string dir = TestDir("multihost_no_server");
+  const std::string config = dir + "/scenario.yaml";
+  std::string hosts =
+      Hosts("    lab: {kind: remote, address: 198.51.100.1, participants: [discovery_server]}\n");
+  hosts = std::regex_replace(hosts, std::regex("start_timeout_s: 20"), "start_timeout_s: 4");
+  WriteText(config, PaperVariant(kDurationS, "[proposed]", hosts));
+  const LauncherRun r = RunLauncher(config, dir + "/out");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("start it there with: /usr/bin/fast-discovery-server -i 0 -l "
+                          "198.51.100.1 -p 11811"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("'bridge' never heard; 'controller' never heard; 'plant' never heard"),
+            std::string::npos)
+      << r.output;
+}
+
+// Ctrl-C, and a launcher killed outright: its children end with it (PR_SET_PDEATHSIG), and with
+// the last of them every namespace of the run.
+TEST_F(Multihost, NoNamespaceOutlivesTheRun) {
+  const std::string dir = TestDir("multihost_interrupt");
+  const std::string config = dir + "/scenario.yaml";
+  WriteText(config, PaperVariant(60.0, "[proposed]", Hosts(kServerHere)));
+  for (const int signal : {SIGINT, SIGKILL}) {
+    const std::string out = dir + "/out" + std::to_string(signal);
+    Seen seen;
+    const LauncherRun r = RunLauncher(
+        config, out, [&](pid_t pid) { return Observe(pid, out, seen) && kill(pid, signal) == 0; });
+    EXPECT_EQ(r.exit_code, signal == SIGINT ? 130 : 128 + SIGKILL) << r.output;
+    ASSERT_TRUE(seen.complete()) << r.output;
+    // The orphans get SIGTERM and flush their logs: wait (bounded) for the last to exit.
+    for (int i = 0;
+         i < 250 && LiveNamespaces().count(seen.plant) + LiveNamespaces().count(seen.bridge) > 0;
+         ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(40));
+    }
+    ExpectGone(seen);
+  }
+}
+
+}  // namespace
+}  // namespace hgv::test
