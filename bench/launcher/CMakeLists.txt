@@ -16,6 +16,7 @@ add_library(hgv_launcher
   src/run_namespace.cc
   src/host_can.cc
   src/host_network.cc
+  src/clock_offset.cc
   src/launcher_app.cc)
 target_include_directories(hgv_launcher PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

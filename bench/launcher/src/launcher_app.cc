@@ -8,6 +8,7 @@
 
 #include "hgv/dds/participant.h"
 #include "hgv/dds/security.h"
+#include "hgv/launcher/clock_offset.h"
 #include "hgv/launcher/host_can.h"
 #include "hgv/launcher/host_network.h"
 #include "hgv/launcher/run_namespace.h"
@@ -100,7 +101,8 @@ int LauncherApp::Run() {
       dds::CheckQosProfiles(plan_.bench.dds.qos_profiles, plan_.bench.dds.participant_profile);
     }
     SessionOptions session{
-        options_.out, bench::ToString(plan_.bench.can.environment), options_.stop_file, "", {}};
+        options_.out, bench::ToString(plan_.bench.can.environment), options_.stop_file, "", {},
+        nullptr};
     // Said once, by the launcher the user started.
     if (!options_.inside_uml) {
       std::cout << DescribeCanPath(plan_) << "\n" << DescribePlacement(plan_.bench) << std::flush;
@@ -119,6 +121,11 @@ int LauncherApp::Run() {
       for (const bench::HostConfig& h : plan_.bench.hosts.hosts) {
         if (!hosts->Path(h.name).empty()) session.host_netns[h.name] = hosts->Path(h.name);
       }
+    }
+    std::unique_ptr<ClockResponders> clocks;
+    if (plan_.bench.hosts.cross_host()) {
+      clocks = std::make_unique<ClockResponders>(plan_.bench.hosts, session.host_netns);
+      session.clocks = clocks.get();
     }
     return RunSession(plan_, session);
   } catch (const std::exception& e) {

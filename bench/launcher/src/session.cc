@@ -8,6 +8,7 @@
 
 #include "executables.h"
 #include "hgv/launcher/bench_summary.h"
+#include "hgv/launcher/clock_offset.h"
 #include "hgv/launcher/fault_commander.h"
 #include "hgv/launcher/host_can.h"
 #include "hgv/launcher/host_network.h"
@@ -105,6 +106,28 @@ std::unique_ptr<ChildProcess> StartDiscoveryServer(const bench::BenchConfig& ben
                                         ns == options.host_netns.end() ? "" : ns->second);
 }
 
+// Across hosts: each host's clock offset against the launcher's, before the runs and after them
+// (then printed, one line per host).
+std::vector<ClockOffset> MeasureClocks(const SessionOptions& options) {
+  return options.clocks ? options.clocks->Measure() : std::vector<ClockOffset>{};
+}
+
+nlohmann::json ClockOffsetsAfter(const SessionOptions& options,
+                                 const std::vector<ClockOffset>& before) {
+  if (options.clocks == nullptr) return nullptr;
+  const nlohmann::json j = ClockOffsetsJson(before, MeasureClocks(options));
+  for (const auto& [host, h] : j["hosts"].items()) {
+    std::cout << "clock of host " << host << ": "
+              << (h.contains("offset_us")
+                      ? "offset " + std::to_string(h["offset_us"].get<double>()) + " us +- " +
+                            std::to_string(h["uncertainty_us"].get<double>()) + " us"
+                      : h["before"]["note"].get<std::string>())
+              << "\n";
+  }
+  std::cout << "PTP: " << j["ptp"].get<std::string>() << "\n";
+  return j;
+}
+
 std::string ExternalCanMappingPath(const std::string& out_dir) {
   return out_dir + "/can_mapping.yaml";
 }
@@ -134,6 +157,7 @@ int RunSession(const config::RunPlan& plan, const SessionOptions& options) {
     std::cerr << "warning: the scenario's faults are left to the external servos (bench.faults."
                  "injection: servo_emulator); real servos do not run them: use injection: bridge\n";
   }
+  const std::vector<ClockOffset> clocks_before = MeasureClocks(options);
   const std::unique_ptr<ChildProcess> discovery_server = StartDiscoveryServer(bench, options);
   Recorder recorder(config, bench, bench.dds.domain_id, FedBackResolution(can, plan.mapping),
                     dds::ParticipantSecurity(bench, plan.path, "launcher"));
@@ -155,8 +179,8 @@ int RunSession(const config::RunPlan& plan, const SessionOptions& options) {
     error = run.Execute(static_cast<std::uint32_t>(i + 1), kind, s);
     interrupted = run.interrupted();
     if (discovery_server) {
-      s.discovery_server = discovery_server->Running() ? std::string("running")
-                                                       : discovery_server->ExitDescription();
+      s.discovery_server =
+          discovery_server->Running() ? "running" : discovery_server->ExitDescription();
     }
     results.push_back(recorder.Result());
     s.error = error;
@@ -169,12 +193,13 @@ int RunSession(const config::RunPlan& plan, const SessionOptions& options) {
     }
   }
   const double wall_s = Seconds(Clock::now() - t0);
-  const nlohmann::json summary = WriteSummary(plan, options, results, stats, wall_s);
+  const nlohmann::json offsets = ClockOffsetsAfter(options, clocks_before);
+  const nlohmann::json summary = WriteSummary(plan, options, results, stats, wall_s, offsets);
   const can::BusConfig& bus = plan.mapping.bus;
   PrintSessionLine(config, bench, options, bus, wall_s);
   PrintSigmas(config, results, stats);
   if (bench.realtime_mode()) {
-    const std::string latency_error = MergeRunLatency(bench, options, bus, stats);
+    const std::string latency_error = MergeRunLatency(bench, options, bus, stats, offsets);
     if (error.empty()) error = latency_error;
   }
   report::PrintMilComparison(std::cout, summary);

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "hgv/can/bus_factory.h"
+#include "hgv/launcher/clock_offset.h"
 #include "hgv/realtime/host_load.h"
 #include "hgv/report/repo_script.h"
 #include "hgv/report/report.h"
@@ -45,14 +46,23 @@ void PrintSigmas(const bench::ScenarioConfig& config, const std::vector<bench::R
 }
 
 std::string MergeRunLatency(const bench::BenchConfig& bench, const SessionOptions& options,
-                            const can::BusConfig& bus, const std::vector<RunStats>& stats) {
+                            const can::BusConfig& bus, const std::vector<RunStats>& stats,
+                            const nlohmann::json& clock_offsets) {
   const bool can = bench.actuator_path == bench::ActuatorPath::kCan;
+  const std::map<std::string, std::int64_t> corrections = CorrectionsNs(clock_offsets);
+  const auto offset_ns = [&](const std::string& name) -> std::int64_t {
+    const bench::HostConfig* h =
+        bench.hosts.HostOf(name == "servo" ? std::string("servo_emulator") : name);
+    auto it = h ? corrections.find(h->name) : corrections.end();
+    return it == corrections.end() ? 0 : it->second;
+  };
   std::vector<latency::RunLatencyFiles> files;
   for (const RunStats& s : stats) {
     const std::string tag = bench::ToString(s.controller);
-    latency::RunLatencyFiles f{tag, {}, RtStatsPath(options.out_dir, "plant", tag), {}};
+    latency::RunLatencyFiles f{tag, {}, RtStatsPath(options.out_dir, "plant", tag), {}, {}};
     for (const char* name : {"plant", "controller", "bridge", "servo"}) {
       f.logs.push_back(LatencyLogPath(options.out_dir, name, tag));
+      f.offsets_ns.push_back(offset_ns(name));
     }
     for (const char* name : {"controller", "bridge", "servo_emulator"}) {
       f.other_stats.push_back(RtStatsPath(options.out_dir, name, tag));
@@ -68,6 +78,7 @@ std::string MergeRunLatency(const bench::BenchConfig& bench, const SessionOption
               {"schedule", bench::ToString(bench.realtime.schedule)},
               {"rate_hz", bench.realtime.plant.rate_hz},
               {"loadavg", realtime::LoadAverageJson()}};
+  if (!clock_offsets.is_null()) lo.extra["clock_offsets"] = clock_offsets;
   try {
     latency::WriteRunLatency(files, lo, std::cout);
   } catch (const std::exception& e) {

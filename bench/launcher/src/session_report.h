@@ -20,9 +20,11 @@ void PrintSigmas(const bench::ScenarioConfig& config, const std::vector<bench::R
                  const std::vector<RunStats>& stats);
 
 // Real-time mode: every hop of every run merged into latency.json, the histogram and its PNG,
-// the table. Returns "" or what failed (printed too).
+// the table. Across hosts each participant's records corrected by its host's measured clock
+// offset (clock_offset.h), which latency.json states. Returns "" or what failed (printed too).
 std::string MergeRunLatency(const bench::BenchConfig& bench, const SessionOptions& options,
-                            const can::BusConfig& bus, const std::vector<RunStats>& stats);
+                            const can::BusConfig& bus, const std::vector<RunStats>& stats,
+                            const nlohmann::json& clock_offsets = nullptr);
 
 // bench/report/scripts/plot_run.py on the run folder (its output in logs/plots.log).
 void DrawRunFigures(const std::string& out_dir);

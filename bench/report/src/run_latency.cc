@@ -55,9 +55,12 @@ nlohmann::json WriteRunLatency(const std::vector<RunLatencyFiles>& runs,
     // One recorder per run: steps restart at 0 in each.
     LatencyRecorder rec;
     std::vector<realtime::LatencyRecord> records;
-    for (const std::string& log : run.logs) {
+    for (std::size_t i = 0; i < run.logs.size(); ++i) {
+      const std::string& log = run.logs[i];
       if (!fs::exists(log)) continue;
       std::vector<realtime::LatencyRecord> r = realtime::ReadLatencyLog(log);
+      const std::int64_t offset_ns = i < run.offsets_ns.size() ? run.offsets_ns[i] : 0;
+      for (realtime::LatencyRecord& record : r) record.t_ns -= offset_ns;
       records.insert(records.end(), r.begin(), r.end());
     }
     rec.AddRecords(std::move(records));
@@ -107,7 +110,9 @@ nlohmann::json WriteRunLatency(const std::vector<RunLatencyFiles>& runs,
   realtime::WriteJsonFile(hist, realtime::HistogramDump(all));
 
   summary << "latency (" << runs.size() << " run" << (runs.size() == 1 ? "" : "s")
-          << ", CLOCK_MONOTONIC on this host):\n";
+          << (options.extra.contains("clock_offsets")
+                  ? ", each host's CLOCK_MONOTONIC corrected by its measured offset):\n"
+                  : ", CLOCK_MONOTONIC on this host):\n");
   realtime::PrintLatencySummary(summary, all, timing);
   if (options.plot && all.loop().count() > 0) {
     const std::string png = options.out_dir + "/latency_hist.png";

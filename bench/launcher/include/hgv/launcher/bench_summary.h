@@ -32,6 +32,7 @@ struct RunStats {
 // Writes <out_dir>/summary.json and returns it.
 nlohmann::json WriteSummary(const config::RunPlan& plan, const SessionOptions& options,
                             const std::vector<bench::RunResult>& results,
-                            const std::vector<RunStats>& stats, double wall_s);
+                            const std::vector<RunStats>& stats, double wall_s,
+                            const nlohmann::json& clock_offsets = nullptr);
 
 }  // namespace hgv::launcher

@@ -11,6 +11,8 @@
 
 namespace hgv::launcher {
 
+class ClockResponders;
+
 struct SessionOptions {
   std::string out_dir;            // exists
   std::string environment;        // bench.can.environment as decided: host, split or all_in_guest
@@ -19,6 +21,7 @@ struct SessionOptions {
   // bench.hosts' netns hosts: host name -> its namespace (/proc/<pid>/ns/net), where the
   // participants placed there are started.
   std::map<std::string, std::string> host_netns;
+  const ClockResponders* clocks = nullptr;  // across hosts: the clock offsets' responders
 };
 
 // <out_dir>/can_mapping.yaml: with bench.participants.servo_emulator external, the plan's
