@@ -6,6 +6,11 @@ if(NOT TARGET hil_launcher)
 endif()
 set(HGV_LAUNCHER_TEST_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
 
+# The clock offsets' arithmetic (four timestamps), no network.
+hgv_add_test(clock_offset_test LABEL unit
+  SOURCES clock_offset_test.cc
+  LIBS hgv_launcher)
+
 # The launcher's fault commander against an in-process stand-in bridge.
 hgv_add_test(fault_commander_test LABEL integration TIMEOUT 120
   SOURCES fault_commander_test.cc

@@ -65,6 +65,14 @@ bool Observe(pid_t launcher, const std::string& out, Seen& seen) {
   return seen.complete();
 }
 
+bool AnyLive(const Seen& seen) {
+  const std::set<std::string> live = LiveNamespaces();
+  for (const std::string& ns : {seen.launcher, seen.plant, seen.controller, seen.bridge}) {
+    if (live.count(ns)) return true;
+  }
+  return false;
+}
+
 void ExpectGone(const Seen& seen) {
   const std::set<std::string> live = LiveNamespaces();
   for (const std::string& ns : {seen.launcher, seen.plant, seen.controller, seen.bridge}) {
@@ -106,6 +114,15 @@ TEST_F(Multihost, LockstepAcrossThreeNetnsHostsEqualsTheModelInTheLoopRunner) {
   EXPECT_EQ(p["participant_profile"], "hgv_participant_hosts_client");
   EXPECT_EQ(p["transport"]["measurement"], "UDPv4 (data-sharing off, no SHM transport)");
   EXPECT_EQ(j["controllers"]["proposed"]["bench"]["discovery_server"], "running");
+  // One machine, one clock: the true offset of every host is 0, so the measured one must lie
+  // within its uncertainty (and that be of a veth round trip, well under a millisecond).
+  const auto& clocks = p["clock_offsets"]["hosts"];
+  ASSERT_EQ(clocks.size(), 3u) << p.dump(1);
+  for (const auto& [host, c] : clocks.items()) {
+    EXPECT_EQ(c["before"]["exchanges"], 200) << host;
+    EXPECT_LE(std::abs(c["offset_us"].get<double>()), c["uncertainty_us"].get<double>()) << host;
+    EXPECT_LT(c["uncertainty_us"].get<double>(), 1000.0) << host;
+  }
   ASSERT_EQ(j["model_in_the_loop"]["proposed"]["compared_steps"], 3000);
   for (const auto& d : j["model_in_the_loop"]["proposed"]["lockstep_minus_mil_pct"]) {
     EXPECT_LT(std::abs(d.get<double>()), 1.0) << j["model_in_the_loop"].dump();
@@ -127,6 +144,26 @@ TEST_F(Multihost, LockstepAcrossThreeNetnsHostsEqualsTheModelInTheLoopRunner) {
   const nlohmann::json jb = nlohmann::json::parse(ReadText(dir + "/b/summary.json"));
   EXPECT_EQ(jb["controllers"]["proposed"]["bench"]["discovery_server"],
             "killed by signal 9 (Killed)");
+}
+
+// In real time every hop is measured across the hosts, on clocks corrected by the measured
+// offsets that latency.json states.
+TEST_F(Multihost, RealTimeAcrossHostsRecordsEveryHopAndTheOffsets) {
+  const std::string dir = TestDir("multihost_realtime");
+  const std::string config = dir + "/scenario.yaml";
+  std::string text = PaperVariant(2.0, "[proposed]", Hosts(kServerHere));
+  text += "  mode: realtime\n  realtime: {lock_memory: false}\n";
+  WriteText(config, text);
+  const LauncherRun r = RunLauncher(config, dir + "/out");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(ReadText(dir + "/out/latency.json"));
+  for (const char* hop :
+       {"controller_receives_measurements", "bridge_receives_command", "plant_receives_feedback"}) {
+    EXPECT_EQ(j["hops"][hop]["count"], 2000) << hop << " " << j["hops"].dump();
+  }
+  ASSERT_TRUE(j["clock_offsets"]["hosts"].contains("sim")) << j.dump(1);
+  EXPECT_NE(j["clock_offsets"]["ptp"].get<std::string>().find("linuxptp"), std::string::npos);
+  EXPECT_NE(r.output.find("corrected by its measured offset"), std::string::npos) << r.output;
 }
 
 // The participants are discovery-server clients and nothing else: with the server at an address
@@ -163,9 +200,7 @@ TEST_F(Multihost, NoNamespaceOutlivesTheRun) {
     EXPECT_EQ(r.exit_code, signal == SIGINT ? 130 : 128 + SIGKILL) << r.output;
     ASSERT_TRUE(seen.complete()) << r.output;
     // The orphans get SIGTERM and flush their logs: wait (bounded) for the last to exit.
-    for (int i = 0;
-         i < 250 && LiveNamespaces().count(seen.plant) + LiveNamespaces().count(seen.bridge) > 0;
-         ++i) {
+    for (int i = 0; i < 250 && AnyLive(seen); ++i) {
       std::this_thread::sleep_for(std::chrono::milliseconds(40));
     }
     ExpectGone(seen);
