@@ -137,6 +137,10 @@ TEST(HostPlacement, WhatTheOtherHostsNeedOfTheBench) {
       "bench:\n  actuator_path: plant\n  hosts:\n    a: {kind: netns, participants: [plant, "
       "controller, bridge]}\n");
   EXPECT_NE(e.find("'bridge' is placed, but actuator_path plant has none"), std::string::npos) << e;
+  e = ErrorOf(std::string(kThreeHosts) + "  dds: {security: on}\n");
+  EXPECT_NE(e.find("bench.hosts: bench.dds.security: on with a discovery_server is not supported"),
+            std::string::npos)
+      << e;
 }
 
 TEST(HostPlacement, ThePlanStatesThePlacementAndReadsItBack) {

@@ -37,6 +37,10 @@ foreach(t launcher_host_test launcher_can_host_test launcher_persistent_servo_te
   # Building the launcher builds every participant it starts.
   add_dependencies(${t} hil_launcher)
 endforeach()
+# The multihost test also runs the bench secured (the build's keys).
+if(TARGET hgv_security_keys)
+  add_dependencies(launcher_multihost_test hgv_security_keys)
+endif()
 
 # DDS-Security through the launcher: the keys the build makes (bench/dds, hgv_security_keys).
 # Serial: the secured runs' authentication handshakes are CPU-heavy; beside the user-mode-Linux

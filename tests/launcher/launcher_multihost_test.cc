@@ -166,6 +166,27 @@ TEST_F(Multihost, RealTimeAcrossHostsRecordsEveryHopAndTheOffsets) {
   EXPECT_NE(r.output.find("corrected by its measured offset"), std::string::npos) << r.output;
 }
 
+// DDS-Security across hosts, with multicast discovery (no server placed: the secured server is
+// refused, host_placement.cc says why): the secured bench runs as the unsecured one, to the bit.
+TEST_F(Multihost, SecuredAcrossHostsWithMulticastDiscovery) {
+  const std::string dir = TestDir("multihost_secured");
+  std::string hosts =
+      std::regex_replace(Hosts(kServerHere), std::regex("\\[discovery_server\\]"), "[]");
+  hosts = std::regex_replace(hosts, std::regex("  dds:\n"), "  dds:\n    security: on\n");
+  for (const bool secured : {false, true}) {
+    const std::string config = dir + (secured ? "/secured.yaml" : "/plain.yaml");
+    WriteText(config, PaperVariant(1.0, "[proposed]",
+                                   secured ? hosts
+                                           : std::regex_replace(hosts, std::regex("security: on"),
+                                                                "security: off")));
+    const LauncherRun r = RunLauncher(config, dir + (secured ? "/secured" : "/plain"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("discovery by multicast"), std::string::npos) << r.output;
+  }
+  EXPECT_EQ(ReadText(dir + "/plain/history_proposed.csv"),
+            ReadText(dir + "/secured/history_proposed.csv"));
+}
+
 // The participants are discovery-server clients and nothing else: with the server at an address
 // where nobody started one (a "remote" server at the hub's address), nobody is discovered.
 TEST_F(Multihost, WithoutTheServerNobodyIsDiscovered) {

@@ -10,8 +10,8 @@
 
 #include "hgv/realtime/latency_log.h"
 #include "hgv/realtime/latency_report.h"
-#include "hgv/report/run_latency.h"
 #include "hgv/realtime/rt_stats.h"
+#include "hgv/report/run_latency.h"
 #include "support/files.h"
 
 namespace hgv::latency {
@@ -23,7 +23,10 @@ using realtime::LatencyEvent;
 // Offsets from the release, in us, of each event 0..10 of every step.
 constexpr int64_t kOffsetUs[11] = {0, 10, 60, 90, 140, 150, 200, 215, 265, 275, 330};
 
-void WriteLogs(const std::string& dir, const std::string& tag, int steps, int64_t slow_extra_us) {
+// controller_ahead_us: the controller's clock reads that much later than the plant's (another
+// host's clock).
+void WriteLogs(const std::string& dir, const std::string& tag, int steps, int64_t slow_extra_us,
+               int64_t controller_ahead_us = 0) {
   realtime::LatencyLogWriter plant(dir + "/latency_plant_" + tag + ".lat", 0);
   realtime::LatencyLogWriter controller(dir + "/latency_controller_" + tag + ".lat", 1);
   for (int k = 0; k < steps; ++k) {
@@ -31,17 +34,23 @@ void WriteLogs(const std::string& dir, const std::string& tag, int steps, int64_
     for (int e = 0; e < 11; ++e) {
       // The controller's step (event 3) is slower by slow_extra_us, and everything after it.
       const int64_t us = kOffsetUs[e] + (e >= 3 ? slow_extra_us : 0);
-      auto& w = (e == 2 || e == 3) ? controller : plant;
-      w.Mark(static_cast<uint32_t>(k), static_cast<LatencyEvent>(e), t0 + us * 1000);
+      const bool on_controller = e == 2 || e == 3;
+      auto& w = on_controller ? controller : plant;
+      w.Mark(static_cast<uint32_t>(k), static_cast<LatencyEvent>(e),
+             t0 + (us + (on_controller ? controller_ahead_us : 0)) * 1000);
     }
   }
 }
 
 void WriteStats(const std::string& path, uint64_t releases, uint64_t overruns, uint64_t missed) {
-  nlohmann::json s = {{"period_ns", 1'000'000}, {"grace_ns", 0},
-                      {"releases", releases},   {"cycles_run", releases - missed},
-                      {"overruns", overruns},   {"missed_releases", missed},
-                      {"grace_cycles_run", 5},  {"grace_overruns", 1},
+  nlohmann::json s = {{"period_ns", 1'000'000},
+                      {"grace_ns", 0},
+                      {"releases", releases},
+                      {"cycles_run", releases - missed},
+                      {"overruns", overruns},
+                      {"missed_releases", missed},
+                      {"grace_cycles_run", 5},
+                      {"grace_overruns", 1},
                       {"grace_missed_releases", 0},
                       {"wake_lateness_buckets", nlohmann::json::array({{5000, 5000, 10}})}};
   std::ofstream(path) << nlohmann::json{{"participant", "plant"}, {"scheduler", s}}.dump();
@@ -61,6 +70,7 @@ TEST(RunLatency, HopsLoopAndDeadlinesFromTheLogsAndTheSchedulerFigures) {
                     {dir + "/latency_plant_" + tag + ".lat",
                      dir + "/latency_controller_" + tag + ".lat", dir + "/absent.lat"},
                     dir + "/rt_plant_" + tag + ".json",
+                    {},
                     {}});
   }
   RunLatencyOptions o;
@@ -116,9 +126,12 @@ TEST(RunLatency, MissesAreSplitAndEachParticipantsSetUpAsItWasGotIsReported) {
   RunLatencyOptions o;
   o.out_dir = dir;
   std::ostringstream table;
-  const nlohmann::json j = WriteRunLatency(
-      {{"proposed", {dir + "/latency_plant_proposed.lat"}, plant, {servo, dir + "/absent.json"}}},
-      o, table);
+  const nlohmann::json j = WriteRunLatency({{"proposed",
+                                             {dir + "/latency_plant_proposed.lat"},
+                                             plant,
+                                             {servo, dir + "/absent.json"},
+                                             {}}},
+                                           o, table);
   EXPECT_EQ(j["overruns"], 3);
   EXPECT_EQ(j["missed_releases"], 2);
   EXPECT_EQ(j["deadline_misses"], 5);
@@ -136,10 +149,35 @@ TEST(RunLatency, WithoutPlantFiguresThereAreHopsButNoDeadlineCounts) {
   o.out_dir = dir;
   std::ostringstream table;
   const nlohmann::json j = WriteRunLatency(
-      {{"proposed", {dir + "/latency_plant_proposed.lat"}, dir + "/none.json", {}}}, o, table);
+      {{"proposed", {dir + "/latency_plant_proposed.lat"}, dir + "/none.json", {}, {}}}, o, table);
   EXPECT_FALSE(j.contains("deadline_misses"));
   EXPECT_EQ(j["hops"]["plant_publishes_measurements"]["count"], 10);
   EXPECT_EQ(j["loop_us"]["count"], 10);  // both loop ends are the plant's
+}
+
+// Across hosts each log's records are shifted back by its host's measured clock offset: a
+// controller 7 ms ahead gives the same hops as one on the plant's clock once corrected, and
+// hops 7 ms off without the correction.
+TEST(RunLatency, EachLogIsCorrectedByItsHostsClockOffset) {
+  const std::string dir = ::testing::TempDir() + "/run_latency_test_offsets";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  WriteLogs(dir, "proposed", 10, 0, 7000);
+  const std::vector<std::string> logs = {dir + "/latency_plant_proposed.lat",
+                                         dir + "/latency_controller_proposed.lat"};
+  RunLatencyOptions o;
+  o.out_dir = dir;
+  std::ostringstream table;
+  const nlohmann::json raw =
+      WriteRunLatency({{"proposed", logs, dir + "/none.json", {}, {}}}, o, table);
+  const nlohmann::json corrected =
+      WriteRunLatency({{"proposed", logs, dir + "/none.json", {}, {0, 7'000'000}}}, o, table);
+  const std::string hop(realtime::EventName(static_cast<LatencyEvent>(2)));
+  // Within the histogram's bucket resolution.
+  const double hop_us = kOffsetUs[2] - kOffsetUs[1];
+  EXPECT_NEAR(corrected["hops"][hop]["p50"].get<double>(), hop_us, 0.02 * hop_us);
+  EXPECT_NEAR(raw["hops"][hop]["p50"].get<double>(), hop_us + 7000, 0.02 * (hop_us + 7000));
+  EXPECT_EQ(corrected["loop_us"], raw["loop_us"]);  // both ends are the plant's
 }
 
 TEST(SlowKnob, SlowsExactlyTheConfiguredSteps) {

@@ -111,6 +111,15 @@ void CheckPlacement(YamlReader& root, const BenchConfig& b, const HostsConfig& h
                            "): CAN is a local bus");
   }
   if (!hosts.cross_host()) return;
+  // Debian's Fast DDS 2.9.1: a secured server's GUID prefix is derived from its certificate,
+  // and even with the clients naming that prefix, each client's security manager rejects the
+  // builtin endpoints the server relays back (measured for issue 15): not offered until solved.
+  if (b.dds.security && hosts.discovery_server()) {
+    root.Fail("hosts",
+              "bench.dds.security: on with a discovery_server is not supported (the "
+              "secured Fast DDS Discovery Server does not match secured clients here); "
+              "leave discovery_server out (multicast discovery) or security off");
+  }
   const HostConfig* local = hosts.HostOf("discovery_server");
   if (local && AddressOf(hosts, "discovery_server").empty()) {
     root.Fail("hosts", "the discovery server on host " + local->name +

@@ -73,10 +73,12 @@ void UseHostsQos(config::ResolvedRunPlan& resolved, const std::string& out_dir) 
   std::string profiles = Between(tmpl, "<profiles>", "</profiles>", template_file);
   profiles.replace(profiles.find(transports), transports.size(), "");
   ReplaceAll(profiles, "<transport_descriptors></transport_descriptors>", "");
-  if (bench.hosts.discovery_server()) {
-    ReplaceAll(profiles, "@SERVER_ADDRESS@", bench::AddressOf(bench.hosts, "discovery_server"));
-    ReplaceAll(profiles, "@SERVER_PORT@", std::to_string(bench.dds.discovery_server_port));
-  }
+  // Without a server its profile is unused, but every profile of the file must parse (an
+  // address left as the placeholder would even be looked up as a host name).
+  const bool server = bench.hosts.discovery_server();
+  ReplaceAll(profiles, "@SERVER_ADDRESS@",
+             server ? bench::AddressOf(bench.hosts, "discovery_server") : "127.0.0.1");
+  ReplaceAll(profiles, "@SERVER_PORT@", std::to_string(bench.dds.discovery_server_port));
   Between(base, "<transport_descriptors>", "</transport_descriptors>", base_file);
   ReplaceAll(base, "<data_sharing><kind>ON</kind></data_sharing>",
              "<data_sharing><kind>OFF</kind></data_sharing>");

@@ -117,8 +117,8 @@ void HostNamespaces::AddHost(const bench::HostConfig& host, int index, bool bloc
   if (!host.netem.any()) return;
   const std::string tc = in + "tc qdisc add dev eth0 root netem delay " +
                          std::to_string(host.netem.delay_ms) + "ms loss " +
-                         std::to_string(host.netem.loss_pct) + "% 2>&1";
-  if (std::system(tc.c_str()) != 0) {
+                         std::to_string(host.netem.loss_pct) + "%";
+  if (std::system((tc + " 2>&1").c_str()) != 0) {
     throw std::runtime_error(what + ".netem: '" + tc.substr(in.size()) +
                              "' failed (a kernel without sch_netem answers 'Specified qdisc "
                              "kind is unknown'); nothing was started");
