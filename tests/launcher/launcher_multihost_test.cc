@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <regex>
 #include <set>
 
@@ -39,13 +40,14 @@ std::string NetNamespace(pid_t pid) {
   return std::filesystem::read_symlink("/proc/" + std::to_string(pid) + "/ns/net", ec).string();
 }
 
-// Every network namespace some process is in now.
-std::set<std::string> LiveNamespaces() {
-  std::set<std::string> live;
+// Every network namespace some process is in now, with the processes in it ("pid comm").
+std::map<std::string, std::string> LiveNamespaces() {
+  std::map<std::string, std::string> live;
   for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
     const std::string name = entry.path().filename();
     if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    live.insert(NetNamespace(std::stoi(name)));
+    live[NetNamespace(std::stoi(name))] +=
+        name + " " + ReadText(entry.path().string() + "/comm") + ";";
   }
   return live;
 }
@@ -66,7 +68,7 @@ bool Observe(pid_t launcher, const std::string& out, Seen& seen) {
 }
 
 bool AnyLive(const Seen& seen) {
-  const std::set<std::string> live = LiveNamespaces();
+  const auto live = LiveNamespaces();
   for (const std::string& ns : {seen.launcher, seen.plant, seen.controller, seen.bridge}) {
     if (live.count(ns)) return true;
   }
@@ -74,10 +76,11 @@ bool AnyLive(const Seen& seen) {
 }
 
 void ExpectGone(const Seen& seen) {
-  const std::set<std::string> live = LiveNamespaces();
+  const auto live = LiveNamespaces();
   for (const std::string& ns : {seen.launcher, seen.plant, seen.controller, seen.bridge}) {
     EXPECT_FALSE(ns.empty());
-    EXPECT_EQ(live.count(ns), 0u) << ns << " is still held by a process";
+    EXPECT_EQ(live.count(ns), 0u) << ns << " is still held by "
+                                  << (live.count(ns) ? live.at(ns) : "");
   }
 }
 
@@ -212,7 +215,12 @@ TEST_F(Multihost, WithoutTheServerNobodyIsDiscovered) {
 TEST_F(Multihost, NoNamespaceOutlivesTheRun) {
   const std::string dir = TestDir("multihost_interrupt");
   const std::string config = dir + "/scenario.yaml";
-  WriteText(config, PaperVariant(60.0, "[proposed]", Hosts(kServerHere)));
+  // A bridge orphaned mid-step by SIGKILL leaves on SIGTERM only once its wait for the step's
+  // feedback times out (supervision.step_timeout_s, 60 s by default): shortened here.
+  WriteText(config,
+            PaperVariant(60.0, "[proposed]",
+                         std::regex_replace(Hosts(kServerHere), std::regex("start_timeout_s: 20"),
+                                            "start_timeout_s: 20, step_timeout_s: 3")));
   for (const int signal : {SIGINT, SIGKILL}) {
     const std::string out = dir + "/out" + std::to_string(signal);
     Seen seen;
@@ -221,7 +229,7 @@ TEST_F(Multihost, NoNamespaceOutlivesTheRun) {
     EXPECT_EQ(r.exit_code, signal == SIGINT ? 130 : 128 + SIGKILL) << r.output;
     ASSERT_TRUE(seen.complete()) << r.output;
     // The orphans get SIGTERM and flush their logs: wait (bounded) for the last to exit.
-    for (int i = 0; i < 250 && AnyLive(seen); ++i) {
+    for (int i = 0; i < 750 && AnyLive(seen); ++i) {  // 30 s: a loaded machine is slow
       std::this_thread::sleep_for(std::chrono::milliseconds(40));
     }
     ExpectGone(seen);

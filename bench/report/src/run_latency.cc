@@ -40,6 +40,20 @@ void Add(SchedulerStats& total, const SchedulerStats& s) {
   total.grace_missed_releases += s.grace_missed_releases;
 }
 
+// Every record of the run's logs, each log's host clock offset taken out.
+std::vector<realtime::LatencyRecord> ReadLogs(const RunLatencyFiles& run) {
+  std::vector<realtime::LatencyRecord> records;
+  for (std::size_t i = 0; i < run.logs.size(); ++i) {
+    const std::string& log = run.logs[i];
+    if (!fs::exists(log)) continue;
+    std::vector<realtime::LatencyRecord> r = realtime::ReadLatencyLog(log);
+    const std::int64_t offset_ns = i < run.offsets_ns.size() ? run.offsets_ns[i] : 0;
+    for (realtime::LatencyRecord& record : r) record.t_ns -= offset_ns;
+    records.insert(records.end(), r.begin(), r.end());
+  }
+  return records;
+}
+
 }  // namespace
 
 nlohmann::json WriteRunLatency(const std::vector<RunLatencyFiles>& runs,
@@ -54,16 +68,7 @@ nlohmann::json WriteRunLatency(const std::vector<RunLatencyFiles>& runs,
   for (const RunLatencyFiles& run : runs) {
     // One recorder per run: steps restart at 0 in each.
     LatencyRecorder rec;
-    std::vector<realtime::LatencyRecord> records;
-    for (std::size_t i = 0; i < run.logs.size(); ++i) {
-      const std::string& log = run.logs[i];
-      if (!fs::exists(log)) continue;
-      std::vector<realtime::LatencyRecord> r = realtime::ReadLatencyLog(log);
-      const std::int64_t offset_ns = i < run.offsets_ns.size() ? run.offsets_ns[i] : 0;
-      for (realtime::LatencyRecord& record : r) record.t_ns -= offset_ns;
-      records.insert(records.end(), r.begin(), r.end());
-    }
-    rec.AddRecords(std::move(records));
+    rec.AddRecords(ReadLogs(run));
     rec.Finish();
     std::optional<LoopTiming> timing;
     LatencyHistogram run_lateness;
