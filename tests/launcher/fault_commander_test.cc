@@ -7,8 +7,8 @@
 
 #include <unistd.h>
 
-#include "hgv/dds/fault_messages.h"
 #include "hgv/launcher/fault_commander.h"
+#include "hgv/dds/fault_messages.h"
 
 namespace hgv::launcher {
 namespace {

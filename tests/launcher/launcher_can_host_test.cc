@@ -14,8 +14,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "hgv/config/scenario_config.h"
 #include "hgv/mil/closed_loop.h"
+#include "hgv/config/scenario_config.h"
 #include "support/launcher_harness.h"
 
 namespace hgv::test {

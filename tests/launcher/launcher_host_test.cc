@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "hgv/config/scenario_config.h"
 #include "hgv/mil/closed_loop.h"
+#include "hgv/config/scenario_config.h"
 #include "support/launcher_harness.h"
 
 namespace hgv::test {
@@ -272,9 +272,10 @@ TEST(LauncherHost, KilledParticipantEndsTheRunNamingItAndKeepsTheRecord) {
   const std::string config = dir + "/scenario.yaml";
   WriteText(config, PaperVariant(20.0, "[proposed]", BenchSection(kPlantPath)));
   pid_t victim = -1;
-  const LauncherRun r = RunLauncher(config, dir + "/out",
-                                    SignalChildAfter(dir + "/out", "hil_controller_node", SIGKILL,
-                                                     std::chrono::milliseconds(1500), &victim));
+  const LauncherRun r =
+      RunLauncher(config, dir + "/out",
+                  SignalChildAfter(dir + "/out", "hil_controller_node", SIGKILL,
+                                   std::chrono::milliseconds(1500), &victim));
   ASSERT_GT(victim, 0) << "the controller was never seen\n" << r.output;
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("participant 'controller'"), std::string::npos) << r.output;
@@ -292,9 +293,10 @@ TEST(LauncherHost, SilentParticipantEndsTheRunNamingIt) {
                     kPlantPath +
                     "  supervision:\n    heartbeat_period_s: 0.1\n    silence_timeout_s: 1.0\n")));
   pid_t victim = -1;
-  const LauncherRun r = RunLauncher(config, dir + "/out",
-                                    SignalChildAfter(dir + "/out", "hil_plant_node", SIGSTOP,
-                                                     std::chrono::milliseconds(1500), &victim));
+  const LauncherRun r =
+      RunLauncher(config, dir + "/out",
+                  SignalChildAfter(dir + "/out", "hil_plant_node", SIGSTOP,
+                                   std::chrono::milliseconds(1500), &victim));
   ASSERT_GT(victim, 0) << r.output;
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("participant 'plant' fell silent"), std::string::npos) << r.output;

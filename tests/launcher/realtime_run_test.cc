@@ -67,16 +67,11 @@ class RealtimeRun : public ::testing::Test {
 };
 nlohmann::json* RealtimeRun::plain_ = nullptr;
 
-const char* kHops[] = {"plant_publishes_measurements",
-                       "controller_receives_measurements",
-                       "controller_publishes_command",
-                       "bridge_receives_command",
-                       "can_command_sent",
-                       "servo_receives_command",
-                       "servo_sends_feedback",
-                       "bridge_receives_feedback",
-                       "bridge_publishes_feedback",
-                       "plant_receives_feedback"};
+const char* kHops[] = {"plant_publishes_measurements",    "controller_receives_measurements",
+                       "controller_publishes_command",    "bridge_receives_command",
+                       "can_command_sent",                "servo_receives_command",
+                       "servo_sends_feedback",            "bridge_receives_feedback",
+                       "bridge_publishes_feedback",       "plant_receives_feedback"};
 
 TEST_F(RealtimeRun, ReportsEveryHopAndDeadlineMissesConsistentWithItsCycles) {
   const nlohmann::json& j = *plain_;
