@@ -2,7 +2,8 @@
 // network namespace of its own that the launcher makes (bench.hosts kind netns), joined over veth
 // to the launcher's namespace, discovery through the Fast DDS Discovery Server only. Lockstep
 // there equals the model-in-the-loop runner within 1 % and is identical run to run, also when the
-// discovery server is killed mid-run; without a server nobody is discovered; every namespace is
+// discovery server is killed mid-run (then the next run's new participants find nobody); without
+// a server nobody is discovered; DDS-Security works across hosts with multicast discovery; every namespace is
 // gone after the run, also after Ctrl-C. Needs root (CTest label multihost).
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -135,16 +136,27 @@ TEST_F(Multihost, LockstepAcrossThreeNetnsHostsEqualsTheModelInTheLoopRunner) {
       << a.output;
 
   // Established participants keep their matched endpoints when the server dies: the same run
-  // again, the server killed as soon as every participant is ready, gives the same history.
-  const LauncherRun b = RunLauncher(config, dir + "/b", [&](pid_t pid) {
+  // again, the server killed as soon as every participant is ready, gives the same history; the
+  // next controller's run, whose participants are new, finds nobody.
+  const std::string config_b = dir + "/two_controllers.yaml";
+  WriteText(config_b,
+            PaperVariant(kDurationS, "[proposed, baseline]",
+                         std::regex_replace(Hosts(kServerHere), std::regex("start_timeout_s: 20"),
+                                            "start_timeout_s: 6")));
+  const LauncherRun b = RunLauncher(config_b, dir + "/b", [&](pid_t pid) {
     if (!RunStarted(dir + "/b")) return false;
     const pid_t server = FindChild(pid, "fast-discovery-server");
     return server > 0 && kill(server, SIGKILL) == 0;
   });
-  ASSERT_EQ(b.exit_code, 0) << b.output;
+  EXPECT_EQ(b.exit_code, 1) << b.output;
   EXPECT_EQ(ReadText(dir + "/a/history_proposed.csv"), ReadText(dir + "/b/history_proposed.csv"))
       << "two lockstep runs across hosts differ";
+  EXPECT_NE(b.output.find("error: baseline run: not ready within 6.000000 s: 'bridge' never "
+                          "heard; 'controller' never heard; 'plant' never heard"),
+            std::string::npos)
+      << b.output;
   const nlohmann::json jb = nlohmann::json::parse(ReadText(dir + "/b/summary.json"));
+  EXPECT_EQ(jb["controllers"]["proposed"]["bench"]["steps_recorded"], 3000);
   EXPECT_EQ(jb["controllers"]["proposed"]["bench"]["discovery_server"],
             "killed by signal 9 (Killed)");
 }
