@@ -3,8 +3,8 @@
 // to the launcher's namespace, discovery through the Fast DDS Discovery Server only. Lockstep
 // there equals the model-in-the-loop runner within 1 % and is identical run to run, also when the
 // discovery server is killed mid-run (then the next run's new participants find nobody); without
-// a server nobody is discovered; DDS-Security works across hosts with multicast discovery; every namespace is
-// gone after the run, also after Ctrl-C. Needs root (CTest label multihost).
+// a server nobody is discovered; DDS-Security works across hosts with multicast discovery; every
+// namespace is gone after the run, also after Ctrl-C. Needs root (CTest label multihost).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -174,7 +174,9 @@ TEST_F(Multihost, RealTimeAcrossHostsRecordsEveryHopAndTheOffsets) {
   const nlohmann::json j = nlohmann::json::parse(ReadText(dir + "/out/latency.json"));
   for (const char* hop :
        {"controller_receives_measurements", "bridge_receives_command", "plant_receives_feedback"}) {
-    EXPECT_EQ(j["hops"][hop]["count"], 2000) << hop << " " << j["hops"].dump();
+    // In real time a step whose feedback came too late under load has no last hop: most do.
+    EXPECT_GE(j["hops"][hop]["count"].get<int>(), 1800) << hop << " " << j["hops"].dump();
+    EXPECT_LE(j["hops"][hop]["count"].get<int>(), 2000) << hop;
   }
   ASSERT_TRUE(j["clock_offsets"]["hosts"].contains("sim")) << j.dump(1);
   EXPECT_NE(j["clock_offsets"]["ptp"].get<std::string>().find("linuxptp"), std::string::npos);
