@@ -6,6 +6,11 @@ if(NOT TARGET hil_launcher)
 endif()
 set(HGV_LAUNCHER_TEST_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
 
+# The clock offsets' arithmetic (four timestamps), no network.
+hgv_add_test(clock_offset_test LABEL unit
+  SOURCES clock_offset_test.cc
+  LIBS hgv_launcher)
+
 # The launcher's fault commander against an in-process stand-in bridge.
 hgv_add_test(fault_commander_test LABEL integration TIMEOUT 120
   SOURCES fault_commander_test.cc
@@ -13,9 +18,11 @@ hgv_add_test(fault_commander_test LABEL integration TIMEOUT 120
 target_compile_definitions(fault_commander_test PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 foreach(t launcher_host_test launcher_can_host_test launcher_persistent_servo_test
-          launcher_vcan_test realtime_run_test)
+          launcher_vcan_test realtime_run_test launcher_multihost_test)
   if(t STREQUAL launcher_vcan_test)
     set(label vcan)
+  elseif(t STREQUAL launcher_multihost_test)
+    set(label multihost)
   else()
     set(label integration)
   endif()
@@ -30,6 +37,10 @@ foreach(t launcher_host_test launcher_can_host_test launcher_persistent_servo_te
   # Building the launcher builds every participant it starts.
   add_dependencies(${t} hil_launcher)
 endforeach()
+# The multihost test also runs the bench secured (the build's keys).
+if(TARGET hgv_security_keys)
+  add_dependencies(launcher_multihost_test hgv_security_keys)
+endif()
 
 # DDS-Security through the launcher: the keys the build makes (bench/dds, hgv_security_keys).
 # Serial: the secured runs' authentication handshakes are CPU-heavy; beside the user-mode-Linux

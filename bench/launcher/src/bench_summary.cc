@@ -5,6 +5,7 @@
 
 #include "hgv/config/can_placement.h"
 #include "hgv/launcher/host_can.h"
+#include "hgv/launcher/host_network.h"
 #include "hgv/report/mil_comparison.h"
 #include "hgv/report/report.h"
 #include "run.h"
@@ -98,7 +99,8 @@ nlohmann::json FaultsApplied(const config::RunPlan& plan, const std::vector<RunS
 
 nlohmann::json WriteSummary(const config::RunPlan& plan, const SessionOptions& options,
                             const std::vector<bench::RunResult>& results,
-                            const std::vector<RunStats>& stats, double wall_s) {
+                            const std::vector<RunStats>& stats, double wall_s,
+                            const nlohmann::json& clock_offsets) {
   const bench::ScenarioConfig& config = plan.scenario;
   const bench::BenchConfig& bench = plan.bench;
   nlohmann::json j = bench::SummaryJson(config, results, bench.mode);
@@ -115,6 +117,8 @@ nlohmann::json WriteSummary(const config::RunPlan& plan, const SessionOptions& o
   j["environment"] = options.environment;
   if (!options.network_namespace.empty()) j["network_namespace"] = options.network_namespace;
   j["dds_domain_id"] = bench.dds.domain_id;
+  j["placement"] = PlacementSummary(bench);
+  if (!clock_offsets.is_null()) j["placement"]["clock_offsets"] = clock_offsets;
   // Where the scenario's faults act: the model-in-the-loop comparison applies them in the servo
   // model; the bridge applies the same eq. (14) on the command path (the same positions).
   j["fault_injection"] = can ? bench::ToString(bench.faults.injection) : "plant";
@@ -132,6 +136,7 @@ nlohmann::json WriteSummary(const config::RunPlan& plan, const SessionOptions& o
     if (!s.fault_injection.is_null()) r["fault_injection"] = s.fault_injection;
     if (!s.can.is_null()) r["can"] = s.can;
     if (!s.integrity.is_null()) r["integrity"] = s.integrity;
+    if (!s.discovery_server.is_null()) r["discovery_server"] = s.discovery_server;
     j["controllers"][bench::ToString(s.controller)]["bench"] = r;
     if (!s.error.empty()) complete = false;
   }

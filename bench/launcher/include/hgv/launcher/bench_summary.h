@@ -28,11 +28,14 @@ struct RunStats {
   // Integrity without security, per participant: samples dropped per topic and origin, the
   // origin of the start and stop each obeyed, the faults applied and who asked for them.
   nlohmann::json integrity;
+  // bench.hosts' discovery server at the end of the run: "running", or how it ended; null: none
+  nlohmann::json discovery_server;
 };
 
 // Writes <out_dir>/summary.json and returns it.
 nlohmann::json WriteSummary(const config::RunPlan& plan, const SessionOptions& options,
                             const std::vector<bench::RunResult>& results,
-                            const std::vector<RunStats>& stats, double wall_s);
+                            const std::vector<RunStats>& stats, double wall_s,
+                            const nlohmann::json& clock_offsets = nullptr);
 
 }  // namespace hgv::launcher
