@@ -134,6 +134,23 @@ std::string ExternalCanMappingPath(const std::string& out_dir) {
   return out_dir + "/can_mapping.yaml";
 }
 
+namespace {
+
+void WarnIfFaultsAreLeftToExternalServos(const bench::ScenarioConfig& config,
+                                         const bench::BenchConfig& bench) {
+  bool any_fault = false;
+  for (const auto& f : config.faults) any_fault |= f.mode != actuator::FaultMode::kNone;
+  const bool own_emulator = bench.participants.servo_emulator == bench::Launch::kLaunch &&
+                            bench.can.actuator_command.empty();
+  if (any_fault && !own_emulator &&
+      bench.faults.injection == bench::FaultInjection::kServoEmulator) {
+    std::cerr << "warning: the scenario's faults are left to the external servos (bench.faults."
+                 "injection: servo_emulator); real servos do not run them: use injection: bridge\n";
+  }
+}
+
+}  // namespace
+
 int RunSession(const config::RunPlan& plan, const SessionOptions& options) {
   const bench::ScenarioConfig& config = plan.scenario;
   const bench::BenchConfig& bench = plan.bench;
@@ -150,15 +167,7 @@ int RunSession(const config::RunPlan& plan, const SessionOptions& options) {
     std::cerr << "error: the bridge, the servo emulator or the CAN gateway was not built\n";
     return 1;
   }
-  bool any_fault = false;
-  for (const auto& f : config.faults) any_fault |= f.mode != actuator::FaultMode::kNone;
-  const bool own_emulator = bench.participants.servo_emulator == bench::Launch::kLaunch &&
-                            bench.can.actuator_command.empty();
-  if (can && any_fault && !own_emulator &&
-      bench.faults.injection == bench::FaultInjection::kServoEmulator) {
-    std::cerr << "warning: the scenario's faults are left to the external servos (bench.faults."
-                 "injection: servo_emulator); real servos do not run them: use injection: bridge\n";
-  }
+  if (can) WarnIfFaultsAreLeftToExternalServos(config, bench);
   const std::vector<ClockOffset> clocks_before = MeasureClocks(options);
   const std::unique_ptr<ChildProcess> discovery_server = StartDiscoveryServer(bench, options);
   Recorder recorder(config, bench, bench.dds.domain_id, FedBackResolution(can, plan.mapping),

@@ -4,9 +4,11 @@ Each scenario runs on a real vcan0 (vcan_run.sh chose host or user-mode Linux) a
 line 'N passed, M failed'. Processes are bounded by timeouts and always ended.
 """
 import argparse
+import ctypes
 import json
 import os
 import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -37,6 +39,12 @@ def read_candump_log(path):
         if m:
             frames.append((float(m.group(1)), int(m.group(3), 16), bytes.fromhex(m.group(4))))
     return frames
+
+
+def _die_with_parent():
+    """In the child before exec: SIGKILL when the scenario dies, even by SIGKILL (a CTest timeout
+    or an aborted sanitizer build once left a user-mode Linux guest running for 40 minutes)."""
+    ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
 
 
 class Scenario:
@@ -73,6 +81,8 @@ class Scenario:
             if p.poll() is None:
                 p.kill()
                 p.wait()
+        if not os.environ.get("HGV_VCAN_KEEP"):
+            shutil.rmtree(self.tmp, ignore_errors=True)
         print(f"scenario took {time.monotonic() - self.t0:.1f} s")
         print(f"{self.passed} passed, {self.failed} failed")
         sys.exit(0 if self.failed == 0 else 1)
@@ -108,7 +118,8 @@ class Scenario:
 
     def spawn(self, argv, ready_file=None, log=None):
         out = open(log or self.path(f"proc{len(self.procs)}.log"), "w")
-        p = subprocess.Popen(argv, stdout=out, stderr=subprocess.STDOUT)
+        p = subprocess.Popen(argv, stdout=out, stderr=subprocess.STDOUT,
+                             preexec_fn=_die_with_parent)
         self.procs.append(p)
         if ready_file:
             deadline = time.monotonic() + 20
