@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 
 #include "hgv/config/bench_config.h"
 #include "hgv/config/run_plan.h"
@@ -137,7 +138,10 @@ TEST(HostPlacement, WhatTheOtherHostsNeedOfTheBench) {
       "bench:\n  actuator_path: plant\n  hosts:\n    a: {kind: netns, participants: [plant, "
       "controller, bridge]}\n");
   EXPECT_NE(e.find("'bridge' is placed, but actuator_path plant has none"), std::string::npos) << e;
-  e = ErrorOf(std::string(kThreeHosts) + "  dds: {security: on}\n");
+  // Any existing folder passes the keys check, which comes first: the build without DDS (the CI
+  // sanitizer stage) makes no keys.
+  e = ErrorOf(std::string(kThreeHosts) + "  dds: {security: on, security_keys: " +
+              std::filesystem::temp_directory_path().string() + "}\n");
   EXPECT_NE(e.find("bench.hosts: bench.dds.security: on with a discovery_server is not supported"),
             std::string::npos)
       << e;
