@@ -59,6 +59,28 @@ TEST(WriterGuard, TheFirstParticipantOfANameHoldsItUntilItLeaves) {
   EXPECT_EQ(d.Find(Prefix(2)).kind, OriginKind::kImpostor);
 }
 
+// With security Fast DDS reports the handshake's outcome before the discovery: the directory
+// keeps both, an entry with only an outcome is no origin yet, and the exit summary shows who was
+// never authenticated (a start-up stall between two participants is then visible).
+TEST(WriterGuard, PeersShowWhoWasAuthenticatedAndWhoWasOnlyDiscovered) {
+  ParticipantDirectory d;
+  d.Authenticated(Prefix(1), true);
+  EXPECT_EQ(d.Find(Prefix(1)).kind, OriginKind::kUnknown);
+  d.Discovered(Prefix(1), "plant");
+  d.Discovered(Prefix(2), "controller");
+  d.Authenticated(Prefix(3), false);
+  EXPECT_EQ(d.Find(Prefix(1)).kind, OriginKind::kBound);
+  const nlohmann::json peers = d.Peers();
+  ASSERT_EQ(peers.size(), 3u) << peers.dump();
+  EXPECT_EQ(peers[ToString(Prefix(1))]["name"], "plant");
+  EXPECT_EQ(peers[ToString(Prefix(1))]["authenticated"], true);
+  EXPECT_TRUE(peers[ToString(Prefix(2))]["authenticated"].is_null());
+  EXPECT_EQ(peers[ToString(Prefix(3))]["authenticated"], false);
+  EXPECT_EQ(peers[ToString(Prefix(3))]["name"], "");
+  EXPECT_LE(peers[ToString(Prefix(1))]["at_s"].get<double>(),
+            peers[ToString(Prefix(2))]["at_s"].get<double>());
+}
+
 TEST(WriterGuard, ForeignWritersAreDroppedAndCountedPerOrigin) {
   ParticipantDirectory d;
   d.Discovered(Prefix(1), "controller");

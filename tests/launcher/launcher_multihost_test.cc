@@ -190,14 +190,29 @@ TEST_F(Multihost, SecuredAcrossHostsWithMulticastDiscovery) {
   std::string hosts =
       std::regex_replace(Hosts(kServerHere), std::regex("\\[discovery_server\\]"), "[]");
   hosts = std::regex_replace(hosts, std::regex("  dds:\n"), "  dds:\n    security: on\n");
+  // About 1 secured start in 50 here stalled between one pair of participants (which pair varies)
+  // for the whole start timeout; the margin shows whether such a stall heals (Fast DDS drops a
+  // participant whose lease ran out and discovers it anew) and each participant's peers (who it
+  // saw, and whether the handshake succeeded) say which side missed which.
+  hosts = std::regex_replace(hosts, std::regex("start_timeout_s: 20"), "start_timeout_s: 60");
   for (const bool secured : {false, true}) {
     const std::string config = dir + (secured ? "/secured.yaml" : "/plain.yaml");
     WriteText(config, PaperVariant(1.0, "[proposed]",
                                    secured ? hosts
                                            : std::regex_replace(hosts, std::regex("security: on"),
                                                                 "security: off")));
-    const LauncherRun r = RunLauncher(config, dir + (secured ? "/secured" : "/plain"));
-    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::string out = dir + (secured ? "/secured" : "/plain");
+    const LauncherRun r = RunLauncher(config, out);
+    std::string peers;
+    for (const char* p : {"plant", "controller", "bridge"}) {
+      const std::string report = out + "/logs/integrity_" + p + "_proposed.json";
+      if (std::filesystem::exists(report)) {
+        peers += std::string(p) + ": " +
+                 nlohmann::json::parse(ReadText(report)).value("peers", nlohmann::json()).dump() +
+                 "\n";
+      }
+    }
+    ASSERT_EQ(r.exit_code, 0) << r.output << peers;
     EXPECT_NE(r.output.find("discovery by multicast"), std::string::npos) << r.output;
   }
   EXPECT_EQ(ReadText(dir + "/plain/history_proposed.csv"),

@@ -127,6 +127,15 @@ void DdsParticipant::DiscoveryListener::on_participant_discovery(
   }
 }
 
+#if HAVE_SECURITY
+void DdsParticipant::DiscoveryListener::onParticipantAuthentication(
+    fdds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) {
+  using Status = eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::AUTHENTICATION_STATUS;
+  directory_.Authenticated(PrefixOf(info.guid.guidPrefix),
+                           info.status == Status::AUTHORIZED_PARTICIPANT);
+}
+#endif
+
 std::string DdsParticipant::WriterProfile(const std::string& topic,
                                           const std::string& profile) const {
   if (!profile.empty()) return profile;

@@ -67,7 +67,38 @@ void ParticipantDirectory::Discovered(const GuidPrefix& prefix, const std::strin
     conflicts_.push_back("'" + name + "' announced by " + ToString(prefix) + " while " +
                          ToString(it->second) + " holds it");
   }
-  names_[prefix] = {name, holds, true};
+  auto e = names_.find(prefix);
+  const int authenticated = e == names_.end() ? -1 : e->second.authenticated;
+  const double at_s = e == names_.end() ? Age() : e->second.at_s;
+  names_[prefix] = {name, holds, true, authenticated, at_s};
+}
+
+double ParticipantDirectory::Age() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - created_).count();
+}
+
+void ParticipantDirectory::Authenticated(const GuidPrefix& prefix, bool authorized) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = names_.find(prefix);
+  if (it == names_.end()) {
+    // Not discovered yet (the usual order with security): no name, so it holds none.
+    it = names_.emplace(prefix, Entry{"", false, false, -1, Age()}).first;
+  }
+  it->second.authenticated = authorized ? 1 : 0;
+}
+
+nlohmann::json ParticipantDirectory::Peers() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [prefix, e] : names_) {
+    j[ToString(prefix)] = {
+        {"name", e.name},
+        {"live", e.live},
+        {"authenticated",
+         e.authenticated < 0 ? nlohmann::json(nullptr) : nlohmann::json(e.authenticated == 1)},
+        {"at_s", e.at_s}};
+  }
+  return j;
 }
 
 void ParticipantDirectory::Removed(const GuidPrefix& prefix) {
@@ -85,7 +116,8 @@ OriginName ParticipantDirectory::Find(const GuidPrefix& prefix) const {
   OriginName o;
   std::lock_guard<std::mutex> lock(mutex_);
   auto it = names_.find(prefix);
-  if (it == names_.end()) return o;
+  // An entry with only an authentication outcome has not announced a name yet: unknown.
+  if (it == names_.end() || it->second.name.empty()) return o;
   CopyName(it->second.name, o.name);
   o.kind = it->second.held ? OriginKind::kBound : OriginKind::kImpostor;
   return o;

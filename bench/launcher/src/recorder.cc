@@ -47,6 +47,7 @@ nlohmann::json Recorder::IntegrityReport() const {
   j["dropped"] = participant_.ledger().Report();
   j["dropped_total"] = participant_.ledger().dropped();
   j["name_conflicts"] = participant_.directory().Conflicts();
+  j["peers"] = participant_.directory().Peers();
   return j;
 }
 

@@ -75,6 +75,7 @@ nlohmann::json BenchNode::IntegrityReport() const {
   // here.
   j["resends"] = resends_;
   j["name_conflicts"] = participant_->directory().Conflicts();
+  j["peers"] = participant_->directory().Peers();
   return j;
 }
 

@@ -87,6 +87,11 @@ class DdsParticipant {
     void on_participant_discovery(
         eprosima::fastdds::dds::DomainParticipant*,
         eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
+#if HAVE_SECURITY
+    void onParticipantAuthentication(
+        eprosima::fastdds::dds::DomainParticipant*,
+        eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override;
+#endif
 
    private:
     ParticipantDirectory& directory_;

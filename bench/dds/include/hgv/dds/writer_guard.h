@@ -14,6 +14,7 @@
 // prefix, is only kept out by DDS-Security (bench.dds.security: on).
 
 #include <array>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <map>
@@ -78,13 +79,24 @@ class ParticipantDirectory {
   bool Holder(const std::string& name, GuidPrefix& prefix) const;
   // Whether a live participant announced `name` from process `pid` (PrefixProcessId).
   bool AnnouncedBy(const std::string& name, std::uint16_t pid) const;
+  // With DDS-Security: the outcome of the authentication handshake with a remote participant
+  // (Fast DDS reports it before, and only if authorised, its discovery).
+  void Authenticated(const GuidPrefix& prefix, bool authorized);
+  // Every participant seen, for the exit summary: {"<prefix>": {"name", "live", "authenticated",
+  // "at_s"}} ("at_s": seconds after this directory was made, when it was first seen). A pair
+  // that stalls at the start shows here which side never saw (or never authenticated) the other.
+  nlohmann::json Peers() const;
 
  private:
   struct Entry {
     std::string name;
-    bool held = false;  // it held its name when it announced it
-    bool live = true;   // not removed (yet)
+    bool held = false;       // it held its name when it announced it
+    bool live = true;        // not removed (yet)
+    int authenticated = -1;  // -1 no handshake reported, 0 refused, 1 authorised
+    double at_s = 0.0;
   };
+  double Age() const;
+  const std::chrono::steady_clock::time_point created_ = std::chrono::steady_clock::now();
   mutable std::mutex mutex_;
   std::map<GuidPrefix, Entry> names_;        // every participant discovered, also those gone
   std::map<std::string, GuidPrefix> bound_;  // name -> the live participant that holds it
