@@ -57,6 +57,8 @@ TEST(BenchConfig, ValuesAreRead) {
   EXPECT_EQ(b.participants.servo_emulator, Launch::kExternal);
   EXPECT_EQ(b.participants.plant, Launch::kLaunch);
   EXPECT_DOUBLE_EQ(b.supervision.silence_timeout_s, 2.5);
+  EXPECT_EQ(b.supervision.start_attempts, 2);  // the default
+  EXPECT_EQ(Parse("bench:\n  supervision: {start_attempts: 3}\n").supervision.start_attempts, 3);
   EXPECT_EQ(b.record.batch_steps, 10);
 }
 
@@ -91,6 +93,10 @@ TEST(BenchConfig, ErrorsNameTheKeyPathAndLine) {
   EXPECT_NE(e.find("bench.supervision.silence_timeout_s: must exceed two heartbeat periods"),
             std::string::npos)
       << e;
+  e = ErrorOf("bench:\n  supervision: {start_attempts: 0}\n");
+  EXPECT_NE(e.find("bench.supervision.start_attempts"), std::string::npos) << e;
+  e = ErrorOf("bench:\n  supervision: {start_attempts: 1.5}\n");
+  EXPECT_NE(e.find("bench.supervision.start_attempts"), std::string::npos) << e;
   e = ErrorOf("bench: 3\n");
   EXPECT_NE(e.find("bench: must be a mapping"), std::string::npos) << e;
 }

@@ -107,6 +107,7 @@ void ExpectBench(const bench::BenchConfig& a, const bench::BenchConfig& b) {
   EXPECT_EQ(a.supervision.heartbeat_period_s, b.supervision.heartbeat_period_s);
   EXPECT_EQ(a.supervision.silence_timeout_s, b.supervision.silence_timeout_s);
   EXPECT_EQ(a.supervision.start_timeout_s, b.supervision.start_timeout_s);
+  EXPECT_EQ(a.supervision.start_attempts, b.supervision.start_attempts);
   EXPECT_EQ(a.supervision.step_timeout_s, b.supervision.step_timeout_s);
   EXPECT_EQ(a.supervision.resend_period_s, b.supervision.resend_period_s);
   EXPECT_EQ(a.record.history_period_s, b.record.history_period_s);
@@ -240,6 +241,7 @@ TEST(RunPlan, BenchSectionHasEveryKey) {
                                     "supervision.heartbeat_period_s",
                                     "supervision.silence_timeout_s",
                                     "supervision.start_timeout_s",
+                                    "supervision.start_attempts",
                                     "supervision.step_timeout_s",
                                     "supervision.resend_period_s",
                                     "record.history_period_s",

@@ -18,7 +18,8 @@ hgv_add_test(fault_commander_test LABEL integration TIMEOUT 120
 target_compile_definitions(fault_commander_test PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 foreach(t launcher_host_test launcher_can_host_test launcher_persistent_servo_test
-          launcher_vcan_test realtime_run_test launcher_multihost_test)
+          launcher_vcan_test realtime_run_test launcher_multihost_test
+          launcher_start_retry_test)
   if(t STREQUAL launcher_vcan_test)
     set(label vcan)
   elseif(t STREQUAL launcher_multihost_test)

@@ -190,11 +190,10 @@ TEST_F(Multihost, SecuredAcrossHostsWithMulticastDiscovery) {
   std::string hosts =
       std::regex_replace(Hosts(kServerHere), std::regex("\\[discovery_server\\]"), "[]");
   hosts = std::regex_replace(hosts, std::regex("  dds:\n"), "  dds:\n    security: on\n");
-  // About 1 secured start in 50 here stalled between one pair of participants (which pair varies)
-  // for the whole start timeout; the margin shows whether such a stall heals (Fast DDS drops a
-  // participant whose lease ran out and discovers it anew) and each participant's peers (who it
-  // saw, and whether the handshake succeeded) say which side missed which.
-  hosts = std::regex_replace(hosts, std::regex("start_timeout_s: 20"), "start_timeout_s: 60");
+  // About 1 secured start in 50 here stalled between one pair of participants (which pair varies,
+  // Fast DDS 2.9.1's handshake left pending): the launcher then starts again
+  // (supervision.start_attempts). If even that fails, each participant's peers (who it saw, and
+  // whether the handshake succeeded) are printed.
   for (const bool secured : {false, true}) {
     const std::string config = dir + (secured ? "/secured.yaml" : "/plain.yaml");
     WriteText(config, PaperVariant(1.0, "[proposed]",

@@ -121,6 +121,7 @@ void ReadSupervision(YamlReader sup, BenchConfig::Supervision& s) {
   s.heartbeat_period_s = sup.NumberIn("heartbeat_period_s", 0.5, 0.01, 10.0);
   s.silence_timeout_s = sup.NumberIn("silence_timeout_s", 30.0, 0.1, 600.0);
   s.start_timeout_s = sup.NumberIn("start_timeout_s", 120.0, 1.0, 3600.0);
+  s.start_attempts = static_cast<int>(sup.IntegerIn("start_attempts", 2, 1, 5));
   s.step_timeout_s = sup.NumberIn("step_timeout_s", 60.0, 0.1, 3600.0);
   s.resend_period_s = sup.NumberIn("resend_period_s", 1.0, 0.01, 600.0);
   if (s.silence_timeout_s <= 2.0 * s.heartbeat_period_s) {

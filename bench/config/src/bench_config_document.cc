@@ -74,6 +74,7 @@ YAML::Node BenchConfigDocument(const BenchConfig& b) {
   sup["heartbeat_period_s"] = b.supervision.heartbeat_period_s;
   sup["silence_timeout_s"] = b.supervision.silence_timeout_s;
   sup["start_timeout_s"] = b.supervision.start_timeout_s;
+  sup["start_attempts"] = b.supervision.start_attempts;
   sup["step_timeout_s"] = b.supervision.step_timeout_s;
   sup["resend_period_s"] = b.supervision.resend_period_s;
   n["record"]["history_period_s"] = b.record.history_period_s;

@@ -127,6 +127,8 @@ nlohmann::json WriteSummary(const config::RunPlan& plan, const SessionOptions& o
   for (const auto& s : stats) {
     nlohmann::json r;
     r["ready_s"] = s.ready_s;
+    r["start_attempts"] = s.start_attempts;
+    r["stalled_starts"] = s.stalled_starts;
     r["run_s"] = s.run_s;
     r["steps_recorded"] = s.steps;
     r["wall_s_per_step"] = s.steps > 0 ? s.run_s / s.steps : 0.0;

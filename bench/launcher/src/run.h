@@ -61,6 +61,8 @@ class Run {
   nlohmann::json ReadIntegrityReports(const std::string& tag) const;
   std::string InjectFaults(std::uint32_t run_id, RunStats& stats);
   // Supervision (supervisor.cc): each returns "" when all is well, else what went wrong.
+  std::string StartAll(std::uint32_t run_id, bench::ControllerKind kind, RunStats& stats);
+  void KeepLogsOfStart(const std::string& tag, int attempt) const;
   std::string WaitReady(Clock::time_point t0);
   bool AllReady() const;
   std::string StartFailure();
@@ -79,7 +81,12 @@ class Run {
   std::vector<Participant> parts_;
   std::unique_ptr<CanGuest> guest_;  // split placement: this run's CAN side
   bool interrupted_ = false;
+  bool start_stalled_ = false;  // the last WaitReady ran into the start timeout
 };
+
+// A start tried again runs under run id + this stride (per attempt): ids of the first start never
+// collide with a later controller's.
+inline constexpr std::uint32_t kRetryRunIdStride = 1000;
 
 // The control steps of the scenario: what a run is asked for, and what an incomplete one missed.
 std::uint64_t PlannedSteps(const bench::ScenarioConfig& config);

@@ -1,7 +1,9 @@
 #include "hgv/launcher/session.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <vector>
@@ -27,18 +29,69 @@ std::uint64_t PlannedSteps(const bench::ScenarioConfig& config) {
   return static_cast<std::uint64_t>(std::lround(config.duration_s / config.steps.control_period_s));
 }
 
+// Processes started, discovered, matched and ready, in at most supervision.start_attempts
+// starts. Only a stall is tried again (nobody failed, died or refused a QoS: someone just never
+// got ready), and only when the launcher started every DDS participant itself. Why: with
+// DDS-Security, Fast DDS 2.9.1 now and then (3 in about 150 starts across namespaces here)
+// leaves one pair's authentication handshake pending for good: both discovered each other, and
+// neither is authorised nor refused (the participants' "peers" in their integrity reports show
+// it). Fresh processes get fresh GUIDs and a fresh handshake. Each attempt has its own run id, so
+// that the stop sent to the first (transient-local) cannot stop the next.
+std::string Run::StartAll(std::uint32_t run_id, bench::ControllerKind kind, RunStats& stats) {
+  const std::string tag = bench::ToString(kind);
+  std::string error;
+  for (int attempt = 1;; ++attempt) {
+    const std::uint32_t id = run_id + kRetryRunIdStride * static_cast<std::uint32_t>(attempt - 1);
+    recorder_.BeginRun(id, kind, PlannedSteps(config_));
+    const auto t0 = Clock::now();
+    error.clear();
+    start_stalled_ = false;
+    try {
+      Start(id, tag);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    if (error.empty()) error = WaitReady(t0);
+    stats.start_attempts = attempt;
+    const bool all_ours = std::all_of(parts_.begin(), parts_.end(), [](const Participant& p) {
+      return !p.dds || p.process != nullptr;
+    });
+    if (error.empty() || !start_stalled_ || !all_ours ||
+        attempt >= bench_.supervision.start_attempts) {
+      break;
+    }
+    std::cerr << "warning: " << tag << " run: start " << attempt << " of "
+              << bench_.supervision.start_attempts << " stalled (" << error
+              << "); starting every participant again\n"
+              << std::flush;
+    stats.stalled_starts.push_back(error);
+    StopAll(true);
+    parts_.clear();
+    KeepLogsOfStart(tag, attempt);
+  }
+  return error;
+}
+
+// The next start writes the same log files: this one's go to logs/<tag>_start<N>/, whole.
+void Run::KeepLogsOfStart(const std::string& tag, int attempt) const {
+  namespace fs = std::filesystem;
+  const fs::path logs = fs::path(options_.out_dir) / "logs";
+  const fs::path kept = logs / (tag + "_start" + std::to_string(attempt));
+  std::error_code ec;
+  fs::create_directories(kept, ec);
+  for (const auto& entry : fs::directory_iterator(logs, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file() && name.find("_" + tag + ".") != std::string::npos) {
+      fs::rename(entry.path(), kept / name, ec);
+    }
+  }
+}
+
 std::string Run::Execute(std::uint32_t run_id, bench::ControllerKind kind, RunStats& stats) {
   const std::string tag = bench::ToString(kind);
-  recorder_.BeginRun(run_id, kind, PlannedSteps(config_));
   const auto t0 = Clock::now();
-  std::string error;
-  try {
-    Start(run_id, tag);
-  } catch (const std::exception& e) {
-    error = e.what();
-  }
-  if (error.empty()) error = WaitReady(t0);
-  if (error.empty() && faults_ != nullptr) error = InjectFaults(run_id, stats);
+  std::string error = StartAll(run_id, kind, stats);
+  if (error.empty() && faults_ != nullptr) error = InjectFaults(recorder_.run_id(), stats);
   stats.ready_s = Seconds(Clock::now() - t0);
 
   const std::uint64_t steps = PlannedSteps(config_);

@@ -99,7 +99,10 @@ std::string Run::WaitReady(Clock::time_point t0) {
     if (AllReady()) return "";
     if (StopRequested()) return "interrupted before the start";
     std::string error = StartFailure();
-    if (error.empty() && Clock::now() > deadline) error = NotReadyReport();
+    if (error.empty() && Clock::now() > deadline) {
+      start_stalled_ = true;
+      error = NotReadyReport();
+    }
     if (!error.empty()) return error;
     recorder_.wakeup().WaitFor(std::chrono::milliseconds(50), [] { return false; });
   }

@@ -103,6 +103,10 @@ struct BenchConfig {
     // guest on a loaded host can starve a process for seconds.
     double silence_timeout_s = 30.0;
     double start_timeout_s = 120.0;  // processes up, discovered, matched and ready
+    // A start that stalled (nobody failed or died, someone never got ready) is tried again with
+    // fresh processes this many times in all: with DDS-Security, Fast DDS 2.9.1 now and then
+    // leaves one pair's authentication handshake pending for good (see session.cc).
+    int start_attempts = 2;
     double step_timeout_s = 60.0;    // lockstep made no progress for this long
     double resend_period_s = 1.0;    // a lockstep sample unanswered this long is sent again
   } supervision;

@@ -18,6 +18,8 @@ namespace hgv::launcher {
 struct RunStats {
   bench::ControllerKind controller = bench::ControllerKind::kProposed;
   double ready_s = 0.0;  // processes started to all matched and ready
+  int start_attempts = 1;  // starts it took (supervision.start_attempts)
+  std::vector<std::string> stalled_starts;  // why each start before the last one was given up
   double run_s = 0.0;    // start command to the last step recorded
   std::uint64_t steps = 0;
   std::uint64_t deadline_misses = 0;

@@ -57,6 +57,7 @@ class Recorder {
 
   // Steps joined so far (both the plant's true state and the controller's estimate arrived).
   std::uint64_t steps_recorded() const { return joined_; }
+  std::uint32_t run_id() const { return run_id_; }  // of the run begun last (BeginRun)
   // The plant reported its end of run and every step before it is joined.
   bool complete() const { return end_seen_ && joined_ >= end_step_; }
   // The plant said its state left the envelope: the controller waits for a measurement that will
