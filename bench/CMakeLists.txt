@@ -7,6 +7,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_subdirectory(config)    # hgv_config: the one YAML reader and every loader
 add_subdirectory(loop)      # hgv_loop: the closed loop's steps, record and metrics
 add_subdirectory(realtime)  # hgv_realtime: scheduler, process set-up, latency log and figures
+add_subdirectory(link)      # hgv_link + hgv_link_emulator: the delaying link of netns hosts
 add_subdirectory(mil)       # hgv_mil: the model-in-the-loop runner and Monte Carlo
 add_subdirectory(report)    # hgv_report: summary, histories, tables, figures, latency.json
 if(HGV_BUILD_DDS)

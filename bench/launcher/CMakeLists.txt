@@ -16,12 +16,13 @@ add_library(hgv_launcher
   src/run_namespace.cc
   src/host_can.cc
   src/host_network.cc
+  src/link_emulator_process.cc
   src/clock_offset.cc
   src/launcher_app.cc)
 target_include_directories(hgv_launcher PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(hgv_launcher PUBLIC hgv_config hgv_report hgv_dds hgv_node hgv_can_protocol
-                                          hgv_can_bus_factory
+                                          hgv_can_bus_factory hgv_link
                                    PRIVATE hgv_servo_emulator_core hgv_warnings)
 set(HGV_BRIDGE_EXE "")
 if(TARGET hil_dds_bridge)
@@ -42,12 +43,13 @@ target_compile_definitions(hgv_launcher PRIVATE
   HGV_SERVO_EMULATOR_EXE="${HGV_EMULATOR_EXE}"
   HGV_GATEWAY_EXE="${HGV_GATEWAY_EXE}"
   HGV_LAUNCHER_EXE="$<TARGET_FILE:hil_launcher>"
+  HGV_LINK_EMULATOR_EXE="$<TARGET_FILE:hgv_link_emulator>"
   HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(hil_launcher launcher_main.cc)
 target_link_libraries(hil_launcher PRIVATE hgv_launcher CLI11::CLI11 hgv_warnings)
 # The launcher starts these: building it builds them (./bench/hil run builds only this).
-add_dependencies(hil_launcher hil_plant_node hil_controller_node)
+add_dependencies(hil_launcher hil_plant_node hil_controller_node hgv_link_emulator)
 if(TARGET hil_dds_bridge)
   add_dependencies(hil_launcher hil_dds_bridge hgv_servo_emulator hgv_can_gateway)
 endif()

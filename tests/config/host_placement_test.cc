@@ -44,7 +44,8 @@ const char* kThreeHosts =
     "  hosts:\n"
     "    lab: {kind: local, participants: [discovery_server]}\n"
     "    sim: {kind: netns, netem: {delay_ms: 0.2}, participants: [plant]}\n"
-    "    fc: {kind: netns, participants: [controller]}\n"
+    "    fc: {kind: netns, netem: {delay_ms: 0.5, loss_pct: 1, shaper: tc-netem}, "
+    "participants: [controller]}\n"
     "    rig: {kind: netns, participants: [bridge, servo_emulator]}\n";
 
 TEST(HostPlacement, WithoutTheSectionEverythingIsOnTheLaunchersHost) {
@@ -66,6 +67,13 @@ TEST(HostPlacement, NetnsHostsGetTheirAddressesInTheOrderWritten) {
   EXPECT_EQ(b.hosts.HostOf("controller")->address, "198.51.100.11");
   EXPECT_EQ(b.hosts.HostOf("servo_emulator")->address, "198.51.100.12");
   EXPECT_DOUBLE_EQ(b.hosts.HostOf("plant")->netem.delay_ms, 0.2);
+  // The bench's own emulator unless tc-netem is asked for; a host without netem is not shaped.
+  EXPECT_EQ(b.hosts.HostOf("plant")->netem.shaper, HostConfig::Shaper::kEmulator);
+  EXPECT_TRUE(b.hosts.HostOf("plant")->netem.emulated());
+  EXPECT_EQ(b.hosts.HostOf("controller")->netem.shaper, HostConfig::Shaper::kTcNetem);
+  EXPECT_DOUBLE_EQ(b.hosts.HostOf("controller")->netem.loss_pct, 1.0);
+  EXPECT_FALSE(b.hosts.HostOf("controller")->netem.emulated());
+  EXPECT_FALSE(b.hosts.HostOf("bridge")->netem.any());
   EXPECT_EQ(AddressOf(b.hosts, "discovery_server"), "198.51.100.1");
   EXPECT_EQ(b.hosts.HostOf("discovery_server")->kind, HostKind::kLocal);
 }
@@ -128,6 +136,17 @@ TEST(HostPlacement, WhatTheOtherHostsNeedOfTheBench) {
       "controller, bridge, servo_emulator]}\n");
   EXPECT_NE(e.find("bench.hosts.a.netem: only a netns host's link"), std::string::npos) << e;
   e = ErrorOf(
+      "bench:\n  can: {backend: cannelloni}\n  hosts:\n"
+      "    a: {kind: local, participants: [plant, controller]}\n"
+      "    b: {kind: netns, participants: [bridge, servo_emulator],\n"
+      "        netem: {delay_ms: 1, shaper: hardware}}\n");
+  // File and line of the key, then the key and what is allowed.
+  EXPECT_NE(e.find(".yaml:"), std::string::npos) << e;
+  EXPECT_NE(e.find(": bench.hosts.b.netem.shaper: must be one of: emulator, tc-netem (got "
+                   "'hardware')"),
+            std::string::npos)
+      << e;
+  e = ErrorOf(
       "bench:\n  hosts:\n    a: {kind: netns, address: 10.0.0.1, participants: [plant, "
       "controller, bridge, servo_emulator]}\n");
   EXPECT_NE(e.find("bench.hosts.a.address: a netns host's address is decided by the launcher "
@@ -174,6 +193,8 @@ TEST(HostPlacement, ThePlanStatesThePlacementAndReadsItBack) {
     EXPECT_EQ(a.kind, b.kind);
     EXPECT_EQ(a.address, b.address);
     EXPECT_EQ(a.netem.delay_ms, b.netem.delay_ms);
+    EXPECT_EQ(a.netem.loss_pct, b.netem.loss_pct);
+    EXPECT_EQ(a.netem.shaper, b.netem.shaper);
     EXPECT_EQ(a.participants, b.participants);
   }
 }

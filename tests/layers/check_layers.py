@@ -21,6 +21,7 @@ FOLDERS = [
     ("bench/loop/", "loop"),
     ("bench/dds/", "dds"),
     ("bench/realtime/", "realtime"),
+    ("bench/link/", "link"),
     ("bench/mil/", "mil"),
     ("bench/report/", "report"),
     ("bench/node/", "node"),
@@ -33,7 +34,7 @@ FOLDERS = [
 PREFIXES = {
     "units.h": "units", "name_table.h": "units", "plant": "plant", "controller": "controller", "actuator": "actuator",
     "can": "can", "msg": "msg", "config": "config", "loop": "loop", "dds": "dds",
-    "realtime": "realtime", "mil": "mil", "report": "report", "node": "node",
+    "realtime": "realtime", "link": "link", "mil": "mil", "report": "report", "node": "node",
     "launcher": "launcher",
 }
 
@@ -50,13 +51,15 @@ ALLOWED = {
     "loop": PURE,
     "dds": {"units", "msg", "actuator"},
     "realtime": {"units"},
+    "link": {"units", "realtime"},
     "mil": PURE | {"config", "loop"},
     "report": PURE | {"config", "loop", "mil", "realtime"},
     "node": PURE | {"msg", "dds", "config", "realtime", "loop"},
     "processes": PURE | {"msg", "can", "dds", "config", "realtime", "loop", "node"},
-    "launcher": PURE | {"msg", "can", "dds", "config", "realtime", "loop", "mil", "report", "node"},
-    "tools": PURE | {"msg", "can", "dds", "config", "realtime", "loop", "mil", "report", "node",
-                     "launcher"},
+    "launcher": PURE | {"msg", "can", "dds", "config", "realtime", "link", "loop", "mil", "report",
+                         "node"},
+    "tools": PURE | {"msg", "can", "dds", "config", "realtime", "link", "loop", "mil", "report",
+                     "node", "launcher"},
 }
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+"hgv/([A-Za-z0-9_.]+)')

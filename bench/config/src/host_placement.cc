@@ -20,6 +20,8 @@ using config::YamlReader;
 
 const EnumTable<HostKind> kHostKinds{
     {HostKind::kLocal, "local"}, {HostKind::kNetns, "netns"}, {HostKind::kRemote, "remote"}};
+const EnumTable<HostConfig::Shaper> kShapers{{HostConfig::Shaper::kEmulator, "emulator"},
+                                             {HostConfig::Shaper::kTcNetem, "tc-netem"}};
 const char* const kPlaceable[] = {"plant", "controller", "bridge", "servo_emulator",
                                   "discovery_server"};
 
@@ -68,6 +70,7 @@ void ReadNetem(YamlReader& host, HostConfig& h) {
   YamlReader netem = host.Map("netem");
   h.netem.delay_ms = netem.NumberIn("delay_ms", 0.0, 0.0, 1000.0);
   h.netem.loss_pct = netem.NumberIn("loss_pct", 0.0, 0.0, 100.0);
+  h.netem.shaper = netem.Enum("shaper", kShapers, HostConfig::Shaper::kEmulator);
   netem.Finish();
   if (h.netem.any() && h.kind != HostKind::kNetns) {
     host.Fail("netem", "only a netns host's link is the launcher's to shape");
@@ -178,6 +181,7 @@ YAML::Node HostsDocument(const HostsConfig& hosts) {
     host["address"] = h.address;
     host["netem"]["delay_ms"] = h.netem.delay_ms;
     host["netem"]["loss_pct"] = h.netem.loss_pct;
+    host["netem"]["shaper"] = ToString(h.netem.shaper);
     YAML::Node list(YAML::NodeType::Sequence);
     for (const std::string& p : h.participants) list.push_back(p);
     host["participants"] = list;
@@ -225,6 +229,10 @@ std::string AddressOf(const HostsConfig& hosts, const std::string& participant) 
 
 const char* ToString(HostKind kind) {
   return kHostKinds.Name(kind);
+}
+
+const char* ToString(HostConfig::Shaper shaper) {
+  return kShapers.Name(shaper);
 }
 
 }  // namespace hgv::bench

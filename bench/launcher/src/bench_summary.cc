@@ -100,7 +100,7 @@ nlohmann::json FaultsApplied(const config::RunPlan& plan, const std::vector<RunS
 nlohmann::json WriteSummary(const config::RunPlan& plan, const SessionOptions& options,
                             const std::vector<bench::RunResult>& results,
                             const std::vector<RunStats>& stats, double wall_s,
-                            const nlohmann::json& clock_offsets) {
+                            const nlohmann::json& clock_offsets, const nlohmann::json& links) {
   const bench::ScenarioConfig& config = plan.scenario;
   const bench::BenchConfig& bench = plan.bench;
   nlohmann::json j = bench::SummaryJson(config, results, bench.mode);
@@ -119,6 +119,7 @@ nlohmann::json WriteSummary(const config::RunPlan& plan, const SessionOptions& o
   j["dds_domain_id"] = bench.dds.domain_id;
   j["placement"] = PlacementSummary(bench);
   if (!clock_offsets.is_null()) j["placement"]["clock_offsets"] = clock_offsets;
+  if (!links.is_null()) j["placement"]["links"] = links;
   // Where the scenario's faults act: the model-in-the-loop comparison applies them in the servo
   // model; the bridge applies the same eq. (14) on the command path (the same positions).
   j["fault_injection"] = can ? bench::ToString(bench.faults.injection) : "plant";

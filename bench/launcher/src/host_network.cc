@@ -119,7 +119,8 @@ nlohmann::json PlacementSummary(const bench::BenchConfig& bench) {
                             {"address", bench::AddressOf(bench.hosts, p)}};
     if (h && h->netem.any()) {
       j["participants"][p]["netem"] = {{"delay_ms", h->netem.delay_ms},
-                                       {"loss_pct", h->netem.loss_pct}};
+                                       {"loss_pct", h->netem.loss_pct},
+                                       {"shaper", bench::ToString(h->netem.shaper)}};
     }
   }
   j["launcher"] = {{"address", bench::LauncherHostAddress(bench.hosts)}};
@@ -154,7 +155,8 @@ std::string DescribePlacement(const bench::BenchConfig& bench) {
          (address.empty() ? std::string() : ", " + address);
     if (h.netem.any()) {
       s += ", netem delay " + std::to_string(h.netem.delay_ms) + " ms loss " +
-           std::to_string(h.netem.loss_pct) + " %";
+           std::to_string(h.netem.loss_pct) + " % by " +
+           (h.netem.emulated() ? "the bench link emulator" : "tc netem");
     }
     s += "):";
     for (const std::string& p : h.participants) s += " " + p;
@@ -168,6 +170,28 @@ std::string DescribePlacement(const bench::BenchConfig& bench) {
                     " only (for other DDS programs: ROS_DISCOVERY_SERVER=" + locator + ")"
               : std::string("by multicast")) +
          "\n";
+}
+
+std::string DescribeLinks(const nlohmann::json& links) {
+  if (!links.is_object()) return "";
+  std::ostringstream s;
+  for (const auto& [host, l] : links.items()) {
+    if (host == "link_emulator") continue;
+    s << "link of " << host << ": delay " << l.value("delay_ms", 0.0) << " ms, loss "
+      << l.value("loss_pct", 0.0) << " % by " << l.value("applied_by", std::string("?"));
+    if (l.contains("frames_in")) {
+      s << ": " << l["frames_in"] << " frames sent, " << l["dropped_loss"] << " lost, "
+        << l["dropped_overflow"] << " overflowed; released late by p50 "
+        << l["lateness_us"]["p50"] << " us, p99 " << l["lateness_us"]["p99"] << " us, max "
+        << l["lateness_us"]["max"] << " us";
+    }
+    s << "\n";
+  }
+  if (links.contains("link_emulator")) {
+    s << "link emulator: " << links["link_emulator"].value("scheduling", std::string("?")) << "; "
+      << links["link_emulator"].value("exit", std::string()) << "\n";
+  }
+  return s.str();
 }
 
 }  // namespace hgv::launcher

@@ -115,8 +115,15 @@ int LauncherApp::Run() {
     std::unique_ptr<HostNamespaces> hosts;
     if (plan_.bench.hosts.any_netns()) {
       EnterLauncherNetworkNamespace();  // before any participant, like the split placement's
-      hosts =
-          std::make_unique<HostNamespaces>(plan_.bench.hosts, plan_.bench.hosts.discovery_server());
+      const bench::RealtimeConfig& rt = plan_.bench.realtime;
+      const LinkSettings links{
+          options_.out, plan_.scenario.seed,
+          LinkEmulatorPriority(plan_.bench.realtime_mode(),
+                               {rt.plant.fifo_priority, rt.controller.fifo_priority,
+                                rt.bridge.fifo_priority, rt.servo_emulator.fifo_priority})};
+      hosts = std::make_unique<HostNamespaces>(plan_.bench.hosts,
+                                               plan_.bench.hosts.discovery_server(), links);
+      session.hosts = hosts.get();
       session.network_namespace = CurrentNetworkNamespace();
       for (const bench::HostConfig& h : plan_.bench.hosts.hosts) {
         if (!hosts->Path(h.name).empty()) session.host_netns[h.name] = hosts->Path(h.name);

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <vector>
 
 #include "hgv/config/can_placement.h"
 
@@ -67,7 +68,8 @@ void EnterRunNetworkNamespace() {
   Ip("route add " + std::string(config::kSplitGuestAddress) + "/32 dev " + tap + " src " + host);
 }
 
-HostNamespaces::HostNamespaces(const bench::HostsConfig& hosts, bool block_multicast) {
+HostNamespaces::HostNamespaces(const bench::HostsConfig& hosts, bool block_multicast,
+                               const LinkSettings& links) {
   const std::string hub = "hgvhub0";
   Ip("link add " + hub + " type bridge forward_delay 0", "bench.hosts");
   Ip("addr add " + std::string(bench::kNetnsHubAddress) + "/" +
@@ -75,14 +77,32 @@ HostNamespaces::HostNamespaces(const bench::HostsConfig& hosts, bool block_multi
      "bench.hosts");
   if (block_multicast) Ip("link set " + hub + " multicast off", "bench.hosts");
   Ip("link set " + hub + " up", "bench.hosts");
+  // First every namespace and its link's two ends (a veth pair, or the emulator's TAP pair,
+  // which needs every holder), then the addresses.
+  std::vector<link::LinkSpec> emulated;
   int index = 0;
   for (const bench::HostConfig& h : hosts.hosts) {
-    if (h.kind == bench::HostKind::kNetns) AddHost(h, index++, block_multicast);
+    if (h.kind != bench::HostKind::kNetns) continue;
+    const std::string hub_end = "hgvh" + std::to_string(index++);
+    const pid_t pid = AddHolder(h);
+    if (h.netem.emulated()) {
+      emulated.push_back({h.name, pid, hub_end, h.netem.delay_ms / 1e3, h.netem.loss_pct});
+    } else {
+      Ip("link add " + hub_end + " type veth peer name eth0 netns " + std::to_string(pid),
+         "bench.hosts." + h.name);
+    }
+  }
+  if (!emulated.empty()) emulator_ = std::make_unique<LinkEmulatorProcess>(emulated, links);
+  index = 0;
+  for (const bench::HostConfig& h : hosts.hosts) {
+    if (h.kind == bench::HostKind::kNetns) {
+      ConfigureHost(h, "hgvh" + std::to_string(index++), block_multicast);
+    }
   }
 }
 
 // The holder: a child that only holds its new namespace until it is killed (or the launcher dies).
-void HostNamespaces::AddHost(const bench::HostConfig& host, int index, bool block_multicast) {
+pid_t HostNamespaces::AddHolder(const bench::HostConfig& host) {
   int ready[2];
   if (pipe(ready) != 0)
     throw std::runtime_error("bench.hosts: pipe: " + std::string(strerror(errno)));
@@ -97,35 +117,65 @@ void HostNamespaces::AddHost(const bench::HostConfig& host, int index, bool bloc
     while (true) pause();
   }
   holders_[host.name] = pid;
+  shaping_[host.name] = host.netem;
   close(ready[1]);
   char ok = 0;
   const bool got = read(ready[0], &ok, 1) == 1;
   close(ready[0]);
+  if (!got || ok != 1) {
+    throw std::runtime_error("bench.hosts." + host.name + ": cannot make its network namespace");
+  }
+  return pid;
+}
+
+void HostNamespaces::ConfigureHost(const bench::HostConfig& host, const std::string& hub_end,
+                                   bool block_multicast) {
   const std::string what = "bench.hosts." + host.name;
-  if (!got || ok != 1) throw std::runtime_error(what + ": cannot make its network namespace");
-  const std::string veth = "hgvh" + std::to_string(index);
   const std::string in = "nsenter --net=" + Path(host.name) + " ";
-  Ip("link add " + veth + " type veth peer name eth0 netns " + std::to_string(pid), what);
-  Ip("link set " + veth + " master hgvhub0", what);
-  if (block_multicast) Ip("link set " + veth + " multicast off", what);
-  Ip("link set " + veth + " up", what);
+  Ip("link set " + hub_end + " master hgvhub0", what);
+  if (block_multicast) Ip("link set " + hub_end + " multicast off", what);
+  Ip("link set " + hub_end + " up", what);
   Ip("link set lo up", what, in);
   Ip("addr add " + host.address + "/" + std::to_string(bench::kNetnsPrefixLength) + " dev eth0",
      what, in);
   if (block_multicast) Ip("link set eth0 multicast off", what, in);
   Ip("link set eth0 up", what, in);
-  if (!host.netem.any()) return;
+  if (!host.netem.any() || host.netem.emulated()) return;
   const std::string tc = in + "tc qdisc add dev eth0 root netem delay " +
                          std::to_string(host.netem.delay_ms) + "ms loss " +
                          std::to_string(host.netem.loss_pct) + "%";
   if (std::system((tc + " 2>&1").c_str()) != 0) {
     throw std::runtime_error(what + ".netem: '" + tc.substr(in.size()) +
                              "' failed (a kernel without sch_netem answers 'Specified qdisc "
-                             "kind is unknown'); nothing was started");
+                             "kind is unknown'; netem.shaper: emulator needs none); nothing "
+                             "was started");
   }
 }
 
+nlohmann::json HostNamespaces::StopLinks() {
+  nlohmann::json j;
+  const nlohmann::json emulator = emulator_ ? emulator_->Stop() : nlohmann::json();
+  for (const auto& [name, netem] : shaping_) {
+    if (!netem.any()) continue;
+    if (netem.emulated() && emulator.contains("links") && emulator["links"].contains(name)) {
+      j[name] = emulator["links"][name];
+      continue;
+    }
+    j[name] = {{"delay_ms", netem.delay_ms},
+               {"loss_pct", netem.loss_pct},
+               {"applied_by", netem.emulated() ? "bench link emulator (no counters)" : "tc netem"}};
+  }
+  if (!emulator.is_null()) {
+    j["link_emulator"] = emulator;
+    j["link_emulator"].erase("links");
+  }
+  return j;
+}
+
+int HostNamespaces::link_emulator_pid() const { return emulator_ ? emulator_->pid() : -1; }
+
 HostNamespaces::~HostNamespaces() {
+  emulator_.reset();  // its TAPs first, then the namespaces they are in
   for (const auto& [name, pid] : holders_) {
     kill(pid, SIGKILL);
     waitpid(pid, nullptr, 0);

@@ -13,6 +13,7 @@
 #include "hgv/launcher/host_can.h"
 #include "hgv/launcher/host_network.h"
 #include "hgv/launcher/recorder.h"
+#include "hgv/launcher/run_namespace.h"
 #include "hgv/node/bench_node.h"
 #include "hgv/report/exit_code.h"
 #include "hgv/report/mil_comparison.h"
@@ -205,7 +206,11 @@ int RunSession(const config::RunPlan& plan, const SessionOptions& options) {
   }
   const double wall_s = Seconds(Clock::now() - t0);
   const nlohmann::json offsets = ClockOffsetsAfter(options, clocks_before);
-  const nlohmann::json summary = WriteSummary(plan, options, results, stats, wall_s, offsets);
+  // The links' counters are complete only once nothing sends any more.
+  const nlohmann::json links = options.hosts ? options.hosts->StopLinks() : nlohmann::json();
+  const nlohmann::json summary =
+      WriteSummary(plan, options, results, stats, wall_s, offsets, links);
+  std::cout << DescribeLinks(links);
   const can::BusConfig& bus = plan.mapping.bus;
   PrintSessionLine(config, bench, options, bus, wall_s);
   PrintSigmas(config, results, stats);

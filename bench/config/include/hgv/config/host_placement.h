@@ -30,10 +30,17 @@ struct HostConfig {
   // remote: as given; netns: decided (kNetnsSubnet); local: as given (how remote hosts reach
   // the launcher's machine) or "" (with netns hosts: the hub's, kNetnsHubAddress).
   std::string address;
+  // netem: {delay_ms, loss_pct, shaper}: what the host sends on its link is delayed and lost.
+  // shaper emulator (default): the bench's link emulator (hgv_link_emulator, bench/link) carries
+  // the link in user space, on any kernel; tc-netem: `tc qdisc ... netem` on the host's eth0,
+  // which needs the kernel's sch_netem (this machine's kernel has none: the run stops at start).
+  enum class Shaper { kEmulator, kTcNetem };
   struct Netem {
     double delay_ms = 0.0;  // added to every packet the host sends on its link
     double loss_pct = 0.0;
+    Shaper shaper = Shaper::kEmulator;
     bool any() const { return delay_ms > 0.0 || loss_pct > 0.0; }
+    bool emulated() const { return any() && shaper == Shaper::kEmulator; }
   } netem;
   std::vector<std::string> participants;
 };
@@ -64,5 +71,6 @@ std::string LauncherHostAddress(const HostsConfig& hosts);
 std::string AddressOf(const HostsConfig& hosts, const std::string& participant);
 
 const char* ToString(HostKind kind);
+const char* ToString(HostConfig::Shaper shaper);
 
 }  // namespace hgv::bench

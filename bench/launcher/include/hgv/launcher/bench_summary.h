@@ -36,6 +36,7 @@ struct RunStats {
 nlohmann::json WriteSummary(const config::RunPlan& plan, const SessionOptions& options,
                             const std::vector<bench::RunResult>& results,
                             const std::vector<RunStats>& stats, double wall_s,
-                            const nlohmann::json& clock_offsets = nullptr);
+                            const nlohmann::json& clock_offsets = nullptr,
+                            const nlohmann::json& links = nullptr);
 
 }  // namespace hgv::launcher

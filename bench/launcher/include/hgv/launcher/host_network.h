@@ -36,5 +36,7 @@ std::string PlacementName(const std::string& process);
 nlohmann::json PlacementSummary(const bench::BenchConfig& bench);
 // The same in one line per host, for the console.
 std::string DescribePlacement(const bench::BenchConfig& bench);
+// placement.links (HostNamespaces::StopLinks) in one line per shaped host, for the console.
+std::string DescribeLinks(const nlohmann::json& links);
 
 }  // namespace hgv::launcher

@@ -11,9 +11,13 @@
 #include <sys/types.h>
 
 #include <map>
+#include <memory>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "hgv/config/host_placement.h"
+#include "hgv/launcher/link_emulator_process.h"
 
 namespace hgv::launcher {
 
@@ -31,14 +35,17 @@ void EnterLauncherNetworkNamespace();
 // that no namespace has a name or a mount that could outlive the run. Each is joined to the
 // launcher's namespace (EnterLauncherNetworkNamespace first) by a veth pair: its end `eth0` with
 // the host's address (hgv/config/host_placement.h), the other end on the bridge hgvhub0, which
-// carries the hub's address. netem on a host's eth0 (what it sends) when configured; with
+// carries the hub's address. A host with netem (what it sends is delayed and lost) and shaper
+// emulator gets instead of the veth pair the link emulator's TAP pair (hgv_link_emulator: eth0 in
+// its namespace, hgvhN on the bridge), with shaper tc-netem the veth and netem on its eth0; with
 // block_multicast every link has multicast off, so discovery can only go through the server.
 // Nothing is configured outside the launcher's own namespace; the kernel removes every namespace,
 // veth and bridge when their last process exits, however the run ends.
 class HostNamespaces {
  public:
   // Throws std::runtime_error naming the host and the command that failed.
-  HostNamespaces(const bench::HostsConfig& hosts, bool block_multicast);
+  HostNamespaces(const bench::HostsConfig& hosts, bool block_multicast,
+                 const LinkSettings& links);
   ~HostNamespaces();
   HostNamespaces(const HostNamespaces&) = delete;
   HostNamespaces& operator=(const HostNamespaces&) = delete;
@@ -46,9 +53,18 @@ class HostNamespaces {
   // /proc/<holder>/ns/net of netns host `host`; "" for any other host.
   std::string Path(const std::string& host) const;
 
+  // Stops the link emulator (if any) and returns summary.json's placement.links: per shaped host
+  // its delay, loss, what applied it, and the emulator's counters; `link_emulator`: how it ran.
+  nlohmann::json StopLinks();
+  int link_emulator_pid() const;
+
  private:
-  void AddHost(const bench::HostConfig& host, int index, bool block_multicast);
+  pid_t AddHolder(const bench::HostConfig& host);
+  void ConfigureHost(const bench::HostConfig& host, const std::string& hub_end,
+                     bool block_multicast);
   std::map<std::string, pid_t> holders_;
+  std::map<std::string, bench::HostConfig::Netem> shaping_;
+  std::unique_ptr<LinkEmulatorProcess> emulator_;
 };
 
 // This process's network namespace, as the kernel names it ("net:[4026532297]").

@@ -12,6 +12,7 @@
 namespace hgv::launcher {
 
 class ClockResponders;
+class HostNamespaces;
 
 struct SessionOptions {
   std::string out_dir;            // exists
@@ -22,6 +23,7 @@ struct SessionOptions {
   // participants placed there are started.
   std::map<std::string, std::string> host_netns;
   const ClockResponders* clocks = nullptr;  // across hosts: the clock offsets' responders
+  HostNamespaces* hosts = nullptr;  // netns hosts: their links, stopped before the summary
 };
 
 // <out_dir>/can_mapping.yaml: with bench.participants.servo_emulator external, the plan's

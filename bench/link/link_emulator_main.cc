@@ -1,0 +1,49 @@
+// hgv_link_emulator: the bench's delaying Ethernet link between netns hosts and the hub bridge
+// (hgv/link/link_emulator.h). The launcher starts it; by hand:
+//   hgv_link_emulator --link sim,<holder pid>,hgvh0,0.0002,0 --seed 1 --report link.json
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "hgv/link/link_emulator.h"
+
+namespace {
+
+struct Options {
+  std::vector<std::string> links;
+  std::uint64_t seed = 1;
+  std::string report;
+  int fifo_priority = 0;
+  std::size_t queue_frames = 4096;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  CLI::App app{"The bench's link emulator: delays and drops what netns hosts send"};
+  app.add_option("--link", o.links, "NAME,HOLDER_PID,HUB_TAP,DELAY_S,LOSS_PCT (one per host)")
+      ->required();
+  app.add_option("--seed", o.seed, "the run's seed (the loss pattern)");
+  app.add_option("--report", o.report, "where the counters go (JSON) when it stops");
+  app.add_option("--fifo-priority", o.fifo_priority, "SCHED_FIFO priority, 0: none")
+      ->check(CLI::Range(0, 99));
+  app.add_option("--queue-frames", o.queue_frames, "frames in flight per link")
+      ->check(CLI::Range(1, 1 << 20));
+  CLI11_PARSE(app, argc, argv);
+  try {
+    hgv::link::EmulatorOptions e;
+    for (const std::string& l : o.links) e.links.push_back(hgv::link::ParseLinkSpec(l));
+    e.seed = o.seed;
+    e.report_path = o.report;
+    e.fifo_priority = o.fifo_priority;
+    e.queue_frames = o.queue_frames;
+    hgv::link::LinkEmulator emulator(std::move(e));
+    return emulator.Run(std::cout);
+  } catch (const std::exception& ex) {
+    std::cerr << "hgv_link_emulator: " << ex.what() << "\n";
+    return 1;
+  }
+}
