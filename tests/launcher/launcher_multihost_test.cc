@@ -1,6 +1,7 @@
 // The bench across hosts, simulated: plant, controller and bridge + servo emulator each in a
 // network namespace of its own that the launcher makes (bench.hosts kind netns), joined over veth
-// to the launcher's namespace, discovery through the Fast DDS Discovery Server only. Lockstep
+// (or, with a delayed link, the bench's link emulator) to the launcher's namespace, discovery
+// through the Fast DDS Discovery Server only. Lockstep
 // there equals the model-in-the-loop runner within 1 % and is identical run to run, also when the
 // discovery server is killed mid-run (then the next run's new participants find nobody); without
 // a server nobody is discovered; DDS-Security works across hosts with multicast discovery; every
@@ -23,16 +24,19 @@ namespace {
 
 constexpr double kDurationS = 3.0;
 
-std::string Hosts(const std::string& discovery_host) {
+// `link`: each netns host's extra keys (", netem: {...}" for a delayed link).
+std::string Hosts(const std::string& discovery_host, const std::string& link = "") {
   return BenchSection(
       "    backend: cannelloni\n"
       "  supervision: {start_timeout_s: 20}\n"
       "  hosts:\n" +
-      discovery_host +
-      "    sim: {kind: netns, participants: [plant]}\n"
-      "    fc: {kind: netns, participants: [controller]}\n"
-      "    rig: {kind: netns, participants: [bridge, servo_emulator]}\n");
+      discovery_host + "    sim: {kind: netns" + link + ", participants: [plant]}\n" +
+      "    fc: {kind: netns" + link + ", participants: [controller]}\n" + "    rig: {kind: netns" +
+      link + ", participants: [bridge, servo_emulator]}\n");
 }
+
+// The issue's delayed LAN: 0.2 ms on what each host sends, by the bench's link emulator.
+const char* kDelayedLink = ", netem: {delay_ms: 0.2}";
 
 const char* kServerHere = "    lab: {kind: local, participants: [discovery_server]}\n";
 
@@ -56,6 +60,7 @@ std::map<std::string, std::string> LiveNamespaces() {
 // What the run's processes were in: the launcher's and each participant's namespace.
 struct Seen {
   std::string launcher, plant, controller, bridge;
+  pid_t link_emulator = -1;  // where the links are the bench's emulator
   bool complete() const { return !plant.empty() && !controller.empty() && !bridge.empty(); }
 };
 
@@ -65,7 +70,22 @@ bool Observe(pid_t launcher, const std::string& out, Seen& seen) {
   seen.plant = NetNamespace(FindChild(launcher, "hil_plant_node"));
   seen.controller = NetNamespace(FindChild(launcher, "hil_controller_node"));
   seen.bridge = NetNamespace(FindChild(launcher, "hil_dds_bridge"));
+  seen.link_emulator = FindChild(launcher, "hgv_link_emulator");
   return seen.complete();
+}
+
+std::string Capture(const std::string& command) {
+  std::string out;
+  if (FILE* p = popen((command + " 2>&1").c_str(), "r")) {
+    char buf[512];
+    while (std::fgets(buf, sizeof buf, p)) out += buf;
+    pclose(p);
+  }
+  return out;
+}
+
+bool Alive(pid_t pid) {
+  return pid > 0 && std::filesystem::exists("/proc/" + std::to_string(pid));
 }
 
 bool AnyLive(const Seen& seen) {
@@ -73,7 +93,7 @@ bool AnyLive(const Seen& seen) {
   for (const std::string& ns : {seen.launcher, seen.plant, seen.controller, seen.bridge}) {
     if (live.count(ns)) return true;
   }
-  return false;
+  return Alive(seen.link_emulator);
 }
 
 void ExpectGone(const Seen& seen) {
@@ -83,6 +103,7 @@ void ExpectGone(const Seen& seen) {
     EXPECT_EQ(live.count(ns), 0u) << ns << " is still held by "
                                   << (live.count(ns) ? live.at(ns) : "");
   }
+  EXPECT_FALSE(Alive(seen.link_emulator)) << "the link emulator outlived the run";
 }
 
 class Multihost : public ::testing::Test {
@@ -183,6 +204,82 @@ TEST_F(Multihost, RealTimeAcrossHostsRecordsEveryHopAndTheOffsets) {
   EXPECT_NE(r.output.find("corrected by its measured offset"), std::string::npos) << r.output;
 }
 
+// Issue 15's done-when: the three hosts over links that delay what each sends by 0.2 ms (the
+// bench's link emulator: this kernel has no sch_netem), discovery through the server only,
+// multicast off: lockstep equals the model-in-the-loop runner within 1 %, two runs are identical,
+// and the record says what shaped each link, with its counters.
+TEST_F(Multihost, LockstepOverDelayedLinksEqualsTheModelInTheLoopRunner) {
+  const std::string dir = TestDir("multihost_delayed");
+  const std::string config = dir + "/scenario.yaml";
+  WriteText(config, PaperVariant(1.5, "[proposed]", Hosts(kServerHere, kDelayedLink)));
+  std::string eth0;  // the plant's host's eth0 as `ip -d link` shows it during the run
+  const LauncherRun a = RunLauncher(config, dir + "/a", [&](pid_t pid) {
+    if (!RunStarted(dir + "/a")) return false;
+    const std::string ns = "/proc/" + std::to_string(FindChild(pid, "hil_plant_node")) + "/ns/net";
+    eth0 = Capture("nsenter --net=" + ns + " ip -d link show eth0");
+    return true;
+  });
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  EXPECT_NE(eth0.find("tun type tap"), std::string::npos) << eth0;
+  EXPECT_EQ(eth0.find("MULTICAST"), std::string::npos) << eth0;
+  const LauncherRun b = RunLauncher(config, dir + "/b");
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  EXPECT_EQ(ReadText(dir + "/a/history_proposed.csv"), ReadText(dir + "/b/history_proposed.csv"))
+      << "two lockstep runs over delayed links differ";
+  const nlohmann::json j = nlohmann::json::parse(ReadText(dir + "/a/summary.json"));
+  EXPECT_TRUE(j["complete"].get<bool>());
+  ASSERT_EQ(j["model_in_the_loop"]["proposed"]["compared_steps"], 1500);
+  for (const auto& d : j["model_in_the_loop"]["proposed"]["lockstep_minus_mil_pct"]) {
+    EXPECT_LT(std::abs(d.get<double>()), 1.0) << j["model_in_the_loop"].dump();
+  }
+  const auto& p = j["placement"];
+  EXPECT_EQ(p["discovery"]["mode"], "server");
+  EXPECT_EQ(p["participants"]["plant"]["netem"]["shaper"], "emulator");
+  for (const char* host : {"sim", "fc", "rig"}) {
+    const auto& l = p["links"][host];
+    EXPECT_EQ(l["applied_by"], "bench link emulator") << host << " " << p["links"].dump();
+    EXPECT_DOUBLE_EQ(l["delay_ms"].get<double>(), 0.2) << host;
+    // Every lockstep step has each host send at least one sample; nothing is lost or refused.
+    const auto in = l["frames_in"].get<std::uint64_t>();
+    EXPECT_GE(in, 1500u) << host;
+    EXPECT_EQ(l["dropped_loss"], 0) << host;
+    EXPECT_EQ(l["dropped_overflow"], 0) << host;
+    EXPECT_EQ(l["frames_out"].get<std::uint64_t>() + l["still_queued_at_stop"].get<std::uint64_t>(),
+              in)
+        << host;
+    EXPECT_GE(l["toward_host"]["frames"].get<std::uint64_t>(), 1500u) << host;
+  }
+  EXPECT_EQ(p["links"]["link_emulator"]["exit"],
+            "stopped at the end of the session (exited with code 0)");
+  EXPECT_NE(a.output.find("link of sim: delay 0.2 ms, loss 0 % by bench link emulator"),
+            std::string::npos)
+      << a.output;
+}
+
+// In real time each loop hop crosses one delayed link (the sender's egress), so its median is at
+// least the delay: a lower bound no load can break (how close it comes to delay + the undelayed
+// hop is measured by ./bench/hil bench links, not asserted).
+TEST_F(Multihost, RealTimeOverDelayedLinksEveryHopTakesAtLeastTheDelay) {
+  const std::string dir = TestDir("multihost_realtime_delayed");
+  const std::string config = dir + "/scenario.yaml";
+  std::string text = PaperVariant(1.0, "[proposed]", Hosts(kServerHere, kDelayedLink));
+  text += "  mode: realtime\n  realtime: {lock_memory: false}\n";
+  WriteText(config, text);
+  const LauncherRun r = RunLauncher(config, dir + "/out");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(ReadText(dir + "/out/latency.json"));
+  for (const char* hop :
+       {"controller_receives_measurements", "bridge_receives_command", "plant_receives_feedback"}) {
+    EXPECT_GE(j["hops"][hop]["count"].get<int>(), 900) << hop << " " << j["hops"].dump();
+    EXPECT_GE(j["hops"][hop]["p50"].get<double>(), 200.0) << hop << " " << j["hops"][hop].dump();
+  }
+  for (const char* host : {"sim", "fc", "rig"}) {
+    EXPECT_TRUE(j["clock_offsets"]["hosts"][host]["before"]["measured"].get<bool>()) << host;
+  }
+  const nlohmann::json s = nlohmann::json::parse(ReadText(dir + "/out/summary.json"));
+  EXPECT_FALSE(s["placement"]["links"]["link_emulator"]["scheduling"].get<std::string>().empty());
+}
+
 // DDS-Security across hosts, with multicast discovery (no server placed: the secured server is
 // refused, host_placement.cc says why): the secured bench runs as the unsecured one, to the bit.
 TEST_F(Multihost, SecuredAcrossHostsWithMulticastDiscovery) {
@@ -224,17 +321,17 @@ TEST_F(Multihost, WithoutTheServerNobodyIsDiscovered) {
       << r.output;
 }
 
-// Ctrl-C, and a launcher killed outright: its children end with it (PR_SET_PDEATHSIG), and with
-// the last of them every namespace of the run.
+// Ctrl-C, and a launcher killed outright: its children end with it (PR_SET_PDEATHSIG), the link
+// emulator too, and with the last of them every namespace of the run and every TAP in them.
 TEST_F(Multihost, NoNamespaceOutlivesTheRun) {
   const std::string dir = TestDir("multihost_interrupt");
   const std::string config = dir + "/scenario.yaml";
   // A bridge orphaned mid-step by SIGKILL leaves on SIGTERM only once its wait for the step's
   // feedback times out (supervision.step_timeout_s, 60 s by default): shortened here.
-  WriteText(config,
-            PaperVariant(60.0, "[proposed]",
-                         std::regex_replace(Hosts(kServerHere), std::regex("start_timeout_s: 20"),
-                                            "start_timeout_s: 20, step_timeout_s: 3")));
+  WriteText(config, PaperVariant(60.0, "[proposed]",
+                                 std::regex_replace(Hosts(kServerHere, kDelayedLink),
+                                                    std::regex("start_timeout_s: 20"),
+                                                    "start_timeout_s: 20, step_timeout_s: 3")));
   for (const int signal : {SIGINT, SIGKILL}) {
     const std::string out = dir + "/out" + std::to_string(signal);
     Seen seen;
@@ -242,6 +339,7 @@ TEST_F(Multihost, NoNamespaceOutlivesTheRun) {
         config, out, [&](pid_t pid) { return Observe(pid, out, seen) && kill(pid, signal) == 0; });
     EXPECT_EQ(r.exit_code, signal == SIGINT ? 130 : 128 + SIGKILL) << r.output;
     ASSERT_TRUE(seen.complete()) << r.output;
+    EXPECT_GT(seen.link_emulator, 0) << "the delayed links run through the link emulator";
     // The orphans get SIGTERM and flush their logs: wait (bounded) for the last to exit.
     for (int i = 0; i < 750 && AnyLive(seen); ++i) {  // 30 s: a loaded machine is slow
       std::this_thread::sleep_for(std::chrono::milliseconds(40));

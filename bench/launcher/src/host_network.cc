@@ -181,9 +181,9 @@ std::string DescribeLinks(const nlohmann::json& links) {
       << l.value("loss_pct", 0.0) << " % by " << l.value("applied_by", std::string("?"));
     if (l.contains("frames_in")) {
       s << ": " << l["frames_in"] << " frames sent, " << l["dropped_loss"] << " lost, "
-        << l["dropped_overflow"] << " overflowed; released late by p50 "
-        << l["lateness_us"]["p50"] << " us, p99 " << l["lateness_us"]["p99"] << " us, max "
-        << l["lateness_us"]["max"] << " us";
+        << l["dropped_overflow"] << " overflowed; released late by p50 " << l["lateness_us"]["p50"]
+        << " us, p99 " << l["lateness_us"]["p99"] << " us, max " << l["lateness_us"]["max"]
+        << " us";
     }
     s << "\n";
   }

@@ -28,9 +28,9 @@ LinkEmulatorProcess::LinkEmulatorProcess(const std::vector<link::LinkSpec>& link
                                          const LinkSettings& settings)
     : report_path_(settings.out_dir + "/logs/link_emulator.json") {
   std::filesystem::remove(report_path_);
-  std::vector<std::string> argv = {kLinkEmulatorExe, "--seed", std::to_string(settings.seed),
-                                   "--report", report_path_, "--fifo-priority",
-                                   std::to_string(settings.fifo_priority)};
+  std::vector<std::string> argv = {
+      kLinkEmulatorExe, "--seed",          std::to_string(settings.seed),         "--report",
+      report_path_,     "--fifo-priority", std::to_string(settings.fifo_priority)};
   for (const link::LinkSpec& l : links) {
     argv.push_back("--link");
     argv.push_back(link::FormatLinkSpec(l));
@@ -38,34 +38,37 @@ LinkEmulatorProcess::LinkEmulatorProcess(const std::vector<link::LinkSpec>& link
   const std::string log = settings.out_dir + "/logs/link_emulator.log";
   child_ = std::make_unique<ChildProcess>("link_emulator", argv, log, log);
   // It says "ready" once every TAP exists; polling its log is bounded by the timeout.
-  const auto deadline = std::chrono::steady_clock::now() +
-                        std::chrono::duration<double>(settings.start_timeout_s);
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(settings.start_timeout_s);
   while (ReadAll(log).find("ready\n") == std::string::npos) {
     if (!child_->Running() || std::chrono::steady_clock::now() > deadline) {
       child_->Terminate(std::chrono::milliseconds(1000));
       std::string said = ReadAll(log);
       while (!said.empty() && said.back() == '\n') said.pop_back();
-      throw std::runtime_error("bench.hosts: the link emulator (" + child_->CommandLine() +
-                               ") did not get ready: " +
-                               (said.empty() ? child_->ExitDescription() : said) +
-                               "; nothing was started");
+      throw std::runtime_error(
+          "bench.hosts: the link emulator (" + child_->CommandLine() + ") did not get ready: " +
+          (said.empty() ? child_->ExitDescription() : said) + "; nothing was started");
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
 }
 
-LinkEmulatorProcess::~LinkEmulatorProcess() { Stop(); }
+LinkEmulatorProcess::~LinkEmulatorProcess() {
+  Stop();
+}
 
-int LinkEmulatorProcess::pid() const { return child_ ? child_->pid() : -1; }
+int LinkEmulatorProcess::pid() const {
+  return child_ ? child_->pid() : -1;
+}
 
 nlohmann::json LinkEmulatorProcess::Stop() {
   if (stopped_ || !child_) return report_;
   stopped_ = true;
   const bool running = child_->Running();
   child_->Terminate(std::chrono::milliseconds(3000));
-  const std::string exit = running ? "stopped at the end of the session (" +
-                                         child_->ExitDescription() + ")"
-                                   : "ended during the session: " + child_->ExitDescription();
+  const std::string exit =
+      running ? "stopped at the end of the session (" + child_->ExitDescription() + ")"
+              : "ended during the session: " + child_->ExitDescription();
   try {
     report_ = nlohmann::json::parse(ReadAll(report_path_));
   } catch (const std::exception&) {

@@ -172,7 +172,9 @@ nlohmann::json HostNamespaces::StopLinks() {
   return j;
 }
 
-int HostNamespaces::link_emulator_pid() const { return emulator_ ? emulator_->pid() : -1; }
+int HostNamespaces::link_emulator_pid() const {
+  return emulator_ ? emulator_->pid() : -1;
+}
 
 HostNamespaces::~HostNamespaces() {
   emulator_.reset();  // its TAPs first, then the namespaces they are in

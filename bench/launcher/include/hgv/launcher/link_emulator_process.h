@@ -19,9 +19,9 @@ namespace hgv::launcher {
 class ChildProcess;
 
 struct LinkSettings {
-  std::string out_dir;        // the run folder: logs/link_emulator.{log,json}
-  std::uint64_t seed = 1;     // the scenario's seed: the loss pattern
-  int fifo_priority = 0;      // real-time runs: SCHED_FIFO for the emulator (0: none)
+  std::string out_dir;     // the run folder: logs/link_emulator.{log,json}
+  std::uint64_t seed = 1;  // the scenario's seed: the loss pattern
+  int fifo_priority = 0;   // real-time runs: SCHED_FIFO for the emulator (0: none)
   double start_timeout_s = 10.0;
 };
 

@@ -44,8 +44,7 @@ void EnterLauncherNetworkNamespace();
 class HostNamespaces {
  public:
   // Throws std::runtime_error naming the host and the command that failed.
-  HostNamespaces(const bench::HostsConfig& hosts, bool block_multicast,
-                 const LinkSettings& links);
+  HostNamespaces(const bench::HostsConfig& hosts, bool block_multicast, const LinkSettings& links);
   ~HostNamespaces();
   HostNamespaces(const HostNamespaces&) = delete;
   HostNamespaces& operator=(const HostNamespaces&) = delete;

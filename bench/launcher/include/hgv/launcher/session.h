@@ -23,7 +23,7 @@ struct SessionOptions {
   // participants placed there are started.
   std::map<std::string, std::string> host_netns;
   const ClockResponders* clocks = nullptr;  // across hosts: the clock offsets' responders
-  HostNamespaces* hosts = nullptr;  // netns hosts: their links, stopped before the summary
+  HostNamespaces* hosts = nullptr;          // netns hosts: their links, stopped before the summary
 };
 
 // <out_dir>/can_mapping.yaml: with bench.participants.servo_emulator external, the plan's
