@@ -16,7 +16,8 @@ bench:
     sim:                       # 198.51.100.10
       kind: netns
       participants: [plant]
-      # netem: {delay_ms: 0.2, loss_pct: 0}   # what this host sends (needs sch_netem)
+      # netem: {delay_ms: 0.2, loss_pct: 0}   # what this host sends, by the bench's link
+      #                                       # emulator (shaper: tc-netem needs sch_netem)
     flight_computer:           # 198.51.100.11
       kind: netns
       participants: [controller]

@@ -17,6 +17,7 @@ struct Options {
   std::string report;
   int fifo_priority = 0;
   std::size_t queue_frames = 4096;
+  double spin_us = 0.0;
 };
 
 }  // namespace
@@ -32,6 +33,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 99));
   app.add_option("--queue-frames", o.queue_frames, "frames in flight per link")
       ->check(CLI::Range(1, 1 << 20));
+  app.add_option("--spin-us", o.spin_us, "poll this long before each release (0: timer only)")
+      ->check(CLI::Range(0.0, 10000.0));
   CLI11_PARSE(app, argc, argv);
   try {
     hgv::link::EmulatorOptions e;
@@ -40,6 +43,7 @@ int main(int argc, char** argv) {
     e.report_path = o.report;
     e.fifo_priority = o.fifo_priority;
     e.queue_frames = o.queue_frames;
+    e.spin_ns = static_cast<std::int64_t>(o.spin_us * 1e3);
     hgv::link::LinkEmulator emulator(std::move(e));
     return emulator.Run(std::cout);
   } catch (const std::exception& ex) {

@@ -74,6 +74,13 @@ TEST(HostPlacement, NetnsHostsGetTheirAddressesInTheOrderWritten) {
   EXPECT_DOUBLE_EQ(b.hosts.HostOf("controller")->netem.loss_pct, 1.0);
   EXPECT_FALSE(b.hosts.HostOf("controller")->netem.emulated());
   EXPECT_FALSE(b.hosts.HostOf("bridge")->netem.any());
+  EXPECT_FALSE(b.hosts.HostOf("bridge")->netem.emulated());
+  // netem written with nothing to add still goes through the emulator (its own cost, measured).
+  std::string zero = kThreeHosts;
+  zero.replace(zero.find("{delay_ms: 0.2}"), std::string("{delay_ms: 0.2}").size(), "{}");
+  const HostConfig& sim = *Parse(zero).hosts.HostOf("plant");
+  EXPECT_FALSE(sim.netem.any());
+  EXPECT_TRUE(sim.netem.emulated());
   EXPECT_EQ(AddressOf(b.hosts, "discovery_server"), "198.51.100.1");
   EXPECT_EQ(b.hosts.HostOf("discovery_server")->kind, HostKind::kLocal);
 }
@@ -195,6 +202,7 @@ TEST(HostPlacement, ThePlanStatesThePlacementAndReadsItBack) {
     EXPECT_EQ(a.netem.delay_ms, b.netem.delay_ms);
     EXPECT_EQ(a.netem.loss_pct, b.netem.loss_pct);
     EXPECT_EQ(a.netem.shaper, b.netem.shaper);
+    EXPECT_EQ(a.netem.configured, b.netem.configured) << a.name;
     EXPECT_EQ(a.participants, b.participants);
   }
 }

@@ -280,6 +280,33 @@ TEST_F(Multihost, RealTimeOverDelayedLinksEveryHopTakesAtLeastTheDelay) {
   EXPECT_FALSE(s["placement"]["links"]["link_emulator"]["scheduling"].get<std::string>().empty());
 }
 
+// shaper: tc-netem keeps the kernel's qdisc: where the kernel has sch_netem (probed in a namespace
+// of the test's own) the run completes with the link applied by tc netem; where it has none (this
+// machine) the run stops before anything starts, naming the host's key and the command.
+TEST_F(Multihost, TcNetemShaperUsesTheKernelsQdiscOrSaysWhyNot) {
+  const std::string dir = TestDir("multihost_tc_netem");
+  const std::string config = dir + "/scenario.yaml";
+  WriteText(config,
+            PaperVariant(0.5, "[proposed]",
+                         Hosts(kServerHere, ", netem: {delay_ms: 0.2, shaper: tc-netem}")));
+  const bool kernel_netem =
+      std::system("unshare -n tc qdisc add dev lo root netem delay 1ms >/dev/null 2>&1") == 0;
+  const LauncherRun r = RunLauncher(config, dir + "/out");
+  if (kernel_netem) {
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const nlohmann::json j = nlohmann::json::parse(ReadText(dir + "/out/summary.json"));
+    EXPECT_EQ(j["placement"]["links"]["sim"]["applied_by"], "tc netem");
+    return;
+  }
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("bench.hosts.sim.netem: 'tc qdisc add dev eth0 root netem delay "),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("netem.shaper: emulator needs none); nothing was started"),
+            std::string::npos)
+      << r.output;
+}
+
 // DDS-Security across hosts, with multicast discovery (no server placed: the secured server is
 // refused, host_placement.cc says why): the secured bench runs as the unsecured one, to the bit.
 TEST_F(Multihost, SecuredAcrossHostsWithMulticastDiscovery) {

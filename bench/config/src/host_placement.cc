@@ -68,11 +68,12 @@ void ReadAddress(YamlReader& host, int netns_index, HostConfig& h) {
 void ReadNetem(YamlReader& host, HostConfig& h) {
   if (!host.Has("netem")) return;
   YamlReader netem = host.Map("netem");
+  h.netem.configured = true;
   h.netem.delay_ms = netem.NumberIn("delay_ms", 0.0, 0.0, 1000.0);
   h.netem.loss_pct = netem.NumberIn("loss_pct", 0.0, 0.0, 100.0);
   h.netem.shaper = netem.Enum("shaper", kShapers, HostConfig::Shaper::kEmulator);
   netem.Finish();
-  if (h.netem.any() && h.kind != HostKind::kNetns) {
+  if (h.kind != HostKind::kNetns) {
     host.Fail("netem", "only a netns host's link is the launcher's to shape");
   }
 }
@@ -179,9 +180,11 @@ YAML::Node HostsDocument(const HostsConfig& hosts) {
     YAML::Node host;
     host["kind"] = ToString(h.kind);
     host["address"] = h.address;
-    host["netem"]["delay_ms"] = h.netem.delay_ms;
-    host["netem"]["loss_pct"] = h.netem.loss_pct;
-    host["netem"]["shaper"] = ToString(h.netem.shaper);
+    if (h.netem.configured) {
+      host["netem"]["delay_ms"] = h.netem.delay_ms;
+      host["netem"]["loss_pct"] = h.netem.loss_pct;
+      host["netem"]["shaper"] = ToString(h.netem.shaper);
+    }
     YAML::Node list(YAML::NodeType::Sequence);
     for (const std::string& p : h.participants) list.push_back(p);
     host["participants"] = list;

@@ -117,7 +117,7 @@ nlohmann::json PlacementSummary(const bench::BenchConfig& bench) {
     j["participants"][p] = {{"host", h ? h->name : "local"},
                             {"kind", h ? bench::ToString(h->kind) : "local"},
                             {"address", bench::AddressOf(bench.hosts, p)}};
-    if (h && h->netem.any()) {
+    if (h && h->netem.shaped()) {
       j["participants"][p]["netem"] = {{"delay_ms", h->netem.delay_ms},
                                        {"loss_pct", h->netem.loss_pct},
                                        {"shaper", bench::ToString(h->netem.shaper)}};
@@ -153,7 +153,7 @@ std::string DescribePlacement(const bench::BenchConfig& bench) {
         h.kind == bench::HostKind::kLocal ? bench::LauncherHostAddress(bench.hosts) : h.address;
     s += "host " + h.name + " (" + bench::ToString(h.kind) +
          (address.empty() ? std::string() : ", " + address);
-    if (h.netem.any()) {
+    if (h.netem.shaped()) {
       s += ", netem delay " + std::to_string(h.netem.delay_ms) + " ms loss " +
            std::to_string(h.netem.loss_pct) + " % by " +
            (h.netem.emulated() ? "the bench link emulator" : "tc netem");

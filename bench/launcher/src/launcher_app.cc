@@ -120,7 +120,8 @@ int LauncherApp::Run() {
           options_.out, plan_.scenario.seed,
           LinkEmulatorPriority(plan_.bench.realtime_mode(),
                                {rt.plant.fifo_priority, rt.controller.fifo_priority,
-                                rt.bridge.fifo_priority, rt.servo_emulator.fifo_priority})};
+                                rt.bridge.fifo_priority, rt.servo_emulator.fifo_priority}),
+          LinkEmulatorSpinUs(plan_.bench.realtime_mode())};
       hosts = std::make_unique<HostNamespaces>(plan_.bench.hosts,
                                                plan_.bench.hosts.discovery_server(), links);
       session.hosts = hosts.get();

@@ -28,14 +28,20 @@ LinkEmulatorProcess::LinkEmulatorProcess(const std::vector<link::LinkSpec>& link
                                          const LinkSettings& settings)
     : report_path_(settings.out_dir + "/logs/link_emulator.json") {
   std::filesystem::remove(report_path_);
-  std::vector<std::string> argv = {
-      kLinkEmulatorExe, "--seed",          std::to_string(settings.seed),         "--report",
-      report_path_,     "--fifo-priority", std::to_string(settings.fifo_priority)};
+  std::vector<std::string> argv = {kLinkEmulatorExe, "--seed", std::to_string(settings.seed),
+                                   "--report", report_path_};
+  for (const std::string& a :
+       {std::string("--fifo-priority"), std::to_string(settings.fifo_priority),
+        std::string("--spin-us"), std::to_string(settings.spin_us)}) {
+    argv.push_back(a);
+  }
   for (const link::LinkSpec& l : links) {
     argv.push_back("--link");
     argv.push_back(link::FormatLinkSpec(l));
   }
   const std::string log = settings.out_dir + "/logs/link_emulator.log";
+  // A run folder used again still has the last run's "ready" until the child truncates it.
+  std::filesystem::remove(log);
   child_ = std::make_unique<ChildProcess>("link_emulator", argv, log, log);
   // It says "ready" once every TAP exists; polling its log is bounded by the timeout.
   const auto deadline =

@@ -156,7 +156,7 @@ nlohmann::json HostNamespaces::StopLinks() {
   nlohmann::json j;
   const nlohmann::json emulator = emulator_ ? emulator_->Stop() : nlohmann::json();
   for (const auto& [name, netem] : shaping_) {
-    if (!netem.any()) continue;
+    if (!netem.shaped()) continue;
     if (netem.emulated() && emulator.contains("links") && emulator["links"].contains(name)) {
       j[name] = emulator["links"][name];
       continue;

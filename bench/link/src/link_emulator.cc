@@ -3,11 +3,13 @@
 #include <signal.h>
 #include <sys/epoll.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/signalfd.h>
 #include <sys/timerfd.h>
 #include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -143,17 +145,21 @@ void LinkEmulator::ReleaseDue() {
   }
 }
 
-void LinkEmulator::ArmTimer() {
+std::int64_t LinkEmulator::NextRelease() const {
   std::int64_t next = -1;
   for (const auto& l : links_) {
     if (l->toward_hub.empty()) continue;
     const std::int64_t r = l->toward_hub.front().release_ns;
     if (next < 0 || r < next) next = r;
   }
+  return next;
+}
+
+void LinkEmulator::ArmTimer(std::int64_t next) {
   itimerspec t{};  // all zero disarms
   if (next >= 0) {
     // An absolute deadline: a late wake-up never shifts the next one. 0 would disarm.
-    next = next > 0 ? next : 1;
+    next = std::max<std::int64_t>(next - options_.spin_ns, 1);
     t.it_value.tv_sec = next / 1000000000;
     t.it_value.tv_nsec = next % 1000000000;
   }
@@ -164,8 +170,11 @@ int LinkEmulator::Run(std::ostream& ready) {
   ready << "ready" << std::endl;
   epoll_event events[32];
   bool stop = getppid() == 1;  // the launcher died before PR_SET_PDEATHSIG was in place
+  std::int64_t next = -1;
   while (!stop) {
-    const int n = epoll_wait(epoll_, events, 32, -1);
+    // Within the spin window of the next release: poll, so arrivals are still stamped on time.
+    const bool poll = options_.spin_ns > 0 && next >= 0 && next - NowNs() <= options_.spin_ns;
+    const int n = epoll_wait(epoll_, events, 32, poll ? 0 : -1);
     if (n < 0 && errno != EINTR) throw Failure("link emulator: epoll_wait");
     for (int i = 0; i < n; ++i) {
       const std::uint64_t tag = events[i].data.u64;
@@ -181,7 +190,9 @@ int LinkEmulator::Run(std::ostream& ready) {
       }
     }
     ReleaseDue();
-    ArmTimer();
+    const std::int64_t now_next = NextRelease();
+    if (now_next != next || !poll) ArmTimer(now_next);
+    next = now_next;
   }
   WriteReport();
   return 0;
@@ -192,6 +203,12 @@ void LinkEmulator::WriteReport() const {
   j["scheduling"] = scheduling_;
   j["seed"] = options_.seed;
   j["queue_frames"] = options_.queue_frames;
+  j["spin_us"] = options_.spin_ns / 1e3;
+  // What polling before releases cost: the emulator's CPU time over the session.
+  rusage use{};
+  getrusage(RUSAGE_SELF, &use);
+  j["cpu_s"] = use.ru_utime.tv_sec + use.ru_stime.tv_sec +
+               (use.ru_utime.tv_usec + use.ru_stime.tv_usec) / 1e6;
   for (const auto& l : links_) {
     j["links"][l->spec.host] =
         LinkReport(l->spec, l->toward_hub, l->toward_hub_write_errors, l->toward_host);

@@ -39,8 +39,10 @@ struct HostConfig {
     double delay_ms = 0.0;  // added to every packet the host sends on its link
     double loss_pct = 0.0;
     Shaper shaper = Shaper::kEmulator;
+    bool configured = false;  // the key is there: with the emulator, even 0 ms goes through it
     bool any() const { return delay_ms > 0.0 || loss_pct > 0.0; }
-    bool emulated() const { return any() && shaper == Shaper::kEmulator; }
+    bool emulated() const { return configured && shaper == Shaper::kEmulator; }
+    bool shaped() const { return any() || emulated(); }
   } netem;
   std::vector<std::string> participants;
 };

@@ -22,6 +22,7 @@ struct LinkSettings {
   std::string out_dir;     // the run folder: logs/link_emulator.{log,json}
   std::uint64_t seed = 1;  // the scenario's seed: the loss pattern
   int fifo_priority = 0;   // real-time runs: SCHED_FIFO for the emulator (0: none)
+  double spin_us = 0.0;    // real-time runs: poll before each release (LinkEmulatorSpinUs)
   double start_timeout_s = 10.0;
 };
 
@@ -48,5 +49,12 @@ class LinkEmulatorProcess {
 // The emulator's SCHED_FIFO priority for a run: in real time one above the highest participant's
 // (a hardware link does not wait for the hosts' CPUs), at least 1, at most 98; 0 in lockstep.
 int LinkEmulatorPriority(bool realtime, const std::vector<int>& participant_priorities);
+// How long before each release the emulator polls instead of sleeping: in real time
+// kLinkSpinUs (a timer wake-up here is late by ~40 us at the median), 0 in lockstep (where only
+// the order of frames matters, not their time).
+inline constexpr double kLinkSpinUs = 100.0;
+inline double LinkEmulatorSpinUs(bool realtime) {
+  return realtime ? kLinkSpinUs : 0.0;
+}
 
 }  // namespace hgv::launcher

@@ -4,9 +4,9 @@
 // launcher's namespace) that the launcher puts on the hub bridge in place of a veth. What the
 // host sends goes through a DelayLine (delay, seeded loss), as netem on its eth0 would: one delay
 // per hop; toward the host frames pass at once. One thread, epoll over every descriptor, a
-// timerfd armed on the earliest release (absolute CLOCK_MONOTONIC), timer slack 1 ns, and
-// SCHED_FIFO when asked and permitted. SIGTERM/SIGINT/SIGHUP (and the launcher's death:
-// PR_SET_PDEATHSIG) end it; it then writes every link's counters as JSON.
+// timerfd armed on the earliest release (absolute CLOCK_MONOTONIC; optionally early, then polling
+// until due), timer slack 1 ns, and SCHED_FIFO when asked and permitted. SIGTERM/SIGINT/SIGHUP (and
+// the launcher's death: PR_SET_PDEATHSIG) end it; it then writes every link's counters as JSON.
 
 #include <cstdint>
 #include <memory>
@@ -24,6 +24,10 @@ struct EmulatorOptions {
   std::string report_path;          // the counters' JSON, written when it stops
   int fifo_priority = 0;            // 0: the default scheduler
   std::size_t queue_frames = 4096;  // per link: frames in flight before overflow drops
+  // Wake this much before a release and poll (epoll without waiting) until it is due: a timer
+  // wake-up on a virtual machine is late by tens of us, a poll by about one. Costs a CPU for the
+  // window before each release; 0: sleep on the timer alone.
+  std::int64_t spin_ns = 0;
 };
 
 class LinkEmulator {
@@ -44,7 +48,8 @@ class LinkEmulator {
   void ReadFromHost(Link& link);
   void ReadFromHub(Link& link);
   void ReleaseDue();
-  void ArmTimer();
+  std::int64_t NextRelease() const;  // -1: nothing queued
+  void ArmTimer(std::int64_t next);
   void WriteReport() const;
 
   EmulatorOptions options_;
