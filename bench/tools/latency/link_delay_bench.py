@@ -8,7 +8,8 @@ repeated --sittings times, interleaved so that load drifts alike over all three.
 prints the medians and p99 of every run and the ratio of the delayed hop's median to delay + the
 undelayed hop's median (against veth and against emu_0): the issue asks for each within 20 %.
 Writes everything to OUT/link_delay_bench.json. Usage (as root):
-  ./bench/hil bench links [--delay-ms 0.2] [--duration-s 3] [--sittings 2] [--out DIR]"""
+  ./bench/hil bench links [--delay-ms 0.2] [--duration-s 3] [--sittings 3] [--out DIR]
+A run whose clock offsets are uncertain by more than 1 ms is listed and left out of the medians."""
 import argparse
 import json
 import os
@@ -47,12 +48,17 @@ def run(args, name, netem, sitting):
     if code != 0:
         sys.exit("%s: hil_launcher exited %d, see %s.log" % (name, code, folder))
     with open(os.path.join(folder, "latency.json")) as f:
-        hops = json.load(f)["hops"]
+        latency = json.load(f)
+    hops = latency["hops"]
+    # The hops are corrected by each host's measured offset: a run whose offsets are uncertain by
+    # more than a millisecond (a stalled exchange on a loaded machine) says nothing about them.
+    uncertainty = max(h["uncertainty_us"] for h in latency["clock_offsets"]["hosts"].values())
     with open(os.path.join(folder, "summary.json")) as f:
         links = json.load(f)["placement"].get("links", {})
     return {"hops": {h: {"p50_us": hops[h]["p50"], "p99_us": hops[h]["p99"],
                          "count": hops[h]["count"]} for h in HOPS},
-            "links": links, "folder": folder}
+            "links": links, "folder": folder, "max_offset_uncertainty_us": uncertainty,
+            "used": uncertainty <= 1000.0}
 
 
 def main():
@@ -62,7 +68,7 @@ def main():
     p.add_argument("--out", default="runs/link_delay_bench")
     p.add_argument("--delay-ms", type=float, default=0.2)
     p.add_argument("--duration-s", type=float, default=3.0)
-    p.add_argument("--sittings", type=int, default=2)
+    p.add_argument("--sittings", type=int, default=3)
     args = p.parse_args()
     args.out = os.path.abspath(args.out)
     os.makedirs(args.out, exist_ok=True)
@@ -78,8 +84,14 @@ def main():
     result["wall_s"] = time.time() - started
     result["loadavg_after"] = open("/proc/loadavg").read().split()[:3]
     delay_us = args.delay_ms * 1e3
-    med = lambda name, hop, key: statistics.median(r["hops"][hop][key]
-                                                   for r in result["runs"][name])
+    for name, runs in result["runs"].items():
+        for r in runs:
+            print("%-10s %s: %s, offsets uncertain by up to %.0f us%s" %
+                  (name, r["folder"], " ".join("%.0f/%.0f" % (v["p50_us"], v["p99_us"])
+                                               for v in r["hops"].values()),
+                   r["max_offset_uncertainty_us"], "" if r["used"] else ": left out"))
+    med = lambda name, hop, key: statistics.median(
+        [r["hops"][hop][key] for r in result["runs"][name] if r["used"]] or [float("nan")])
     print("\nper-hop latency across three netns hosts, real time, %d sitting(s) of %g s each, "
           "load %s -> %s (median over sittings; us)" %
           (args.sittings, args.duration_s, " ".join(result["loadavg_before"]),
