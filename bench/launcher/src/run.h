@@ -84,6 +84,9 @@ class Run {
   bool start_stalled_ = false;  // the last WaitReady ran into the start timeout
 };
 
+// The last line a participant wrote to its log, not counting its exit summaries ("" if none).
+std::string LastWords(const std::string& log_path);
+
 // A start tried again runs under run id + this stride (per attempt): ids of the first start never
 // collide with a later controller's.
 inline constexpr std::uint32_t kRetryRunIdStride = 1000;

@@ -1,6 +1,7 @@
 // The launcher's supervision of one run: the readiness wait (with its report of what is
 // missing), the health check, stall detection and the progress line, and the orderly stop.
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <stdexcept>
 #include <thread>
@@ -167,8 +168,23 @@ std::string Run::DiedBeforeStart(const Participant& p) {
     recorder_.Poll();
     return failed();
   });
-  if (failed()) error += " (it said: " + recorder_.participants().at(p.name).detail + ")";
+  if (failed()) {
+    error += " (it said: " + recorder_.participants().at(p.name).detail + ")";
+  } else if (const std::string last = LastWords(p.process->log_path()); !last.empty()) {
+    // Its heartbeat did not make it (a slow machine, a sanitizer): what it wrote last before its
+    // exit summaries names the reason as well.
+    error += " (its log: '" + last + "')";
+  }
   return error;
+}
+
+std::string LastWords(const std::string& log_path) {
+  std::ifstream in(log_path);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.find("exit summary") == std::string::npos) last = line;
+  }
+  return last.size() > 300 ? last.substr(0, 300) + "..." : last;
 }
 
 // Who is missing when the start deadline passed: never heard, or heard but not ready (and why).
