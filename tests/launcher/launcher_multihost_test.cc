@@ -163,7 +163,7 @@ TEST_F(Multihost, LockstepAcrossThreeNetnsHostsEqualsTheModelInTheLoopRunner) {
   WriteText(config_b,
             PaperVariant(kDurationS, "[proposed, baseline]",
                          std::regex_replace(Hosts(kServerHere), std::regex("start_timeout_s: 20"),
-                                            "start_timeout_s: 6")));
+                                            "start_timeout_s: 6, start_attempts: 1")));
   const LauncherRun b = RunLauncher(config_b, dir + "/b", [&](pid_t pid) {
     if (!RunStarted(dir + "/b")) return false;
     const pid_t server = FindChild(pid, "fast-discovery-server");
@@ -349,7 +349,9 @@ TEST_F(Multihost, WithoutTheServerNobodyIsDiscovered) {
   const std::string config = dir + "/scenario.yaml";
   std::string hosts =
       Hosts("    lab: {kind: remote, address: 198.51.100.1, participants: [discovery_server]}\n");
-  hosts = std::regex_replace(hosts, std::regex("start_timeout_s: 20"), "start_timeout_s: 4");
+  // One start: a stall is the expected outcome here, not something to try again.
+  hosts = std::regex_replace(hosts, std::regex("start_timeout_s: 20"),
+                             "start_timeout_s: 4, start_attempts: 1");
   WriteText(config, PaperVariant(kDurationS, "[proposed]", hosts));
   const LauncherRun r = RunLauncher(config, dir + "/out");
   EXPECT_EQ(r.exit_code, 1) << r.output;
