@@ -78,7 +78,8 @@ TEST(HostPlacement, NetnsHostsGetTheirAddressesInTheOrderWritten) {
   // netem written with nothing to add still goes through the emulator (its own cost, measured).
   std::string zero = kThreeHosts;
   zero.replace(zero.find("{delay_ms: 0.2}"), std::string("{delay_ms: 0.2}").size(), "{}");
-  const HostConfig& sim = *Parse(zero).hosts.HostOf("plant");
+  const BenchConfig parsed = Parse(zero);
+  const HostConfig& sim = *parsed.hosts.HostOf("plant");
   EXPECT_FALSE(sim.netem.any());
   EXPECT_TRUE(sim.netem.emulated());
   EXPECT_EQ(AddressOf(b.hosts, "discovery_server"), "198.51.100.1");
