@@ -33,7 +33,7 @@ std::uint64_t PlannedSteps(const bench::ScenarioConfig& config) {
 // Processes started, discovered, matched and ready, in at most supervision.start_attempts
 // starts. Only a stall is tried again (nobody failed, died or refused a QoS: someone just never
 // got ready), and only when the launcher started every DDS participant itself. Why: with
-// DDS-Security, Fast DDS 2.9.1 now and then (3 in about 150 starts across namespaces here)
+// DDS-Security, Fast DDS 2.9.1 now and then (3 in 132 starts across namespaces here)
 // leaves one pair's authentication handshake pending for good: both discovered each other, and
 // neither is authorised nor refused (the participants' "peers" in their integrity reports show
 // it). Fresh processes get fresh GUIDs and a fresh handshake. Each attempt has its own run id, so

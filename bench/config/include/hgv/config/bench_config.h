@@ -105,10 +105,11 @@ struct BenchConfig {
     double start_timeout_s = 120.0;  // processes up, discovered, matched and ready
     // A start that stalled (nobody failed or died, someone never got ready) is tried again with
     // fresh processes this many times in all: with DDS-Security, Fast DDS 2.9.1 now and then
-    // leaves one pair's authentication handshake pending for good (see session.cc).
+    // leaves one pair's authentication handshake pending for good (the launcher README, "A start
+    // that stalls").
     int start_attempts = 2;
-    double step_timeout_s = 60.0;    // lockstep made no progress for this long
-    double resend_period_s = 1.0;    // a lockstep sample unanswered this long is sent again
+    double step_timeout_s = 60.0;  // lockstep made no progress for this long
+    double resend_period_s = 1.0;  // a lockstep sample unanswered this long is sent again
   } supervision;
 
   struct Record {
