@@ -59,8 +59,8 @@ TEST(WriterGuard, TheFirstParticipantOfANameHoldsItUntilItLeaves) {
   EXPECT_EQ(d.Find(Prefix(2)).kind, OriginKind::kImpostor);
 }
 
-// With security Fast DDS reports the handshake's outcome before the discovery: the directory
-// keeps both, an entry with only an outcome is no origin yet, and the exit summary shows who was
+// With security Fast DDS reports the handshake's outcome before or after the discovery: the
+// directory keeps both, an entry with only an outcome is no origin yet, and the exit summary shows who was
 // never authenticated (a start-up stall between two participants is then visible).
 TEST(WriterGuard, PeersShowWhoWasAuthenticatedAndWhoWasOnlyDiscovered) {
   ParticipantDirectory d;
@@ -79,6 +79,55 @@ TEST(WriterGuard, PeersShowWhoWasAuthenticatedAndWhoWasOnlyDiscovered) {
   EXPECT_EQ(peers[ToString(Prefix(3))]["name"], "");
   EXPECT_LE(peers[ToString(Prefix(1))]["at_s"].get<double>(),
             peers[ToString(Prefix(2))]["at_s"].get<double>());
+}
+
+// With DDS-Security a name belongs to the first participant the handshake authorised, in
+// either order of discovery and outcome. A participant of another CA that is discovered first
+// (Fast DDS reports it, measured in LauncherSecurity.OutsidersReachNothing...) holds nothing.
+TEST(WriterGuard, WithSecurityOnlyAnAuthorisedParticipantHoldsAName) {
+  ParticipantDirectory d;
+  d.RequireAuthentication();
+  d.Own(Prefix(9), "launcher");
+  EXPECT_EQ(d.Find(Prefix(9)).kind, OriginKind::kBound);
+  d.Discovered(Prefix(1), "controller");  // another CA's: discovered, handshake not over
+  EXPECT_EQ(d.Find(Prefix(1)).kind, OriginKind::kUnknown);
+  d.Authenticated(Prefix(1), false);
+  EXPECT_EQ(d.Find(Prefix(1)).kind, OriginKind::kRefused);
+  d.Discovered(Prefix(2), "controller");  // the bench's, discovered before its outcome
+  EXPECT_EQ(d.Find(Prefix(2)).kind, OriginKind::kUnknown);
+  d.Authenticated(Prefix(2), true);
+  EXPECT_EQ(d.Find(Prefix(2)).kind, OriginKind::kBound);
+  d.Authenticated(Prefix(3), true);  // outcome before discovery
+  d.Discovered(Prefix(3), "plant");
+  EXPECT_EQ(d.Find(Prefix(3)).kind, OriginKind::kBound);
+  EXPECT_TRUE(d.Conflicts().empty());
+  // A second authorised participant of a held name (one certificate used twice) is an impostor.
+  d.Authenticated(Prefix(4), true);
+  d.Discovered(Prefix(4), "plant");
+  EXPECT_EQ(d.Find(Prefix(4)).kind, OriginKind::kImpostor);
+  ASSERT_EQ(d.Conflicts().size(), 1u);
+  // A holder whose handshake is refused later (a revalidation) frees its name.
+  d.Discovered(Prefix(5), "bridge");
+  d.Authenticated(Prefix(5), true);
+  d.Authenticated(Prefix(5), false);
+  EXPECT_EQ(d.Find(Prefix(5)).kind, OriginKind::kRefused);
+  d.Authenticated(Prefix(6), true);
+  d.Discovered(Prefix(6), "bridge");
+  EXPECT_EQ(d.Find(Prefix(6)).kind, OriginKind::kBound);
+  // A reader drops the refused participant's samples and says why; the holder's pass.
+  ReaderGuard g(&d, "bridge", kSurfaceCommandTopic, ExpectedWritersOf(kSurfaceCommandTopic));
+  EXPECT_EQ(g.Admit(Prefix(1)), nullptr);
+  EXPECT_STREQ(g.Admit(Prefix(2)), "controller");
+  EXPECT_EQ(g.Report()["origins"]["controller " + ToString(Prefix(1))]["reason"],
+            "DDS-Security refused its authentication");
+  // Without security the same order makes the first announcer the holder (the limit stated in
+  // writer_guard.h).
+  ParticipantDirectory open;
+  open.Discovered(Prefix(1), "controller");
+  open.Authenticated(Prefix(1), false);
+  open.Discovered(Prefix(2), "controller");
+  EXPECT_EQ(open.Find(Prefix(1)).kind, OriginKind::kBound);
+  EXPECT_EQ(open.Find(Prefix(2)).kind, OriginKind::kImpostor);
 }
 
 TEST(WriterGuard, ForeignWritersAreDroppedAndCountedPerOrigin) {

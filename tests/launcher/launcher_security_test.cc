@@ -40,6 +40,9 @@ std::string Scenario(const std::string& security, const std::string& actuator_pa
   std::string bench = "bench:\n  actuator_path: " + actuator_path +
                       "\n  dds:\n    qos_profiles: " + kQos + "\n    security: " + security + "\n";
   if (domain >= 0) bench += "    domain_id: " + std::to_string(domain) + "\n";
+  // A secured start can stall (Fast DDS leaves a handshake neither authorised nor refused,
+  // bench/launcher/README.md): a short start timeout lets the launcher's retry heal it in time.
+  bench += "  supervision:\n    start_timeout_s: 20\n    start_attempts: 3\n";
   bench +=
       std::string("  can:\n    mapping: ") + HGV_SOURCE_DIR + "/config/can/emulated_servos.yaml\n";
   if (actuator_path == "can") bench += "    backend: cannelloni\n";
@@ -199,12 +202,11 @@ class Outsider {
 // participant with a valid certificate but no grant for surface_command or bench_control is
 // refused those writers, and still reads the bench's heartbeats: it was on the same domain at
 // the same time, so the outsiders' silence is the security's doing.
-// Disabled in the default suite: alone (ctest -R LauncherSecurity, or this binary with
-// --gtest_also_run_disabled_tests) it passed every time (about 8 s), but at the end of the whole
-// suite on this 2-core machine the bench's own controller twice authenticated with nobody within
-// the 120 s start timeout. Whether the impostor named "controller" (another CA) or state left by
-// earlier tests causes it is not known yet; until it is, it must not decide CI.
-TEST(LauncherSecurity, DISABLED_OutsidersReachNothingAndAnUngrantedWriterIsRefused) {
+// It was disabled for a while: the impostor of another CA, discovered before the bench's own
+// controller, took the name "controller" in every bench participant's directory, so the real
+// controller's samples were dropped as an impostor's and the start stalled (whenever the
+// impostor was discovered first). A refused participant now holds no name (writer_guard.h).
+TEST(LauncherSecurity, OutsidersReachNothingAndAnUngrantedWriterIsRefused) {
   const std::string dir = TestDir("security_outsiders");
   WriteText(dir + "/clean.yaml", Scenario("off", "can", -1));
   const LauncherRun clean = RunLauncher(dir + "/clean.yaml", dir + "/clean");

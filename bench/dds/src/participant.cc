@@ -70,7 +70,10 @@ DdsParticipant::DdsParticipant(const std::string& qos_file, const std::string& p
     throw DdsError("participant profile '" + profile + "' not found in " + qos_file);
   }
   qos.name(name);
-  if (security.enabled()) AddSecurityProperties(security, qos);
+  if (security.enabled()) {
+    AddSecurityProperties(security, qos);
+    directory_.RequireAuthentication();  // before the listener can report anyone
+  }
   // Discovery only: every entity has its own listener for its statuses.
   participant_ = factory->create_participant(domain_id, qos, &discovery_, fdds::StatusMask::none());
   if (participant_ == nullptr) {
@@ -81,7 +84,7 @@ DdsParticipant::DdsParticipant(const std::string& qos_file, const std::string& p
                                              security.file + ")"
                                        : std::string()));
   }
-  directory_.Discovered(guid_prefix(), name);  // its own readers may read its own writers
+  directory_.Own(guid_prefix(), name);  // its own readers may read its own writers
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr) {

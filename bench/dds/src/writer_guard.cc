@@ -59,18 +59,36 @@ ExpectedWriters ExpectedWritersOf(const std::string& topic) {
   return {it->second, false, false};
 }
 
-void ParticipantDirectory::Discovered(const GuidPrefix& prefix, const std::string& name) {
+void ParticipantDirectory::RequireAuthentication() {
   std::lock_guard<std::mutex> lock(mutex_);
-  auto [it, inserted] = bound_.emplace(name, prefix);
-  const bool holds = it->second == prefix;
-  if (!holds) {
-    conflicts_.push_back("'" + name + "' announced by " + ToString(prefix) + " while " +
+  secured_ = true;
+}
+
+void ParticipantDirectory::Bind(const GuidPrefix& prefix, Entry& e) {
+  auto [it, inserted] = bound_.emplace(e.name, prefix);
+  e.held = it->second == prefix;
+  if (!e.held) {
+    conflicts_.push_back("'" + e.name + "' announced by " + ToString(prefix) + " while " +
                          ToString(it->second) + " holds it");
   }
-  auto e = names_.find(prefix);
-  const int authenticated = e == names_.end() ? -1 : e->second.authenticated;
-  const double at_s = e == names_.end() ? Age() : e->second.at_s;
-  names_[prefix] = {name, holds, true, authenticated, at_s};
+}
+
+void ParticipantDirectory::Own(const GuidPrefix& prefix, const std::string& name) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Entry& e = names_[prefix];
+  e = {name, false, true, -1, Age(), true};
+  Bind(prefix, e);
+}
+
+void ParticipantDirectory::Discovered(const GuidPrefix& prefix, const std::string& name) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto found = names_.find(prefix);
+  if (found == names_.end()) found = names_.emplace(prefix, Entry{"", false, true, -1, Age()}).first;
+  Entry& e = found->second;
+  e.name = name;
+  e.held = false;
+  e.live = true;
+  if (MayBind(e)) Bind(prefix, e);
 }
 
 double ParticipantDirectory::Age() const {
@@ -81,10 +99,19 @@ void ParticipantDirectory::Authenticated(const GuidPrefix& prefix, bool authoriz
   std::lock_guard<std::mutex> lock(mutex_);
   auto it = names_.find(prefix);
   if (it == names_.end()) {
-    // Not discovered yet (the usual order with security): no name, so it holds none.
+    // Not discovered yet: no name, so it holds none.
     it = names_.emplace(prefix, Entry{"", false, false, -1, Age()}).first;
   }
-  it->second.authenticated = authorized ? 1 : 0;
+  Entry& e = it->second;
+  e.authenticated = authorized ? 1 : 0;
+  if (e.own || e.name.empty()) return;
+  if (authorized && e.live && !e.held && MayBind(e)) {
+    Bind(prefix, e);
+  } else if (!authorized && e.held && secured_) {
+    auto b = bound_.find(e.name);
+    if (b != bound_.end() && b->second == prefix) bound_.erase(b);
+    e.held = false;
+  }
 }
 
 nlohmann::json ParticipantDirectory::Peers() const {
@@ -119,7 +146,15 @@ OriginName ParticipantDirectory::Find(const GuidPrefix& prefix) const {
   // An entry with only an authentication outcome has not announced a name yet: unknown.
   if (it == names_.end() || it->second.name.empty()) return o;
   CopyName(it->second.name, o.name);
-  o.kind = it->second.held ? OriginKind::kBound : OriginKind::kImpostor;
+  if (it->second.held) {
+    o.kind = OriginKind::kBound;
+  } else if (secured_ && !it->second.own && it->second.authenticated == 0) {
+    o.kind = OriginKind::kRefused;
+  } else if (!MayBind(it->second)) {
+    o.kind = OriginKind::kUnknown;  // its handshake is not over: judged on a later sample
+  } else {
+    o.kind = OriginKind::kImpostor;
+  }
   return o;
 }
 
@@ -170,6 +205,8 @@ ReaderGuard::Origin ReaderGuard::Classify(const GuidPrefix& writer) const {
   o.name = directory_->Find(writer);
   if (o.name.kind == OriginKind::kImpostor) {
     o.reason = "announces a participant name another participant holds";
+  } else if (o.name.kind == OriginKind::kRefused) {
+    o.reason = "DDS-Security refused its authentication";
   } else if (!expected_.Allows(o.name.name)) {
     o.reason = "not a writer the bench expects on this topic";
   } else {

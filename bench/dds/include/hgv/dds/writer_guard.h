@@ -12,6 +12,12 @@
 // Limit: without security a GUID prefix and a name are only claims. A rogue that announces a
 // bench name before the bench's own participant does, or forges a bench participant's GUID
 // prefix, is only kept out by DDS-Security (bench.dds.security: on).
+//
+// With DDS-Security (RequireAuthentication) only a participant the handshake authorised binds a
+// name. Fast DDS reports the discovery of a participant whether its handshake succeeds, fails or
+// never ends (measured: a participant of another CA named "controller" was discovered by every
+// bench participant, before the bench's own controller, and took its name, so the bench's
+// controller was dropped as an impostor and every start stalled).
 
 #include <array>
 #include <chrono>
@@ -57,6 +63,7 @@ enum class OriginKind : std::uint8_t {
   kUnknown,   // not (yet) discovered
   kBound,     // the participant that holds its name
   kImpostor,  // announced a name another live participant holds
+  kRefused,   // DDS-Security refused its handshake
 };
 
 struct OriginName {
@@ -69,6 +76,10 @@ struct OriginName {
 // keeps its entry (what it wrote may still be read) but frees its name.
 class ParticipantDirectory {
  public:
+  // From now on a remote participant binds its name only once authorised (DDS-Security on).
+  void RequireAuthentication();
+  // The directory's own participant: holds its name without a handshake.
+  void Own(const GuidPrefix& prefix, const std::string& name);
   void Discovered(const GuidPrefix& prefix, const std::string& name);
   void Removed(const GuidPrefix& prefix);
   // Copies the name into fixed storage: no allocation.
@@ -79,8 +90,9 @@ class ParticipantDirectory {
   bool Holder(const std::string& name, GuidPrefix& prefix) const;
   // Whether a live participant announced `name` from process `pid` (PrefixProcessId).
   bool AnnouncedBy(const std::string& name, std::uint16_t pid) const;
-  // With DDS-Security: the outcome of the authentication handshake with a remote participant
-  // (Fast DDS reports it before, and only if authorised, its discovery).
+  // With DDS-Security: the outcome of the authentication handshake with a remote participant,
+  // before or after its discovery (both orders occur). Authorised, it may bind its name now;
+  // refused, it frees a name it held.
   void Authenticated(const GuidPrefix& prefix, bool authorized);
   // Every participant seen, for the exit summary: {"<prefix>": {"name", "live", "authenticated",
   // "at_s"}} ("at_s": seconds after this directory was made, when it was first seen). A pair
@@ -94,13 +106,19 @@ class ParticipantDirectory {
     bool live = true;        // not removed (yet)
     int authenticated = -1;  // -1 no handshake reported, 0 refused, 1 authorised
     double at_s = 0.0;
+    bool own = false;        // the directory's own participant
   };
   double Age() const;
+  // Whether the entry may hold its name now (without security: always).
+  bool MayBind(const Entry& e) const { return !secured_ || e.own || e.authenticated == 1; }
+  // Binds the entry's name to it if free, else records the conflict. Called with mutex_ held.
+  void Bind(const GuidPrefix& prefix, Entry& e);
   const std::chrono::steady_clock::time_point created_ = std::chrono::steady_clock::now();
   mutable std::mutex mutex_;
   std::map<GuidPrefix, Entry> names_;        // every participant discovered, also those gone
   std::map<std::string, GuidPrefix> bound_;  // name -> the live participant that holds it
   std::vector<std::string> conflicts_;
+  bool secured_ = false;
 };
 
 // One reader's admission of samples by writer. Used from the one thread that takes the reader's
