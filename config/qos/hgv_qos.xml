@@ -3,15 +3,22 @@
   QoS of the distributed HIL bench: one data_writer and one data_reader profile per topic, named
   after the topic, loaded by name (no QoS value in the code). Why each topic has what it has:
   - measurement, surface_command, actuator_feedback: the loop (lockstep chain, or the 1 kHz
-    real-time loop). Only the newest sample matters (keep-last 1), but none may be lost (reliable:
-    a lost sample would stall lockstep). Delivered by data-sharing (the writer's history in shared
-    memory, the reader notified directly): the fastest delivery measured on this machine, in the
-    same run as the alternatives (alt_* below; ./bench/hil bench latency, figures in
+    real-time loop). Only the newest sample matters (writers keep the last 1), but none may be
+    lost (reliable: a lost sample would stall lockstep). Their readers keep the last 8: a
+    foreign writer's sample, which the reader drops only when it takes it (integrity without
+    security, below), must not push the bench's own sample out of a one-deep history before the
+    node takes it (a real sample lost costs lockstep a re-send period; and under the load of the
+    ASan suite a rogue's surface_command samples, written every 20 ms, were all overwritten
+    unseen: none reached the loop, but none was counted either). Every take of these readers
+    takes up to its step's answer (older ones are skipped, and counted as stale in the
+    real-time loop), so the deeper history changes no value. Delivered by data-sharing (the writer's history in
+    shared memory, the reader notified directly): the fastest delivery measured on this machine,
+    in the same run as the alternatives (alt_* below; ./bench/hil bench latency, figures in
     bench/tools/latency/README.md). No deadline and no liveliness QoS: each restarts a timer of
     the middleware's event thread on every sample written and read (thread wake-ups on the hop's
-    path), and nothing used them: a participant that stops is named by its heartbeat's liveliness,
-    a lost step by the chain's own timeouts. Synchronous publication (the default): write()
-    delivers in the caller's thread, no publisher thread hand-off.
+    path), and nothing used them: a participant that stops is named by its heartbeat's
+    liveliness, a lost step by the chain's own timeouts. Synchronous publication (the default):
+    write() delivers in the caller's thread, no publisher thread hand-off.
   - true_state, observer_estimate: the record. Every sample must reach the recorder (reliable,
     keep-all); the writer blocks briefly rather than drop a sample. Data-sharing off (SHM
     transport): with Fast DDS's default (automatic: on for these bounded types) the launcher's
@@ -103,7 +110,7 @@
       </qos>
     </data_writer>
     <data_reader profile_name="measurement">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
@@ -121,7 +128,7 @@
       </qos>
     </data_writer>
     <data_reader profile_name="surface_command">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
@@ -139,7 +146,7 @@
       </qos>
     </data_writer>
     <data_reader profile_name="actuator_feedback">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
