@@ -60,8 +60,8 @@ TEST(WriterGuard, TheFirstParticipantOfANameHoldsItUntilItLeaves) {
 }
 
 // With security Fast DDS reports the handshake's outcome before or after the discovery: the
-// directory keeps both, an entry with only an outcome is no origin yet, and the exit summary shows who was
-// never authenticated (a start-up stall between two participants is then visible).
+// directory keeps both, an entry with only an outcome is no origin yet, and the exit summary shows
+// who was never authenticated (a start-up stall between two participants is then visible).
 TEST(WriterGuard, PeersShowWhoWasAuthenticatedAndWhoWasOnlyDiscovered) {
   ParticipantDirectory d;
   d.Authenticated(Prefix(1), true);

@@ -83,7 +83,8 @@ void ParticipantDirectory::Own(const GuidPrefix& prefix, const std::string& name
 void ParticipantDirectory::Discovered(const GuidPrefix& prefix, const std::string& name) {
   std::lock_guard<std::mutex> lock(mutex_);
   auto found = names_.find(prefix);
-  if (found == names_.end()) found = names_.emplace(prefix, Entry{"", false, true, -1, Age()}).first;
+  if (found == names_.end())
+    found = names_.emplace(prefix, Entry{"", false, true, -1, Age()}).first;
   Entry& e = found->second;
   e.name = name;
   e.held = false;

@@ -106,7 +106,7 @@ class ParticipantDirectory {
     bool live = true;        // not removed (yet)
     int authenticated = -1;  // -1 no handshake reported, 0 refused, 1 authorised
     double at_s = 0.0;
-    bool own = false;        // the directory's own participant
+    bool own = false;  // the directory's own participant
   };
   double Age() const;
   // Whether the entry may hold its name now (without security: always).
