@@ -61,6 +61,29 @@ TEST(LauncherStart, AStalledStartIsTriedAgainWithFreshProcessesAndRecorded) {
   }
 }
 
+// Over CAN (cannelloni, the servo emulator records the bus itself) the stalled start's bus
+// record is kept beside its logs: the next start writes a new one in the run folder.
+TEST(LauncherStart, AStalledStartKeepsItsBusRecord) {
+  const std::string dir = TestDir("start_retry_can");
+  const std::string config = dir + "/scenario.yaml";
+  WriteText(config, PaperVariant(0.2, "[proposed]",
+                                 BenchSection("    backend: cannelloni\n  actuator_path: can\n"
+                                              "  supervision: {start_timeout_s: 4, "
+                                              "start_attempts: 2}\n")));
+  pid_t frozen = -1;
+  const LauncherRun r = RunLauncher(config, dir + "/out", FreezeFirstPlant(&frozen));
+  ASSERT_GT(frozen, 0) << "the plant was never seen";
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string first = dir + "/out/logs/proposed_start1/candump_proposed.log";
+  const std::string second = dir + "/out/candump_proposed.log";
+  ASSERT_TRUE(fs::is_regular_file(first)) << r.output;
+  ASSERT_TRUE(fs::is_regular_file(second)) << r.output;
+  // The first start's servos talked on the bus (their status frames) before it was stopped;
+  // the second's record has the whole run's commands too, so the two records differ.
+  EXPECT_GT(fs::file_size(first), 0u);
+  EXPECT_NE(ReadText(first), ReadText(second));
+}
+
 // With one attempt a stall stays an error: nothing is tried again.
 TEST(LauncherStart, OneAttemptMeansTheStallIsTheError) {
   const std::string dir = TestDir("start_no_retry");

@@ -73,7 +73,9 @@ std::string Run::StartAll(std::uint32_t run_id, bench::ControllerKind kind, RunS
   return error;
 }
 
-// The next start writes the same log files: this one's go to logs/<tag>_start<N>/, whole.
+// The next start writes the same log files: this one's go to logs/<tag>_start<N>/, whole, with
+// the bus record of the run folder (candump_<tag>.log), which the next start would overwrite.
+// Every writer of them has been stopped by now.
 void Run::KeepLogsOfStart(const std::string& tag, int attempt) const {
   namespace fs = std::filesystem;
   const fs::path logs = fs::path(options_.out_dir) / "logs";
@@ -86,6 +88,9 @@ void Run::KeepLogsOfStart(const std::string& tag, int attempt) const {
       fs::rename(entry.path(), kept / name, ec);
     }
   }
+  const std::string candump = "candump_" + tag + ".log";
+  const fs::path bus_record = fs::path(options_.out_dir) / candump;
+  if (fs::is_regular_file(bus_record, ec)) fs::rename(bus_record, kept / candump, ec);
 }
 
 std::string Run::Execute(std::uint32_t run_id, bench::ControllerKind kind, RunStats& stats) {
