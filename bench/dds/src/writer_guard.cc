@@ -105,14 +105,19 @@ void ParticipantDirectory::Authenticated(const GuidPrefix& prefix, bool authoriz
   }
   Entry& e = it->second;
   e.authenticated = authorized ? 1 : 0;
-  if (e.own || e.name.empty()) return;
-  if (authorized && e.live && !e.held && MayBind(e)) {
+  // Without security a name is bound at discovery alone; the own name never needs a handshake.
+  if (!secured_ || e.own || e.name.empty()) return;
+  if (authorized && e.live && !e.held) {
     Bind(prefix, e);
-  } else if (!authorized && e.held && secured_) {
-    auto b = bound_.find(e.name);
-    if (b != bound_.end() && b->second == prefix) bound_.erase(b);
+  } else if (!authorized && e.held) {
+    Release(prefix, e.name);
     e.held = false;
   }
+}
+
+void ParticipantDirectory::Release(const GuidPrefix& prefix, const std::string& name) {
+  auto b = bound_.find(name);
+  if (b != bound_.end() && b->second == prefix) bound_.erase(b);
 }
 
 nlohmann::json ParticipantDirectory::Peers() const {
@@ -135,8 +140,7 @@ void ParticipantDirectory::Removed(const GuidPrefix& prefix) {
   if (it == names_.end()) return;
   // The name is free for the next participant; the entry stays, because samples it wrote before
   // it left may still wait in a reader's history (the controller's last record batch).
-  auto b = bound_.find(it->second.name);
-  if (b != bound_.end() && b->second == prefix) bound_.erase(b);
+  Release(prefix, it->second.name);
   it->second.live = false;
 }
 

@@ -113,6 +113,8 @@ class ParticipantDirectory {
   bool MayBind(const Entry& e) const { return !secured_ || e.own || e.authenticated == 1; }
   // Binds the entry's name to it if free, else records the conflict. Called with mutex_ held.
   void Bind(const GuidPrefix& prefix, Entry& e);
+  // Frees `name` if `prefix` holds it. Called with mutex_ held.
+  void Release(const GuidPrefix& prefix, const std::string& name);
   const std::chrono::steady_clock::time_point created_ = std::chrono::steady_clock::now();
   mutable std::mutex mutex_;
   std::map<GuidPrefix, Entry> names_;        // every participant discovered, also those gone
