@@ -63,7 +63,8 @@ class Run {
   // Supervision (supervisor.cc): each returns "" when all is well, else what went wrong.
   std::string StartAll(std::uint32_t run_id, bench::ControllerKind kind, RunStats& stats);
   void KeepLogsOfStart(const std::string& tag, int attempt) const;
-  std::string WaitReady(Clock::time_point t0);
+  // "" when everyone is ready; `stalled` says the start timeout passed with nobody failed.
+  std::string WaitReady(Clock::time_point t0, bool& stalled);
   bool AllReady() const;
   std::string StartFailure();
   std::string DiedBeforeStart(const Participant& p);
@@ -81,7 +82,6 @@ class Run {
   std::vector<Participant> parts_;
   std::unique_ptr<CanGuest> guest_;  // split placement: this run's CAN side
   bool interrupted_ = false;
-  bool start_stalled_ = false;  // the last WaitReady ran into the start timeout
 };
 
 // The last line a participant wrote to its log, not counting its exit summaries ("" if none).

@@ -46,19 +46,18 @@ std::string Run::StartAll(std::uint32_t run_id, bench::ControllerKind kind, RunS
     recorder_.BeginRun(id, kind, PlannedSteps(config_));
     const auto t0 = Clock::now();
     error.clear();
-    start_stalled_ = false;
+    bool stalled = false;
     try {
       Start(id, tag);
     } catch (const std::exception& e) {
       error = e.what();
     }
-    if (error.empty()) error = WaitReady(t0);
+    if (error.empty()) error = WaitReady(t0, stalled);
     stats.start_attempts = attempt;
     const bool all_ours = std::all_of(parts_.begin(), parts_.end(), [](const Participant& p) {
       return !p.dds || p.process != nullptr;
     });
-    if (error.empty() || !start_stalled_ || !all_ours ||
-        attempt >= bench_.supervision.start_attempts) {
+    if (error.empty() || !stalled || !all_ours || attempt >= bench_.supervision.start_attempts) {
       break;
     }
     std::cerr << "warning: " << tag << " run: start " << attempt << " of "

@@ -93,7 +93,8 @@ void Run::WaitGuestReady() {
 
 // Discovery and matching: every DDS participant says it is ready (all its readers and writers
 // matched), and the launcher's own readers are matched. No fixed sleeps.
-std::string Run::WaitReady(Clock::time_point t0) {
+std::string Run::WaitReady(Clock::time_point t0, bool& stalled) {
+  stalled = false;
   const auto deadline = t0 + std::chrono::duration<double>(bench_.supervision.start_timeout_s);
   while (true) {
     recorder_.Poll();
@@ -101,7 +102,7 @@ std::string Run::WaitReady(Clock::time_point t0) {
     if (StopRequested()) return "interrupted before the start";
     std::string error = StartFailure();
     if (error.empty() && Clock::now() > deadline) {
-      start_stalled_ = true;
+      stalled = true;
       error = NotReadyReport();
     }
     if (!error.empty()) return error;
