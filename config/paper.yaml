@@ -104,10 +104,10 @@ controller:                   # shared by both controllers: the comparison is fa
     p: 1.5
     L1: 1.0
     L2: 0.9
-    max_substep_s: 0.0001     # Euler substeps of the observers (0: one step per control period).
+    max_substep_s: 0.00025    # Euler substeps of the observers (0: one step per control period).
                               # Chosen on the observer/effort metrics (README, "Observer
-                              # discretisation"): without noise 10 substeps cut the Delta_1 error
-                              # 30x and the elevator chatter 14x, and no sigma rises with noise
+                              # discretisation"): 4 substeps cut the noise-free Delta_1 error 6x
+                              # and the elevator chatter 13x; with noise they equal 10 substeps
   differentiator:             # Remark 13
     k1: 15.0
     k2: 60.0
