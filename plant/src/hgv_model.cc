@@ -5,7 +5,6 @@
 #include <string>
 
 #include "hgv/plant/atmosphere.h"
-#include "hgv/plant/sin_cos.h"
 
 namespace hgv::plant {
 namespace {
@@ -76,68 +75,33 @@ void ValidateState(const StateVector& x, const Eigen::Vector3d& deflection_rad, 
   }
 }
 
-// The sines and cosines every evaluation needs, each computed once: trigonometry was a fifth of a
-// whole run when each term called its own. Angles in the order of kTrigAngles.
-constexpr int kTrigAngles[5] = {kGamma, kMu, kAlpha, kBeta, kChi};
-
+// The sines and cosines every evaluation needs, each computed once (sincos): trigonometry was a
+// fifth of a whole run when each term called its own.
 struct Trig {
   double sin_gamma, cos_gamma, sin_mu, cos_mu, sin_alpha, cos_alpha, sin_beta, cos_beta;
-  double sin_chi, cos_chi;
   double tan_beta, tan_gamma;
 };
 
-Trig FromSinCos(const SinCos (&sc)[5]) {
+Trig TrigOf(const StateVector& x) {
   Trig t{};
-  t.sin_gamma = sc[0].sin;
-  t.cos_gamma = sc[0].cos;
-  t.sin_mu = sc[1].sin;
-  t.cos_mu = sc[1].cos;
-  t.sin_alpha = sc[2].sin;
-  t.cos_alpha = sc[2].cos;
-  t.sin_beta = sc[3].sin;
-  t.cos_beta = sc[3].cos;
-  t.sin_chi = sc[4].sin;
-  t.cos_chi = sc[4].cos;
+  t.sin_gamma = std::sin(x[kGamma]);
+  t.cos_gamma = std::cos(x[kGamma]);
+  t.sin_mu = std::sin(x[kMu]);
+  t.cos_mu = std::cos(x[kMu]);
+  t.sin_alpha = std::sin(x[kAlpha]);
+  t.cos_alpha = std::cos(x[kAlpha]);
+  t.sin_beta = std::sin(x[kBeta]);
+  t.cos_beta = std::cos(x[kBeta]);
   t.tan_beta = t.sin_beta / t.cos_beta;
   t.tan_gamma = t.sin_gamma / t.cos_gamma;
   return t;
 }
 
-Trig TrigOf(const StateVector& x) {
-  SinCos sc[5];
-  for (int i = 0; i < 5; ++i) sc[i] = SinCosOf(x[kTrigAngles[i]]);
-  return FromSinCos(sc);
-}
-
-// The trigonometry of x from that of a nearby state (an RK4 stage from its step's start).
-Trig TrigNear(const Trig& at_base, const StateVector& base, const StateVector& x) {
-  const SinCos from[5] = {{at_base.sin_gamma, at_base.cos_gamma},
-                          {at_base.sin_mu, at_base.cos_mu},
-                          {at_base.sin_alpha, at_base.cos_alpha},
-                          {at_base.sin_beta, at_base.cos_beta},
-                          {at_base.sin_chi, at_base.cos_chi}};
-  SinCos sc[5];
-  for (int i = 0; i < 5; ++i) {
-    const int k = kTrigAngles[i];
-    sc[i] = ShiftedSinCos(from[i], x[k] - base[k], x[k]);
-  }
-  return FromSinCos(sc);
-}
-
 // Non-finite entries first: the trigonometry of a NaN is NaN and would pass the |cos| checks.
-Trig Validated(const Trig& t, const StateVector& x, const Eigen::Vector3d& deflection_rad) {
+Trig ValidatedTrig(const StateVector& x, const Eigen::Vector3d& deflection_rad) {
+  const Trig t = TrigOf(x);
   ValidateState(x, deflection_rad, t.cos_beta, t.cos_gamma);
   return t;
-}
-
-Trig ValidatedTrig(const StateVector& x, const Eigen::Vector3d& deflection_rad) {
-  return Validated(TrigOf(x), x, deflection_rad);
-}
-
-AirData AirDataOf(const StateVector& x) {
-  const AtmosphereSample atm = StandardAtmosphere1976(x[kH]);
-  const double V = x[kV];
-  return AirData{0.5 * atm.density_kgpm3 * V * V, V / atm.speed_of_sound_mps, V, x[kGamma]};
 }
 
 }  // namespace
@@ -150,7 +114,9 @@ HgvModel::HgvModel(const VehicleParams& nominal, const ModelUncertainty& uncerta
 }
 
 AirData HgvModel::ComputeAirData(const StateVector& x) const {
-  return AirDataOf(x);
+  const AtmosphereSample atm = StandardAtmosphere1976(x[kH]);
+  const double V = x[kV];
+  return AirData{0.5 * atm.density_kgpm3 * V * V, V / atm.speed_of_sound_mps, V, x[kGamma]};
 }
 
 namespace {
@@ -179,22 +145,31 @@ Eigen::Vector3d F1(const StateVector& x, const VehicleParams& p, double Q,
   return Eigen::Vector3d(f_mu, f_alpha, f_beta);
 }
 
-// Eqs. (1)-(3) and the Euler equations at x, given x's trigonometry.
-StateVector DerivativesWith(const StateVector& x, const Eigen::Vector3d& deflection_rad,
-                            const Trig& t, const VehicleParams& P, const ModelUncertainty& u,
-                            const AeroValidity& validity) {
-  const AirData air = AirDataOf(x);
-  const AeroCoefficients c = ScaledCoefficients(x, deflection_rad, air, P, u, validity);
+}  // namespace
 
-  const double V = x[kV];
+AeroCoefficients HgvModel::Coefficients(const StateVector& x,
+                                        const Eigen::Vector3d& deflection_rad) const {
+  ValidatedTrig(x, deflection_rad);
+  return ScaledCoefficients(x, deflection_rad, ComputeAirData(x), params_, uncertainty_, validity_);
+}
+
+StateVector HgvModel::Derivatives(const StateVector& x,
+                                  const Eigen::Vector3d& deflection_rad) const {
+  const Trig t = ValidatedTrig(x, deflection_rad);
+  const AirData air = ComputeAirData(x);
+  const AeroCoefficients c =
+      ScaledCoefficients(x, deflection_rad, air, params_, uncertainty_, validity_);
+
+  const VehicleParams& P = params_;
+  const double V = x[kV], chi = x[kChi];
   const double p = x[kP], q = x[kQ], r = x[kR];
   const double m = P.mass_kg, g = P.gravity_mps2;
   const double QS = air.dynamic_pressure_Pa * P.ref_area_m2;
 
   StateVector dx;
   // Eq. (1); H = -z.
-  dx[kX] = V * t.cos_gamma * t.cos_chi;
-  dx[kY] = V * t.cos_gamma * t.sin_chi;
+  dx[kX] = V * t.cos_gamma * std::cos(chi);
+  dx[kY] = V * t.cos_gamma * std::sin(chi);
   dx[kH] = V * t.sin_gamma;
   // Eq. (2).
   dx[kV] = -g * t.sin_gamma - QS * c.CD / m;
@@ -212,38 +187,6 @@ StateVector DerivativesWith(const StateVector& x, const Eigen::Vector3d& deflect
   dx[kQ] = (QS * P.chord_m * c.Cm + (Izz - Ixx) * p * r) / Iyy;
   dx[kR] = (QS * P.span_m * c.Cn + (Ixx - Iyy) * p * q) / Izz;
   return dx;
-}
-
-}  // namespace
-
-AeroCoefficients HgvModel::Coefficients(const StateVector& x,
-                                        const Eigen::Vector3d& deflection_rad) const {
-  ValidatedTrig(x, deflection_rad);
-  return ScaledCoefficients(x, deflection_rad, ComputeAirData(x), params_, uncertainty_, validity_);
-}
-
-StateVector HgvModel::Derivatives(const StateVector& x,
-                                  const Eigen::Vector3d& deflection_rad) const {
-  return DerivativesWith(x, deflection_rad, ValidatedTrig(x, deflection_rad), params_, uncertainty_,
-                         validity_);
-}
-
-// The stages as Rk4Step (rk4.h) forms them, with each stage's trigonometry from the step start's.
-StateVector HgvModel::Rk4Step(const StateVector& x, const Eigen::Vector3d& deflection_rad,
-                              double h_s) const {
-  const Trig t1 = TrigOf(x);
-  const auto f = [&](const StateVector& s, const Trig& t) {
-    return DerivativesWith(s, deflection_rad, Validated(t, s, deflection_rad), params_,
-                           uncertainty_, validity_);
-  };
-  const StateVector k1 = f(x, t1);
-  const StateVector x2 = x + 0.5 * h_s * k1;
-  const StateVector k2 = f(x2, TrigNear(t1, x, x2));
-  const StateVector x3 = x + 0.5 * h_s * k2;
-  const StateVector k3 = f(x3, TrigNear(t1, x, x3));
-  const StateVector x4 = x + h_s * k3;
-  const StateVector k4 = f(x4, TrigNear(t1, x, x4));
-  return x + (h_s / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 }
 
 Eigen::Vector3d HgvModel::TrueDelta1(const StateVector& x,

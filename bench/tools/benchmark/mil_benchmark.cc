@@ -1,16 +1,15 @@
-// Google Benchmark of the model-in-the-loop pieces: the controller step (observers + law), the
-// plant RK4 step, the whole scenario as simulated seconds per second (counter "sim_s_per_wall_s",
-// per CPU second; "real_time_factor" per wall second), and a 1000-run Monte Carlo's wall time on 2
-// threads.
+// Google Benchmark of the model-in-the-loop pieces: the controller step (observers + law), the plant
+// RK4 step, the whole scenario as simulated seconds per second (counter "sim_s_per_wall_s", per CPU
+// second; "real_time_factor" per wall second), and a 1000-run Monte Carlo's wall time on 2 threads.
 #include <sys/resource.h>
 
 #include <benchmark/benchmark.h>
 
 #include "hgv/actuator/servo_model.h"
-#include "hgv/config/scenario_config.h"
-#include "hgv/controller/ftc_controller.h"
 #include "hgv/mil/closed_loop.h"
 #include "hgv/mil/monte_carlo.h"
+#include "hgv/config/scenario_config.h"
+#include "hgv/controller/ftc_controller.h"
 #include "hgv/plant/hgv_model.h"
 #include "hgv/plant/rk4.h"
 #include "hgv/plant/ziggurat_normal.h"
@@ -38,8 +37,8 @@ void BM_ControllerStep(benchmark::State& state) {
   hgv::control::FtcController controller(gains, c.vehicle, c.aero_validity);
   const hgv::plant::HgvModel model(c.vehicle, c.uncertainty, c.aero_validity);
   const hgv::plant::StateVector x = c.initial_state.x;
-  hgv::control::ControllerInput input{
-      x.segment<3>(hgv::plant::kMu), x.segment<3>(hgv::plant::kP), model.ComputeAirData(x), {}};
+  hgv::control::ControllerInput input{x.segment<3>(hgv::plant::kMu), x.segment<3>(hgv::plant::kP),
+                                      model.ComputeAirData(x), {}};
   double t = 0.0;
   for (auto _ : state) {
     // A varying input keeps the observers' nonlinear branches honest.
@@ -50,8 +49,6 @@ void BM_ControllerStep(benchmark::State& state) {
 }
 BENCHMARK(BM_ControllerStep)->Arg(1)->Arg(0)->ArgName("with_observer");
 
-// The plant's step as the loop takes it (HgvModel::Rk4Step: the later stages' trigonometry by
-// angle addition) against the generic Rk4Step on Derivatives (libm sin/cos at every stage).
 void BM_PlantRk4Step(benchmark::State& state) {
   const ScenarioConfig& c = PaperConfig();
   const hgv::plant::HgvModel model(c.vehicle, c.uncertainty, c.aero_validity);
@@ -60,16 +57,15 @@ void BM_PlantRk4Step(benchmark::State& state) {
   const auto f = [&](double, const hgv::plant::StateVector& s) {
     return model.Derivatives(s, deflection);
   };
-  const bool model_step = state.range(0) != 0;
   const hgv::plant::StateVector x0 = x;
   long k = 0;
   for (auto _ : state) {
-    x = model_step ? model.Rk4Step(x, deflection, 1e-3) : hgv::plant::Rk4Step(f, 0.0, x, 1e-3);
+    x = hgv::plant::Rk4Step(f, 0.0, x, 1e-3);
     if (++k % 1000 == 0) x = x0;  // stay inside the envelope
     benchmark::DoNotOptimize(x);
   }
 }
-BENCHMARK(BM_PlantRk4Step)->Arg(1)->Arg(0)->ArgName("model_step");
+BENCHMARK(BM_PlantRk4Step);
 
 void BM_ActuatorStep(benchmark::State& state) {
   const ScenarioConfig& c = PaperConfig();
@@ -108,7 +104,8 @@ void BM_WholeScenario(benchmark::State& state) {
     benchmark::DoNotOptimize(r.sigma_deg);
   }
   // Simulated seconds per wall second: the real-time factor.
-  state.counters["sim_s_per_wall_s"] = benchmark::Counter(simulated_s, benchmark::Counter::kIsRate);
+  state.counters["sim_s_per_wall_s"] =
+      benchmark::Counter(simulated_s, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_WholeScenario)->Arg(1)->Arg(0)->ArgName("proposed")->Unit(benchmark::kMillisecond);
 // The same per wall second: simulated seconds per elapsed second, the real-time factor proper.

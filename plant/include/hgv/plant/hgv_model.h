@@ -34,13 +34,6 @@ class HgvModel {
   // |beta| or |gamma| is at 90 deg (sec, tan of eqs. (2), (3) blow up there).
   StateVector Derivatives(const StateVector& x, const Eigen::Vector3d& deflection_rad) const;
 
-  // One classical RK4 step of Derivatives from x over h_s with deflection_rad held: the stages
-  // and their weights of Rk4Step (rk4.h), with each later stage's sines and cosines from the
-  // first stage's by the angle-addition formulas (sin_cos.h), equal to libm's within a few ulps.
-  // Throws as Derivatives does, for any stage's state.
-  StateVector Rk4Step(const StateVector& x, const Eigen::Vector3d& deflection_rad,
-                      double h_s) const;
-
   // The perturbed model's coefficients of structure (5) at (x, deflection), C_l, C_m, C_n scaled
   // by their factors; `clamped` reports that the fits' validity clamped an input.
   AeroCoefficients Coefficients(const StateVector& x, const Eigen::Vector3d& deflection_rad) const;

@@ -3,7 +3,7 @@
 // both run it:
 //   m_k = x_k measured (plant/measurement.h: true values plus seeded noise)
 //   for each substep j of the step (h = plant_step_s):  d = positions(t_j) ; x = RK4(x, d held)
-// RK4 on the perturbed truth model's derivatives (eqs. (1)-(4), HgvModel::Rk4Step). The step ends
+// RK4 on the perturbed truth model's derivatives (eqs. (1)-(4), plant/hgv_model.h). The step ends
 // the run when the state leaves the model's envelope or the model refuses it (domain_error).
 
 #include <cstdint>
@@ -14,6 +14,7 @@
 #include "hgv/plant/aerodynamics.h"
 #include "hgv/plant/hgv_model.h"
 #include "hgv/plant/measurement.h"
+#include "hgv/plant/rk4.h"
 #include "hgv/plant/state.h"
 #include "hgv/plant/vehicle_params.h"
 
@@ -62,7 +63,10 @@ class PlantStepper {
       for (int j = 0; j < substeps_; ++j) {
         const double tj = t_s + j * h;
         deflection_rad = positions_at(tj, h);
-        x = truth_.Rk4Step(x, deflection_rad, h);
+        const auto f = [this, &deflection_rad](double, const plant::StateVector& s) {
+          return truth_.Derivatives(s, deflection_rad);
+        };
+        x = plant::Rk4Step(f, tj, x, h);
       }
     } catch (const std::domain_error&) {
       // The model refuses states where its equations are singular (|beta| or |gamma| at 90 deg).
