@@ -4,6 +4,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
+add_subdirectory(cmdline)   # hgv_cmdline: every program's command line (the one CLI11 user)
 add_subdirectory(config)    # hgv_config: the one YAML reader and every loader
 add_subdirectory(loop)      # hgv_loop: the closed loop's steps, record and metrics
 add_subdirectory(realtime)  # hgv_realtime: scheduler, process set-up, latency log and figures

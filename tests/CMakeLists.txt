@@ -42,7 +42,7 @@ function(hgv_add_test name)
                        RUN_SERIAL ${T_SERIAL} DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
 endfunction()
 
-foreach(area plant controller actuator can cannelloni config loop realtime link mil report dds node launcher tools layers)
+foreach(area plant controller actuator can cannelloni cmdline config loop realtime link mil report dds node launcher tools layers)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

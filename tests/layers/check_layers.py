@@ -17,6 +17,7 @@ FOLDERS = [
     ("actuator_bridge/dds_bridge/", "processes"),
     ("actuator_bridge/", "can"),
     ("idl/", "msg"),
+    ("bench/cmdline/", "cmdline"),
     ("bench/config/", "config"),
     ("bench/loop/", "loop"),
     ("bench/dds/", "dds"),
@@ -33,8 +34,8 @@ FOLDERS = [
 # Component of an include "hgv/<prefix>/..." (or "hgv/units.h").
 PREFIXES = {
     "units.h": "units", "name_table.h": "units", "plant": "plant", "controller": "controller", "actuator": "actuator",
-    "can": "can", "msg": "msg", "config": "config", "loop": "loop", "dds": "dds",
-    "realtime": "realtime", "link": "link", "mil": "mil", "report": "report", "node": "node",
+    "can": "can", "msg": "msg", "cmdline": "cmdline", "config": "config", "loop": "loop",
+    "dds": "dds", "realtime": "realtime", "link": "link", "mil": "mil", "report": "report", "node": "node",
     "launcher": "launcher",
 }
 
@@ -46,20 +47,21 @@ ALLOWED = {
     "controller": {"units", "plant"},
     "actuator": {"units"},
     "msg": set(),
+    "cmdline": set(),
     "can": {"units", "actuator"},
     "config": PURE | {"can", "loop"},
     "loop": PURE,
     "dds": {"units", "msg", "actuator"},
     "realtime": {"units"},
-    "link": {"units", "realtime"},
+    "link": {"units", "realtime", "cmdline"},
     "mil": PURE | {"config", "loop"},
     "report": PURE | {"config", "loop", "mil", "realtime"},
-    "node": PURE | {"msg", "dds", "config", "realtime", "loop"},
-    "processes": PURE | {"msg", "can", "dds", "config", "realtime", "loop", "node"},
-    "launcher": PURE | {"msg", "can", "dds", "config", "realtime", "link", "loop", "mil", "report",
-                         "node"},
-    "tools": PURE | {"msg", "can", "dds", "config", "realtime", "link", "loop", "mil", "report",
-                     "node", "launcher"},
+    "node": PURE | {"cmdline", "msg", "dds", "config", "realtime", "loop"},
+    "processes": PURE | {"cmdline", "msg", "can", "dds", "config", "realtime", "loop", "node"},
+    "launcher": PURE | {"cmdline", "msg", "can", "dds", "config", "realtime", "link", "loop", "mil",
+                         "report", "node"},
+    "tools": PURE | {"cmdline", "msg", "can", "dds", "config", "realtime", "link", "loop", "mil",
+                     "report", "node", "launcher"},
 }
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+"hgv/([A-Za-z0-9_.]+)')
