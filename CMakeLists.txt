@@ -16,8 +16,9 @@ target_compile_options(hgv_warnings INTERFACE -Wall -Wextra -Wpedantic)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # Build time (issue 9): the libraries and programs build as unity translation units (their .cc
-# files merged, so that Fast DDS, Eigen, nlohmann_json and CLI11 are parsed once per target instead
-# of once per file); the test suite shares one precompiled header instead (tests/CMakeLists.txt).
+# files merged, so that Fast DDS, Eigen and nlohmann_json are parsed once per target instead of
+# once per file); the test suite shares one precompiled header instead (tests/CMakeLists.txt).
+# CLI11 is compiled once for all programs, in hgv_cmdline (bench/cmdline).
 # -DHGV_UNITY=OFF / -DHGV_PCH=OFF build without them.
 option(HGV_UNITY "Build libraries and programs as unity translation units" ON)
 option(HGV_PCH "Use the test suite's precompiled header" ON)

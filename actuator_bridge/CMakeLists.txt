@@ -3,7 +3,6 @@ add_subdirectory(model)
 
 # The CAN side (Linux SocketCAN). Its YAML loaders live in bench/config (hgv_config). See
 # README.md for the protocol.
-find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 set(HGV_CAN_INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,7 +1,6 @@
 # bench/: the layers above the pure libraries, bottom up (see README.md for who may use whom).
 # Each folder is one library; tools/ holds the programs on top.
 find_package(yaml-cpp REQUIRED)
-find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(cmdline)   # hgv_cmdline: every program's command line (the one CLI11 user)

@@ -15,7 +15,7 @@ add_executable(hgv_servo_emulator
   servo_emulator_app.cc
   emulator_latency.cc)
 target_link_libraries(hgv_servo_emulator PRIVATE hgv_servo_emulator_core hgv_can_bus_factory
-  hgv_can_app_common hgv_actuator_model hgv_config hgv_realtime hgv_units CLI11::CLI11
+  hgv_can_app_common hgv_actuator_model hgv_config hgv_realtime hgv_units hgv_cmdline
   hgv_warnings)
 
 add_executable(hgv_can_bridge_probe
@@ -24,7 +24,7 @@ add_executable(hgv_can_bridge_probe
   bridge_probe.cc
   bridge_probe_report.cc)
 target_link_libraries(hgv_can_bridge_probe PRIVATE hgv_can_bridge hgv_can_bus_factory
-  hgv_can_app_common hgv_actuator_model hgv_config hgv_units CLI11::CLI11 hgv_warnings)
+  hgv_can_app_common hgv_actuator_model hgv_config hgv_units hgv_cmdline hgv_warnings)
 
 # The CAN <-> UDP (cannelloni format) gateway: its forwarding core is a library for the tests.
 find_package(Threads REQUIRED)
@@ -38,7 +38,7 @@ add_executable(hgv_can_gateway
   can_gateway_options.cc
   can_gateway_app.cc)
 target_link_libraries(hgv_can_gateway PRIVATE hgv_can_gateway_core hgv_can_bus_factory
-  hgv_can_cannelloni hgv_config hgv_realtime nlohmann_json::nlohmann_json CLI11::CLI11
+  hgv_can_cannelloni hgv_config hgv_realtime nlohmann_json::nlohmann_json hgv_cmdline
   hgv_warnings)
 
 # The conformance checker (./bench/hil check-actuator): its core is a library for the unit tests.
@@ -49,4 +49,4 @@ target_link_libraries(hgv_actuator_check_core PUBLIC hgv_can_bridge hgv_actuator
                                               PRIVATE hgv_units hgv_warnings)
 add_executable(hgv_actuator_check actuator_check_main.cc actuator_check_app.cc)
 target_link_libraries(hgv_actuator_check PRIVATE hgv_actuator_check_core hgv_can_bus_factory
-  hgv_config hgv_units CLI11::CLI11 hgv_warnings)
+  hgv_config hgv_units hgv_cmdline hgv_warnings)

@@ -11,20 +11,20 @@
 
 namespace hgv::can {
 
-void AddActuatorCheckOptions(CLI::App& app, ActuatorCheckOptions& o) {
-  app.add_option("-c,--config", o.config_file, "CAN mapping YAML of the actuator")
-      ->check(CLI::ExistingFile)
-      ->required();
-  app.add_option("-i,--interface", o.interface,
-                 "can0, vcan0, ... or a cannelloni spec local=IP:PORT,remote=IP:PORT "
-                 "(overrides bus.interface)");
-  app.add_option("--junit", o.junit_file, "JUnit XML report");
-  app.add_option("--tolerance-deg", o.tolerance_deg, "feedback vs servo model")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--servo-timeout-s", o.servo_timeout_s,
-                 "the servo's own command timeout (default: emulator.command_timeout_s)");
-  app.add_flag("--no-fault-commands", o.no_fault_commands,
-               "the servo ignores FaultCommand (allowed): skip that check");
+void AddActuatorCheckOptions(cmdline::App& app, ActuatorCheckOptions& o) {
+  app.AddOption("-c,--config", o.config_file, "CAN mapping YAML of the actuator")
+      .Check(cmdline::Check::ExistingFile())
+      .Required();
+  app.AddOption("-i,--interface", o.interface,
+                "can0, vcan0, ... or a cannelloni spec local=IP:PORT,remote=IP:PORT "
+                "(overrides bus.interface)");
+  app.AddOption("--junit", o.junit_file, "JUnit XML report");
+  app.AddOption("--tolerance-deg", o.tolerance_deg, "feedback vs servo model")
+      .Check(cmdline::Check::PositiveNumber());
+  app.AddOption("--servo-timeout-s", o.servo_timeout_s,
+                "the servo's own command timeout (default: emulator.command_timeout_s)");
+  app.AddFlag("--no-fault-commands", o.no_fault_commands,
+              "the servo ignores FaultCommand (allowed): skip that check");
 }
 
 int ActuatorCheckApp::Run() {

@@ -3,7 +3,7 @@
 // says how to talk to the actuator; its emulator: section (or the defaults: the paper's servo)
 // is the servo model the feedback is compared with.
 
-#include <CLI/CLI.hpp>
+#include "hgv/cmdline/app.h"
 
 #include <string>
 
@@ -18,7 +18,7 @@ struct ActuatorCheckOptions {
   bool no_fault_commands = false;
 };
 
-void AddActuatorCheckOptions(CLI::App& app, ActuatorCheckOptions& options);
+void AddActuatorCheckOptions(cmdline::App& app, ActuatorCheckOptions& options);
 
 class ActuatorCheckApp {
  public:

@@ -2,7 +2,7 @@
 // and prints what came back as JSON (bridge_probe.h). The vcan tests and a person at a rig use it;
 // the DDS bridge does not.
 
-#include <CLI/CLI.hpp>
+#include "hgv/cmdline/app.h"
 
 #include <iostream>
 
@@ -10,10 +10,11 @@
 #include "bridge_probe_options.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"Drive the bridge's CAN half and report as JSON (see actuator_bridge/README.md)"};
+  hgv::cmdline::App app{
+      "Drive the bridge's CAN half and report as JSON (see actuator_bridge/README.md)"};
   hgv::can::ProbeOptions options;
   hgv::can::AddProbeOptions(app, options);
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> exit = app.Parse(argc, argv)) return *exit;
   try {
     hgv::can::BridgeProbe probe(options);
     return probe.Run();

@@ -35,40 +35,39 @@ size_t ArgumentCount(FaultAction action) {
 
 }  // namespace
 
-void AddProbeOptions(CLI::App& app, ProbeOptions& o) {
-  app.add_option("-c,--config", o.config_file, "CAN mapping YAML")
-      ->required()
-      ->check(CLI::ExistingFile);
-  app.add_option("-i,--interface", o.interface, "CAN interface, overrides bus.interface");
-  app.add_option("--steps", o.steps, "number of command steps");
-  app.add_option("--start-step", o.start_step, "first step number");
-  app.add_option("--command-deg", o.command_text, "constant command a,e,r in degrees");
-  app.add_option("--sine-amp-deg", o.sine_amp_deg, "add a sine of this amplitude to every surface");
-  app.add_option("--sine-freq-hz", o.sine_freq_hz,
-                 "its frequency (time = step x command_period_s)");
-  app.add_flag("--lockstep", o.lockstep, "wait for the feedback of each step before the next");
-  app.add_option("--step-timeout-ms", o.step_timeout_ms, "lockstep: longest wait for one step");
-  app.add_option("--pace-s", o.pace_s,
-                 "time between steps (free-running default: command_period_s)");
-  app.add_option("--wait-servos-s", o.wait_servos_s, "wait this long for every heartbeat first");
-  app.add_option("--fault", o.fault_specs,
-                 "STEP:SURFACE|all:clear|gain_bias:G:BIAS_DEG|profile:N|stuck|floating");
-  app.add_option("--stop-after-step", o.stop_after, "send no commands after this step ...");
-  app.add_option("--pause-at-step", o.pause_at, "before this step, poll without sending ...");
-  app.add_option("--pause-s", o.pause_s, "... for this long, then go on");
-  app.add_option("--linger-s", o.linger_s, "keep polling this long after the last step");
-  app.add_flag("--listen-only", o.listen_only, "send nothing; poll for --linger-s");
-  app.add_flag("--trace", o.trace, "include every step's feedback");
-  app.add_option("--ready-file", o.ready_file, "touch this file when the steps begin");
-  app.add_option("--pause-file", o.pause_file, "touch this file when the pause begins");
-  app.add_option("--resume-file", o.resume_file, "end the pause early when this file appears");
-  app.add_option("--json", o.json_file, "write the report here (default: stdout)");
+void AddProbeOptions(cmdline::App& app, ProbeOptions& o) {
+  app.AddOption("-c,--config", o.config_file, "CAN mapping YAML")
+      .Required()
+      .Check(cmdline::Check::ExistingFile());
+  app.AddOption("-i,--interface", o.interface, "CAN interface, overrides bus.interface");
+  app.AddOption("--steps", o.steps, "number of command steps");
+  app.AddOption("--start-step", o.start_step, "first step number");
+  app.AddOption("--command-deg", o.command_text, "constant command a,e,r in degrees");
+  app.AddOption("--sine-amp-deg", o.sine_amp_deg, "add a sine of this amplitude to every surface");
+  app.AddOption("--sine-freq-hz", o.sine_freq_hz, "its frequency (time = step x command_period_s)");
+  app.AddFlag("--lockstep", o.lockstep, "wait for the feedback of each step before the next");
+  app.AddOption("--step-timeout-ms", o.step_timeout_ms, "lockstep: longest wait for one step");
+  app.AddOption("--pace-s", o.pace_s,
+                "time between steps (free-running default: command_period_s)");
+  app.AddOption("--wait-servos-s", o.wait_servos_s, "wait this long for every heartbeat first");
+  app.AddOption("--fault", o.fault_specs,
+                "STEP:SURFACE|all:clear|gain_bias:G:BIAS_DEG|profile:N|stuck|floating");
+  app.AddOption("--stop-after-step", o.stop_after, "send no commands after this step ...");
+  app.AddOption("--pause-at-step", o.pause_at, "before this step, poll without sending ...");
+  app.AddOption("--pause-s", o.pause_s, "... for this long, then go on");
+  app.AddOption("--linger-s", o.linger_s, "keep polling this long after the last step");
+  app.AddFlag("--listen-only", o.listen_only, "send nothing; poll for --linger-s");
+  app.AddFlag("--trace", o.trace, "include every step's feedback");
+  app.AddOption("--ready-file", o.ready_file, "touch this file when the steps begin");
+  app.AddOption("--pause-file", o.pause_file, "touch this file when the pause begins");
+  app.AddOption("--resume-file", o.resume_file, "end the pause early when this file appears");
+  app.AddOption("--json", o.json_file, "write the report here (default: stdout)");
 }
 
 FaultAt ParseFault(const std::string& spec) {
   const std::vector<std::string> parts = Split(spec, ':');
   auto bad = [&spec](const std::string& why) {
-    return CLI::ValidationError("--fault", "'" + spec + "': " + why);
+    return cmdline::ValidationError("--fault", "'" + spec + "': " + why);
   };
   if (parts.size() < 3) throw bad("expected STEP:SURFACE:ACTION[:ARGS]");
   FaultAt f{std::stoll(parts[0]), 0, {}};
@@ -97,7 +96,7 @@ FaultAt ParseFault(const std::string& spec) {
 std::array<double, kSurfaceCount> ParseTriple(const std::string& text, const char* option) {
   const std::vector<std::string> parts = Split(text, ',');
   if (parts.size() != kSurfaceCount) {
-    throw CLI::ValidationError(option, "expected three comma-separated numbers");
+    throw cmdline::ValidationError(option, "expected three comma-separated numbers");
   }
   std::array<double, kSurfaceCount> v{};
   for (int i = 0; i < kSurfaceCount; ++i) v[i] = std::stod(parts[i]);

@@ -2,8 +2,6 @@
 // hgv_can_bridge_probe's command line: what to send (steps, constant command plus a sine, fault
 // frames at given steps), how to pace it (lockstep or free running, pauses), what to report.
 
-#include <CLI/CLI.hpp>
-
 #include <array>
 #include <cstdint>
 #include <string>
@@ -11,6 +9,7 @@
 
 #include "hgv/can/can_mapping.h"
 #include "hgv/can/servo_codec.h"
+#include "hgv/cmdline/app.h"
 
 namespace hgv::can {
 
@@ -27,7 +26,7 @@ struct ProbeOptions {
   std::vector<std::string> fault_specs;
 };
 
-void AddProbeOptions(CLI::App& app, ProbeOptions& options);
+void AddProbeOptions(cmdline::App& app, ProbeOptions& options);
 
 // A fault command frame to send before the command of `step`, to every surface in `surfaces`.
 struct FaultAt {
@@ -37,10 +36,10 @@ struct FaultAt {
 };
 
 // "STEP:SURFACE|all:clear|gain_bias:GAIN:BIAS_DEG|profile:INDEX|stuck|floating". Throws
-// CLI::ValidationError naming --fault and the spec.
+// cmdline::ValidationError naming --fault and the spec.
 FaultAt ParseFault(const std::string& spec);
 
-// "a,e,r" in degrees. Throws CLI::ValidationError naming `option`.
+// "a,e,r" in degrees. Throws cmdline::ValidationError naming `option`.
 std::array<double, kSurfaceCount> ParseTriple(const std::string& text, const char* option);
 
 }  // namespace hgv::can

@@ -2,7 +2,7 @@
 // endpoint, at once (can_gateway_app.h). The split placement's guest runs it on vcan0 (--plan);
 // on a real host `hgv_can_gateway -I can0 --udp local=...,remote=...` serves a bus the way
 // `cannelloni -I can0` does.
-#include <CLI/CLI.hpp>
+#include "hgv/cmdline/app.h"
 
 #include <iostream>
 
@@ -10,10 +10,11 @@
 #include "can_gateway_options.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"CAN <-> UDP gateway in the cannelloni format (see actuator_bridge/README.md)"};
+  hgv::cmdline::App app{
+      "CAN <-> UDP gateway in the cannelloni format (see actuator_bridge/README.md)"};
   hgv::can::GatewayOptions options;
   hgv::can::AddGatewayOptions(app, options);
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> exit = app.Parse(argc, argv)) return *exit;
   try {
     hgv::can::GatewayApp gateway(options);
     return gateway.Run();

@@ -2,7 +2,7 @@
 // hgv_can_gateway's command line: the two ends (a run plan's guest side, or a CAN interface and a
 // cannelloni UDP endpoint given by hand) and what to write (counters, ready file).
 
-#include <CLI/CLI.hpp>
+#include "hgv/cmdline/app.h"
 
 #include <string>
 
@@ -18,6 +18,6 @@ struct GatewayOptions {
   double duration_s = 0.0;  // 0: until SIGINT/SIGTERM
 };
 
-void AddGatewayOptions(CLI::App& app, GatewayOptions& options);
+void AddGatewayOptions(cmdline::App& app, GatewayOptions& options);
 
 }  // namespace hgv::can

@@ -3,11 +3,10 @@
 // overrides of the config (interface, fault profile, clock, bit rate, peer end of the link), what
 // to write (stats, ready file, candump log, latency log) and the real-time process set-up.
 
-#include <CLI/CLI.hpp>
-
 #include <cstdint>
 #include <string>
 
+#include "hgv/cmdline/app.h"
 #include "hgv/realtime/process_setup.h"
 
 namespace hgv::can {
@@ -39,10 +38,10 @@ struct EmulatorOptions {
   }
 };
 
-void AddEmulatorOptions(CLI::App& app, EmulatorOptions& options);
+void AddEmulatorOptions(cmdline::App& app, EmulatorOptions& options);
 
 // The surfaces named in a comma-separated list ("aileron,rudder") as a bit mask (bit i: surface
-// i). Throws CLI::ValidationError naming --surfaces and the unknown name.
+// i). Throws cmdline::ValidationError naming --surfaces and the unknown name.
 unsigned ParseSurfaceList(const std::string& list);
 
 }  // namespace hgv::can

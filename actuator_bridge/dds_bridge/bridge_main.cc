@@ -3,9 +3,8 @@
 // e.g. real servos' mapping file), --interface overrides its bus for a person at a rig.
 #include <string>
 
-#include <CLI/CLI.hpp>
-
 #include "bridge_node.h"
+#include "hgv/cmdline/app.h"
 #include "hgv/node/node_main.h"
 
 namespace {
@@ -15,11 +14,11 @@ struct BridgeHooks {
   std::string interface;
   std::string can_report;
 
-  void AddOptions(CLI::App& app) {
-    app.add_option("--interface", interface,
-                   "CAN interface (overrides the plan's can_mapping bus.interface)");
-    app.add_option("--can-report", can_report,
-                   "write the CAN half's exit report here (JSON: counters, run start)");
+  void AddOptions(hgv::cmdline::App& app) {
+    app.AddOption("--interface", interface,
+                  "CAN interface (overrides the plan's can_mapping bus.interface)");
+    app.AddOption("--can-report", can_report,
+                  "write the CAN half's exit report here (JSON: counters, run start)");
   }
   int Run(const hgv::config::RunPlan& plan, const hgv::dds::NodeOptions& options) {
     if (plan.bench.actuator_path != hgv::bench::ActuatorPath::kCan) {

@@ -47,7 +47,7 @@ target_compile_definitions(hgv_launcher PRIVATE
   HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(hil_launcher launcher_main.cc)
-target_link_libraries(hil_launcher PRIVATE hgv_launcher CLI11::CLI11 hgv_warnings)
+target_link_libraries(hil_launcher PRIVATE hgv_launcher hgv_cmdline hgv_warnings)
 # The launcher starts these: building it builds them (./bench/hil run builds only this).
 add_dependencies(hil_launcher hil_plant_node hil_controller_node hgv_link_emulator)
 if(TARGET hil_dds_bridge)

@@ -11,4 +11,4 @@ target_link_libraries(hgv_link PUBLIC hgv_realtime nlohmann_json::nlohmann_json
                                PRIVATE hgv_warnings)
 
 add_executable(hgv_link_emulator link_emulator_main.cc)
-target_link_libraries(hgv_link_emulator PRIVATE hgv_link CLI11::CLI11 hgv_warnings)
+target_link_libraries(hgv_link_emulator PRIVATE hgv_link hgv_cmdline hgv_warnings)

@@ -5,8 +5,7 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-
+#include "hgv/cmdline/app.h"
 #include "hgv/link/link_emulator.h"
 
 namespace {
@@ -24,18 +23,18 @@ struct Options {
 
 int main(int argc, char** argv) {
   Options o;
-  CLI::App app{"The bench's link emulator: delays and drops what netns hosts send"};
-  app.add_option("--link", o.links, "NAME,HOLDER_PID,HUB_TAP,DELAY_S,LOSS_PCT (one per host)")
-      ->required();
-  app.add_option("--seed", o.seed, "the run's seed (the loss pattern)");
-  app.add_option("--report", o.report, "where the counters go (JSON) when it stops");
-  app.add_option("--fifo-priority", o.fifo_priority, "SCHED_FIFO priority, 0: none")
-      ->check(CLI::Range(0, 99));
-  app.add_option("--queue-frames", o.queue_frames, "frames in flight per link")
-      ->check(CLI::Range(1, 1 << 20));
-  app.add_option("--spin-us", o.spin_us, "poll this long before each release (0: timer only)")
-      ->check(CLI::Range(0.0, 10000.0));
-  CLI11_PARSE(app, argc, argv);
+  hgv::cmdline::App app{"The bench's link emulator: delays and drops what netns hosts send"};
+  app.AddOption("--link", o.links, "NAME,HOLDER_PID,HUB_TAP,DELAY_S,LOSS_PCT (one per host)")
+      .Required();
+  app.AddOption("--seed", o.seed, "the run's seed (the loss pattern)");
+  app.AddOption("--report", o.report, "where the counters go (JSON) when it stops");
+  app.AddOption("--fifo-priority", o.fifo_priority, "SCHED_FIFO priority, 0: none")
+      .Check(hgv::cmdline::Check::Range(0, 99));
+  app.AddOption("--queue-frames", o.queue_frames, "frames in flight per link")
+      .Check(hgv::cmdline::Check::Range(1, 1 << 20));
+  app.AddOption("--spin-us", o.spin_us, "poll this long before each release (0: timer only)")
+      .Check(hgv::cmdline::Check::Range(0.0, 10000.0));
+  if (const std::optional<int> exit = app.Parse(argc, argv)) return *exit;
   try {
     hgv::link::EmulatorOptions e;
     for (const std::string& l : o.links) e.links.push_back(hgv::link::ParseLinkSpec(l));

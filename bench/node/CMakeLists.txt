@@ -5,5 +5,5 @@ add_library(hgv_node
   src/node_endpoints.cc
   src/participant_rt.cc)
 target_include_directories(hgv_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(hgv_node PUBLIC hgv_dds hgv_config hgv_realtime CLI11::CLI11
+target_link_libraries(hgv_node PUBLIC hgv_dds hgv_config hgv_realtime hgv_cmdline
                                PRIVATE hgv_warnings)

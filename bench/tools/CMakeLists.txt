@@ -2,20 +2,20 @@
 
 # hil_cli: model-in-the-loop comparison (./bench/hil sim).
 add_executable(hil_cli cli/main.cc cli/sim_command.cc)
-target_link_libraries(hil_cli PRIVATE hgv_report CLI11::CLI11 hgv_warnings)
+target_link_libraries(hil_cli PRIVATE hgv_report hgv_cmdline hgv_warnings)
 
 # Real-time probes and the latency report tool (no DDS, no CAN).
 add_executable(hgv_latency_report realtime/latency_report_main.cc)
-target_link_libraries(hgv_latency_report PRIVATE hgv_realtime CLI11::CLI11 hgv_warnings)
+target_link_libraries(hgv_latency_report PRIVATE hgv_realtime hgv_cmdline hgv_warnings)
 add_executable(hgv_rt_loop_probe realtime/loop_probe_main.cc)
-target_link_libraries(hgv_rt_loop_probe PRIVATE hgv_realtime CLI11::CLI11 hgv_warnings)
+target_link_libraries(hgv_rt_loop_probe PRIVATE hgv_realtime hgv_cmdline hgv_warnings)
 
 # Bare CAN ping-pong on any CanBus backend (the latency benchmark's CAN hop) and its CLI.
 add_library(hgv_can_ping latency/can_ping.cc)
 target_include_directories(hgv_can_ping PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/latency)
 target_link_libraries(hgv_can_ping PUBLIC hgv_realtime hgv_can_bus PRIVATE hgv_warnings)
 add_executable(hgv_cannelloni_ping latency/cannelloni_ping_main.cc)
-target_link_libraries(hgv_cannelloni_ping PRIVATE hgv_can_ping hgv_can_cannelloni CLI11::CLI11
+target_link_libraries(hgv_cannelloni_ping PRIVATE hgv_can_ping hgv_can_cannelloni hgv_cmdline
                                                   hgv_warnings)
 
 # The latency benchmark's arithmetic.
@@ -34,7 +34,7 @@ if(HGV_BUILD_DDS)
                                    latency/latency_bench_print.cc latency/bench_probes.cc)
   target_link_libraries(hil_latency_bench PRIVATE hgv_dds_ping hgv_latency_figures hgv_launcher
                                                   hgv_node
-                                                  hgv_can_bridge hgv_can_ping CLI11::CLI11
+                                                  hgv_can_bridge hgv_can_ping hgv_cmdline
                                                   hgv_warnings)
   target_compile_definitions(hil_latency_bench PRIVATE
     HGV_LAUNCHER_EXE="$<TARGET_FILE:hil_launcher>")

@@ -1,22 +1,17 @@
 // hil_cli: the bench's command-line front end (./bench/hil wraps it with set-up and build).
 #include <iostream>
 
-#include <CLI/CLI.hpp>
-
-#include "sim_command.h"
+#include "hgv/cmdline/app.h"
 #include "hgv/config/scenario_config.h"
 #include "hgv/report/exit_code.h"
+#include "sim_command.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"HGV fault-tolerant flight control HIL bench"};
-  app.require_subcommand(1);
+  hgv::cmdline::App app{"HGV fault-tolerant flight control HIL bench"};
+  app.RequireSubcommand(1);
   std::function<int()> action;
   hgv::bench::cli::AddSimCommand(app, action);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
+  if (const std::optional<int> exit = app.Parse(argc, argv)) return *exit;
   try {
     return action ? action() : 1;
   } catch (const hgv::bench::ConfigError& e) {

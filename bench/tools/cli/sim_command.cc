@@ -84,20 +84,20 @@ int RunSim(const SimArgs& args) {
 
 }  // namespace
 
-void AddSimCommand(CLI::App& app, std::function<int()>& action) {
+void AddSimCommand(cmdline::App& app, std::function<int()>& action) {
   auto args = std::make_shared<SimArgs>();
-  CLI::App* sim = app.add_subcommand(
+  cmdline::Command sim = app.AddSubcommand(
       "sim", "model-in-the-loop: both controllers on one scenario, sigma table, figures");
-  sim->add_option("config", args->config, "scenario YAML")->check(CLI::ExistingFile);
-  sim->add_option("--out", args->out, "output folder (default runs/<scenario>-<time>/)");
-  sim->add_option("--monte-carlo", args->monte_carlo,
-                  "paired Monte Carlo runs (default: the scenario's monte_carlo.runs; 0: none)")
-      ->check(CLI::Range(0, 100000));
-  sim->add_option("--seed", args->seed, "Monte Carlo master seed");
-  sim->add_option("--threads", args->threads, "Monte Carlo worker threads (default: all cores)")
-      ->check(CLI::Range(1, 256));
-  sim->add_flag("!--no-plots", args->plots, "skip the PNG figures");
-  sim->callback([args, &action]() { action = [args]() { return RunSim(*args); }; });
+  sim.AddOption("config", args->config, "scenario YAML").Check(cmdline::Check::ExistingFile());
+  sim.AddOption("--out", args->out, "output folder (default runs/<scenario>-<time>/)");
+  sim.AddOption("--monte-carlo", args->monte_carlo,
+                "paired Monte Carlo runs (default: the scenario's monte_carlo.runs; 0: none)")
+      .Check(cmdline::Check::Range(0, 100000));
+  sim.AddOption("--seed", args->seed, "Monte Carlo master seed");
+  sim.AddOption("--threads", args->threads, "Monte Carlo worker threads (default: all cores)")
+      .Check(cmdline::Check::Range(1, 256));
+  sim.AddFlag("!--no-plots", args->plots, "skip the PNG figures");
+  sim.Callback([args, &action]() { action = [args]() { return RunSim(*args); }; });
 }
 
 }  // namespace hgv::bench::cli

@@ -3,11 +3,11 @@
 
 #include <functional>
 
-#include <CLI/CLI.hpp>
+#include "hgv/cmdline/app.h"
 
 namespace hgv::bench::cli {
 
 // Registers the subcommand; when it is selected, `action` is set to what runs it.
-void AddSimCommand(CLI::App& app, std::function<int()>& action);
+void AddSimCommand(cmdline::App& app, std::function<int()>& action);
 
 }  // namespace hgv::bench::cli

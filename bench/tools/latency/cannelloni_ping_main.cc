@@ -5,11 +5,11 @@
 //   pong: answer pings
 // --backend socketcan --interface vcan0 runs the same over SocketCAN (self mode: two sockets).
 
-#include <CLI/CLI.hpp>
 #include <atomic>
 #include <iostream>
 #include <memory>
 #include <thread>
+#include "hgv/cmdline/app.h"
 
 #include "can_ping.h"
 #include "hgv/can/cannelloni_bus.h"
@@ -119,29 +119,28 @@ class CanPingTool {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"CAN ping-pong round trip over cannelloni (UDP) or SocketCAN"};
+  hgv::cmdline::App app{"CAN ping-pong round trip over cannelloni (UDP) or SocketCAN"};
   CanPingToolOptions o;
-  app.add_option("--mode", o.mode, "self | ping | pong")
-      ->check(CLI::IsMember({"self", "ping", "pong"}));
-  app.add_option("--backend", o.backend, "cannelloni | socketcan")
-      ->check(CLI::IsMember({"cannelloni", "socketcan"}));
-  app.add_option("--interface", o.interface, "SocketCAN interface");
-  app.add_option("--local-address", o.udp.local_address, "cannelloni: local IPv4");
-  app.add_option("--local-port", o.udp.local_port, "cannelloni: local UDP port (0: any)");
-  app.add_option("--remote-address", o.udp.remote_address, "cannelloni: remote IPv4");
-  app.add_option("--remote-port", o.udp.remote_port, "cannelloni: remote UDP port");
-  app.add_option("--spec", o.spec,
-                 "cannelloni: local=IP:PORT,remote=IP:PORT[,batch=N] (overrides)");
-  app.add_option("--count", o.ping.count, "timed pings");
-  app.add_option("--warmup", o.ping.warmup, "untimed pings first");
-  app.add_option("--rate", o.ping.rate_hz, "pings per second on absolute deadlines (0: flat out)");
-  app.add_option("--timeout-ms", o.timeout_ms, "a ping unanswered this long is lost");
-  app.add_option("--ping-id", o.ping.ping_id, "CAN id of the ping");
-  app.add_option("--pong-id", o.ping.pong_id, "CAN id of the answer");
-  app.add_option("--json", o.json_path, "write the figures as JSON here");
-  app.add_option("--fifo", o.rt.fifo_priority, "SCHED_FIFO priority (0: off; threads inherit it)");
-  app.add_flag("--mlock", o.rt.lock_memory, "lock memory");
-  CLI11_PARSE(app, argc, argv);
+  app.AddOption("--mode", o.mode, "self | ping | pong")
+      .Check(hgv::cmdline::Check::IsMember({"self", "ping", "pong"}));
+  app.AddOption("--backend", o.backend, "cannelloni | socketcan")
+      .Check(hgv::cmdline::Check::IsMember({"cannelloni", "socketcan"}));
+  app.AddOption("--interface", o.interface, "SocketCAN interface");
+  app.AddOption("--local-address", o.udp.local_address, "cannelloni: local IPv4");
+  app.AddOption("--local-port", o.udp.local_port, "cannelloni: local UDP port (0: any)");
+  app.AddOption("--remote-address", o.udp.remote_address, "cannelloni: remote IPv4");
+  app.AddOption("--remote-port", o.udp.remote_port, "cannelloni: remote UDP port");
+  app.AddOption("--spec", o.spec, "cannelloni: local=IP:PORT,remote=IP:PORT[,batch=N] (overrides)");
+  app.AddOption("--count", o.ping.count, "timed pings");
+  app.AddOption("--warmup", o.ping.warmup, "untimed pings first");
+  app.AddOption("--rate", o.ping.rate_hz, "pings per second on absolute deadlines (0: flat out)");
+  app.AddOption("--timeout-ms", o.timeout_ms, "a ping unanswered this long is lost");
+  app.AddOption("--ping-id", o.ping.ping_id, "CAN id of the ping");
+  app.AddOption("--pong-id", o.ping.pong_id, "CAN id of the answer");
+  app.AddOption("--json", o.json_path, "write the figures as JSON here");
+  app.AddOption("--fifo", o.rt.fifo_priority, "SCHED_FIFO priority (0: off; threads inherit it)");
+  app.AddFlag("--mlock", o.rt.lock_memory, "lock memory");
+  if (const std::optional<int> exit = app.Parse(argc, argv)) return *exit;
   hgv::realtime::InstallStopSignals();
   try {
     return CanPingTool(std::move(o)).Run();

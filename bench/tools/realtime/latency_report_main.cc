@@ -2,24 +2,24 @@
 // Merges the per-process latency logs of one run (same host, same CLOCK_MONOTONIC), prints the
 // per-hop table and writes latency.json and the histogram dump for scripts/latency_log.py plot.
 
-#include <CLI/CLI.hpp>
 #include <iostream>
 #include <string>
 #include <vector>
+#include "hgv/cmdline/app.h"
 
 #include "hgv/realtime/latency_log.h"
 #include "hgv/realtime/latency_recorder.h"
 #include "hgv/realtime/latency_report.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"Merge latency logs into latency.json and a summary table"};
+  hgv::cmdline::App app{"Merge latency logs into latency.json and a summary table"};
   std::vector<std::string> logs;
   std::string json_path;
   std::string hist_path;
-  app.add_option("logs", logs, "latency logs (HGVLAT01) of one run")->required();
-  app.add_option("--json", json_path, "write latency.json here");
-  app.add_option("--hist", hist_path, "write the histogram dump here");
-  CLI11_PARSE(app, argc, argv);
+  app.AddOption("logs", logs, "latency logs (HGVLAT01) of one run").Required();
+  app.AddOption("--json", json_path, "write latency.json here");
+  app.AddOption("--hist", hist_path, "write the histogram dump here");
+  if (const std::optional<int> exit = app.Parse(argc, argv)) return *exit;
   try {
     std::vector<hgv::realtime::LatencyRecord> all;
     for (const std::string& path : logs) {

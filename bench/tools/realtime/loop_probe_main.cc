@@ -2,8 +2,8 @@
 // deliberately slowed every N cycles) and reports wake-up lateness, overruns and missed releases:
 // what the host's scheduler gives a 1 kHz loop before any DDS or CAN is involved.
 
-#include <CLI/CLI.hpp>
 #include <iostream>
+#include "hgv/cmdline/app.h"
 
 #include "hgv/realtime/clock.h"
 #include "hgv/realtime/latency_report.h"
@@ -87,19 +87,21 @@ class LoopProbe {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Periodic-loop timing probe"};
+  hgv::cmdline::App app{"Periodic-loop timing probe"};
   LoopProbeOptions o;
-  app.add_option("--rate", o.rate_hz, "loop rate [Hz]")->check(CLI::PositiveNumber);
-  app.add_option("--seconds", o.seconds, "run time [s]")->check(CLI::PositiveNumber);
-  app.add_option("--grace", o.grace_s, "start-up grace period [s]")->check(CLI::NonNegativeNumber);
-  app.add_option("--work-us", o.work_us, "busy work per cycle [us]");
-  app.add_option("--slow-every", o.slow_every, "slow down every Nth cycle (0: never)");
-  app.add_option("--slow-us", o.slow_us, "extra busy work of a slowed cycle [us]");
-  app.add_option("--fifo", o.rt.fifo_priority, "SCHED_FIFO priority (0: off)");
-  app.add_option("--cpu", o.rt.cpu_affinity, "CPU affinity");
-  app.add_flag("!--no-mlock", o.rt.lock_memory, "do not lock memory");
-  app.add_option("--json", o.json_path, "write the figures as JSON here");
-  CLI11_PARSE(app, argc, argv);
+  app.AddOption("--rate", o.rate_hz, "loop rate [Hz]").Check(hgv::cmdline::Check::PositiveNumber());
+  app.AddOption("--seconds", o.seconds, "run time [s]")
+      .Check(hgv::cmdline::Check::PositiveNumber());
+  app.AddOption("--grace", o.grace_s, "start-up grace period [s]")
+      .Check(hgv::cmdline::Check::NonNegativeNumber());
+  app.AddOption("--work-us", o.work_us, "busy work per cycle [us]");
+  app.AddOption("--slow-every", o.slow_every, "slow down every Nth cycle (0: never)");
+  app.AddOption("--slow-us", o.slow_us, "extra busy work of a slowed cycle [us]");
+  app.AddOption("--fifo", o.rt.fifo_priority, "SCHED_FIFO priority (0: off)");
+  app.AddOption("--cpu", o.rt.cpu_affinity, "CPU affinity");
+  app.AddFlag("!--no-mlock", o.rt.lock_memory, "do not lock memory");
+  app.AddOption("--json", o.json_path, "write the figures as JSON here");
+  if (const std::optional<int> exit = app.Parse(argc, argv)) return *exit;
   try {
     LoopProbe(std::move(o)).Run();
   } catch (const std::exception& e) {

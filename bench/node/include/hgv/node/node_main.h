@@ -3,34 +3,32 @@
 // signals, the run plan loaded (hgv/config/run_plan.h: the only config a participant reads), the
 // node built and run, and every error reported with the participant's name and exit code 1. The
 // launcher reads that code. A node's own options and construction go through its hooks:
-// AddOptions(CLI::App&) and Run(plan, options).
+// AddOptions(hgv::cmdline::App&) and Run(plan, options).
 
 #include <iostream>
 
-#include <CLI/CLI.hpp>
-
+#include "hgv/cmdline/app.h"
 #include "hgv/config/run_plan.h"
 #include "hgv/node/bench_node.h"
 
 namespace hgv::dds {
 
-// --plan, --run-id, --latency-log, --rt-stats, --integrity-report. Here, not in bench_node.h: CLI11
-// is the heaviest header of the build, so only the mains include it.
-inline void AddNodeOptions(CLI::App& app, NodeOptions& o) {
-  app.add_option("--plan", o.plan_path, "the run plan the launcher wrote (<run>/plan.yaml)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  app.add_option("--run-id", o.run_id, "run id whose start/stop commands are obeyed");
-  app.add_option("--latency-log", o.latency_log, "real-time mode: write this node's latency hops");
-  app.add_option("--rt-stats", o.rt_stats, "real-time mode: write its real-time figures (JSON)");
-  app.add_option("--integrity-report", o.integrity_report,
-                 "write what its readers dropped and whose commands it obeyed (JSON)");
+// --plan, --run-id, --latency-log, --rt-stats, --integrity-report.
+inline void AddNodeOptions(cmdline::App& app, NodeOptions& o) {
+  app.AddOption("--plan", o.plan_path, "the run plan the launcher wrote (<run>/plan.yaml)")
+      .Required()
+      .Check(cmdline::Check::ExistingFile());
+  app.AddOption("--run-id", o.run_id, "run id whose start/stop commands are obeyed");
+  app.AddOption("--latency-log", o.latency_log, "real-time mode: write this node's latency hops");
+  app.AddOption("--rt-stats", o.rt_stats, "real-time mode: write its real-time figures (JSON)");
+  app.AddOption("--integrity-report", o.integrity_report,
+                "write what its readers dropped and whose commands it obeyed (JSON)");
 }
 
 // The hooks of a node built from (the plan's scenario and bench section, options) alone.
 template <typename Node>
 struct PlainNodeHooks {
-  void AddOptions(CLI::App&) {}
+  void AddOptions(cmdline::App&) {}
   int Run(const config::RunPlan& plan, const NodeOptions& options) {
     Node node(plan.scenario, plan.bench, options);
     return node.Run();
@@ -39,11 +37,11 @@ struct PlainNodeHooks {
 
 template <typename Hooks>
 int NodeMain(const char* name, const char* description, int argc, char** argv, Hooks hooks) {
-  CLI::App app{description};
+  cmdline::App app{description};
   NodeOptions options;
   AddNodeOptions(app, options);
   hooks.AddOptions(app);
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> exit = app.Parse(argc, argv)) return *exit;
   InstallStopSignals();
   try {
     return hooks.Run(config::LoadRunPlan(options.plan_path), options);
