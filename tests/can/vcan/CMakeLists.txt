@@ -17,29 +17,17 @@ foreach(scenario servo_loop tools faults)
     COMMAND ${VCAN_RUN} --timeout 150 ${VCAN_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scenario_${scenario}.py
             ${VCAN_ARGS})
 endforeach()
-# On a host with vcan they share vcan0/vcan1, so one at a time: a lock, not RUN_SERIAL, so that
-# the rest of the suite may run beside them. Where the host kernel has no AF_CAN (vcan_run.sh then
-# boots a guest per test, each with its own vcan0/vcan1) nothing is shared and there is no lock:
-# there the lock only made these five the label's critical path (their CTest costs add up to
-# 123 s on this machine).
-execute_process(
-  COMMAND ${VCAN_PY} -c
-          "import socket; socket.socket(socket.AF_CAN, socket.SOCK_RAW, socket.CAN_RAW).close()"
-  RESULT_VARIABLE HGV_HOST_AF_CAN_RESULT OUTPUT_QUIET ERROR_QUIET)
-if(HGV_HOST_AF_CAN_RESULT EQUAL 0)
-  set(HGV_VCAN_LOCK RESOURCE_LOCK hgv_vcan_pair)
-else()
-  set(HGV_VCAN_LOCK "")
-endif()
+# On a host with vcan they share vcan0/vcan1, so one at a time; each guest has its own, and the
+# rest of the suite (the launcher's guests included) may run beside them: a lock, not RUN_SERIAL.
 set_tests_properties(vcan_socketcan_bus vcan_servo_loop vcan_tools vcan_faults PROPERTIES
-  LABELS vcan TIMEOUT 240 ${HGV_VCAN_LOCK})
+  LABELS vcan TIMEOUT 240 RESOURCE_LOCK hgv_vcan_pair)
 
 # ./bench/hil check-actuator on vcan0: the built-in emulator and a python-can actuator pass; the
 # actuator made wrong (CRC polynomial, no heartbeat, sign) fails the check that names it.
 add_test(NAME vcan_check_actuator
   COMMAND ${VCAN_RUN} --timeout 400 ${VCAN_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scenario_check_actuator.py
           ${VCAN_ARGS} --checker $<TARGET_FILE:hgv_actuator_check>)
-set_tests_properties(vcan_check_actuator PROPERTIES LABELS vcan TIMEOUT 500 ${HGV_VCAN_LOCK})
+set_tests_properties(vcan_check_actuator PROPERTIES LABELS vcan TIMEOUT 500 RESOURCE_LOCK hgv_vcan_pair)
 
 # The split placement's UDP link (hgv_can_gateway in its own guest, in a network namespace of the
 # test's own) under netem delay and loss: it boots its guest itself, so it needs no lock.
