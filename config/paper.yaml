@@ -106,7 +106,7 @@ controller:                   # shared by both controllers: the comparison is fa
     L2: 0.9
     max_substep_s: 0.00025    # Euler substeps of the observers (0: one step per control period).
                               # Chosen on the observer/effort metrics (README, "Observer
-                              # discretisation"): 4 substeps cut the noise-free Delta_1 error 6x
+                              # discretisation"): 4 substeps cut the noise-free Delta_1 error 7x
                               # and the elevator chatter 13x; with noise they equal 10 substeps
   differentiator:             # Remark 13
     k1: 15.0
