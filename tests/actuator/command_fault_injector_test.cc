@@ -13,7 +13,7 @@
 #include "hgv/units.h"
 
 namespace hgv::actuator {
-namespace {
+namespace command_fault_injector_test {
 
 TEST(CommandFaultInjector, OffUnlessConfigured) {
   CommandFaultInjector injector;

@@ -8,7 +8,7 @@
 #include "hgv/units.h"
 
 namespace hgv::actuator {
-namespace {
+namespace fault_profile_test {
 
 struct PaperPoint {
   double t_s;

@@ -7,7 +7,7 @@
 #include "hgv/units.h"
 
 namespace hgv::actuator {
-namespace {
+namespace servo_model_test {
 
 TEST(ServoStep, SmallStepFollowsFirstOrderLag) {
   const ServoParams params;

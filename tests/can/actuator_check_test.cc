@@ -14,7 +14,7 @@
 #include "support/reference_crc.h"
 
 namespace hgv::can {
-namespace {
+namespace actuator_check_test {
 
 enum class Breakage { kNone, kCrcPolynomial, kNoHeartbeat, kSign };
 

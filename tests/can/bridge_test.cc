@@ -10,7 +10,7 @@
 #include "hgv/units.h"
 
 namespace hgv::can {
-namespace {
+namespace bridge_test {
 
 using std::chrono::milliseconds;
 using std::chrono::nanoseconds;

@@ -10,7 +10,7 @@
 #include "hgv/can/memory_bus.h"
 
 namespace hgv::can {
-namespace {
+namespace bus_test {
 
 using std::chrono::microseconds;
 using std::chrono::nanoseconds;

@@ -11,7 +11,7 @@
 #include "hgv/units.h"
 
 namespace hgv::can {
-namespace {
+namespace codec_test {
 
 using Frame = std::array<uint8_t, 8>;
 

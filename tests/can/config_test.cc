@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdio>
 #include <fstream>
 #include <regex>
@@ -16,7 +17,7 @@
 #include "support/files.h"
 
 namespace hgv::can {
-namespace {
+namespace config_test {
 
 using config::ConfigError;
 using config::LoadCanMappingFile;
@@ -161,7 +162,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"  # initial_deg: 0", "  initial_deg: 31", "initial_deg"},
         BadCase{"  fatal: false", "  fatal: maybe", "model_check.fatal"},
         BadCase{"bus_off_confirm_s: 0.1", "bus_off_confirm_s: 0", "timing.bus_off_confirm_s"},
-        BadCase{"neutral_deg: 0", "neutral_deg: .inf", "defaults.neutral_deg: must be finite"}));
+        BadCase{"neutral_deg: 0", "neutral_deg: .inf", "defaults.neutral_deg: must be finite"}),
+    // Stable ctest names (gtest's default prints the parameter's pointers): index and key path.
+    [](const ::testing::TestParamInfo<BadCase>& info) {
+      std::string name = "Case" + std::to_string(info.index) + "_";
+      for (const char* c = info.param.key; *c != '\0' && *c != ':' && name.size() < 48; ++c) {
+        name += std::isalnum(static_cast<unsigned char>(*c)) ? *c : '_';
+      }
+      return name;
+    });
 
 TEST(CanConfig, MissingServoIsNamed) {
   const std::string path = ::testing::TempDir() + "/can_config_missing.yaml";

@@ -10,7 +10,7 @@
 #include "support/reference_crc.h"
 
 namespace hgv::can {
-namespace {
+namespace crc8_test {
 
 using test::BitwiseCrc;
 

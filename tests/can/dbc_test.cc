@@ -16,7 +16,7 @@
 #include "hgv/units.h"
 
 namespace hgv::can {
-namespace {
+namespace dbc_test {
 
 struct Signal {
   int start, length;

@@ -11,7 +11,7 @@
 #include "support/reference_crc.h"
 
 namespace hgv::can {
-namespace {
+namespace e2e_test {
 
 using test::BitwiseCrc;
 
@@ -223,7 +223,7 @@ TEST(E2eChecker, RejectedFramesDoNotEndTheSilence) {
 #include "hgv/can/servo_codec.h"
 
 namespace hgv::can {
-namespace {
+namespace e2e_test {
 
 // The worked example of actuator_bridge/README.md, byte for byte.
 TEST(ReadmeExample, AileronCommandFrame) {

@@ -9,7 +9,7 @@
 #include "hgv/units.h"
 
 namespace hgv::can {
-namespace {
+namespace emulator_test {
 
 using std::chrono::nanoseconds;
 using test::Rig;

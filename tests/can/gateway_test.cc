@@ -8,7 +8,7 @@
 #include "hgv/can/memory_bus.h"
 
 namespace hgv::can {
-namespace {
+namespace gateway_test {
 
 using std::chrono::milliseconds;
 using std::chrono::nanoseconds;

@@ -11,7 +11,7 @@
 #include "hgv/can/model_monitor.h"
 
 namespace hgv::can {
-namespace {
+namespace model_monitor_test {
 
 using test::Rig;
 

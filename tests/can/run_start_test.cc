@@ -11,7 +11,7 @@
 #include "hgv/can/run_start.h"
 
 namespace hgv::can {
-namespace {
+namespace run_start_test {
 
 using std::chrono::nanoseconds;
 using test::Deg3;

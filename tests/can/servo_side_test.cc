@@ -10,7 +10,7 @@
 #include "servo_side_rig.h"
 
 namespace hgv::can {
-namespace {
+namespace servo_side_test {
 
 using test::ServoSideRig;
 

@@ -18,8 +18,8 @@ hgv_add_test(cannelloni_spec_test LABEL unit
 # The backend chosen by config: loader, factory, peer link, bridge <-> emulated servos over UDP.
 hgv_add_test(cannelloni_backend_test LABEL integration
   SOURCES cannelloni_backend_test.cc
-  LIBS hgv_can_bridge hgv_servo_emulator_core hgv_can_cannelloni hgv_config hgv_units)
-target_compile_definitions(cannelloni_backend_test PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  LIBS hgv_can_bridge hgv_servo_emulator_core hgv_can_cannelloni hgv_config
+  DEFS HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # hgv_can_gateway's core with a real cannelloni end on 127.0.0.1.
 hgv_add_test(cannelloni_gateway_test LABEL integration

@@ -16,7 +16,7 @@
 #include "hgv/can/memory_bus.h"
 
 namespace hgv::can {
-namespace {
+namespace candump_log_test {
 
 std::string Line(int64_t t_ns, uint32_t raw_id, bool ext, bool rtr, uint8_t dlc,
                  std::vector<uint8_t> data) {

@@ -22,7 +22,7 @@
 #include "support/files.h"
 
 namespace hgv::can {
-namespace {
+namespace cannelloni_backend_test {
 
 using std::chrono::milliseconds;
 

@@ -13,7 +13,7 @@
 #include "udp_peer.h"
 
 namespace hgv::can {
-namespace {
+namespace cannelloni_bus_test {
 
 using std::chrono::milliseconds;
 using testing::UdpPeer;

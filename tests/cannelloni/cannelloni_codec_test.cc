@@ -11,7 +11,7 @@
 #include <vector>
 
 namespace hgv::can::cannelloni {
-namespace {
+namespace cannelloni_codec_test {
 
 std::vector<uint8_t> Datagram(uint8_t seq, const std::vector<CanFrame>& frames) {
   std::vector<uint8_t> out(kHeaderBytes + frames.size() * kMaxFrameBytes);

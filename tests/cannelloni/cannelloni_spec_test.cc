@@ -8,7 +8,7 @@
 #include <string>
 
 namespace hgv::can {
-namespace {
+namespace cannelloni_spec_test {
 
 std::string ErrorOf(const std::string& spec) {
   try {

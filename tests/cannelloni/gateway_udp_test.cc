@@ -13,7 +13,7 @@
 #include "udp_peer.h"
 
 namespace hgv::can {
-namespace {
+namespace gateway_udp_test {
 
 using std::chrono::milliseconds;
 

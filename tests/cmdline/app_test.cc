@@ -13,7 +13,7 @@
 #include <vector>
 
 namespace hgv::cmdline {
-namespace {
+namespace app_test {
 
 // One parse of `args` (after the program name), with what it printed.
 struct Outcome {

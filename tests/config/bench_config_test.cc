@@ -8,7 +8,7 @@
 #include "support/files.h"
 
 namespace hgv::bench {
-namespace {
+namespace bench_config_test {
 
 std::string Paper() {
   return test::ReadText(std::string(HGV_SOURCE_DIR) + "/config/paper.yaml");

@@ -10,7 +10,7 @@
 #include "support/files.h"
 
 namespace hgv::bench {
-namespace {
+namespace host_placement_test {
 
 const std::string kSource = std::string(HGV_SOURCE_DIR) + "/config/test.yaml";
 

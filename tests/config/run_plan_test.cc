@@ -15,7 +15,7 @@
 #include "support/files.h"
 
 namespace hgv::config {
-namespace {
+namespace run_plan_test {
 
 namespace fs = std::filesystem;
 

@@ -10,7 +10,7 @@
 #include "support/files.h"
 
 namespace hgv::bench {
-namespace {
+namespace scenario_bounds_test {
 
 std::string Paper() { return test::ReadText(std::string(HGV_SOURCE_DIR) + "/config/paper.yaml"); }
 

@@ -11,7 +11,7 @@
 #include "support/files.h"
 
 namespace hgv::bench {
-namespace {
+namespace scenario_config_test {
 
 constexpr double kDeg = kDegToRad;
 const std::string kPaper = std::string(HGV_SOURCE_DIR) + "/config/paper.yaml";

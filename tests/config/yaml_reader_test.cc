@@ -11,7 +11,7 @@
 #include "hgv/config/yaml_reader.h"
 
 namespace hgv::config {
-namespace {
+namespace yaml_reader_test {
 
 enum class Colour { kRed, kGreen };
 const EnumTable<Colour> kColours{{Colour::kRed, "red"}, {Colour::kGreen, "green"}};

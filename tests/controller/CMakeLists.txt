@@ -10,7 +10,6 @@ hgv_add_test(controller_unit_test LABEL unit
   LIBS hgv_controller)
 
 # Its own executable: it replaces the global operator new to count allocations.
-hgv_add_test(controller_alloc_test LABEL unit
+hgv_add_test(controller_alloc_test LABEL unit OWN_EXECUTABLE
   SOURCES step_allocation_test.cc ../support/allocation_counter.cc
   LIBS hgv_controller)
-target_include_directories(controller_alloc_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)

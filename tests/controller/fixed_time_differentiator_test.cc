@@ -11,7 +11,7 @@
 #include "hgv/controller/gains.h"
 
 namespace hgv::control {
-namespace {
+namespace fixed_time_differentiator_test {
 
 Eigen::Vector3d F(double t) {
   return {std::sin(2 * t), 0.5 * t * t, std::cos(t) - 0.3 * t};

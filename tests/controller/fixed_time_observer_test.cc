@@ -10,7 +10,7 @@
 #include "hgv/controller/gains.h"
 
 namespace hgv::control {
-namespace {
+namespace fixed_time_observer_test {
 
 // s' = known(t) + Delta(t), with s(t) in closed form so that the observer sees the exact signal.
 struct Scenario {

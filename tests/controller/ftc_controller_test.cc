@@ -17,7 +17,7 @@
 #include "hgv/units.h"
 
 namespace hgv::control {
-namespace {
+namespace ftc_controller_test {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 namespace hgv::control {
-namespace {
+namespace gains_test {
 
 // The message ValidateGains throws for g, or "" if it accepts g.
 std::string Rejection(const ControllerGains& g, const std::string& where = "controller") {

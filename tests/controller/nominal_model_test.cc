@@ -15,7 +15,7 @@
 #include "hgv/units.h"
 
 namespace hgv::control {
-namespace {
+namespace nominal_model_test {
 
 void ExpectMatrixNear(const Eigen::Matrix3d& actual, const Eigen::Matrix3d& expected, double tol) {
   for (int i = 0; i < 3; ++i)

@@ -10,7 +10,7 @@
 #include "hgv/units.h"
 
 namespace hgv::control {
-namespace {
+namespace reference_generator_test {
 
 struct Analytic {
   double x, v, a;

@@ -12,7 +12,7 @@
 #include "hgv/controller/vector_ops.h"
 
 namespace hgv::control {
-namespace {
+namespace terminal_sliding_mode_test {
 
 struct Trace {
   std::vector<double> decade_time_s;  // first time ||y1|| < 10^-k, k = 1, 2, ...

@@ -12,7 +12,7 @@
 #include "hgv/dds/topics.h"
 
 namespace hgv::dds {
-namespace {
+namespace dds_integrity_test {
 
 const std::string kQos = std::string(HGV_SOURCE_DIR) + "/config/qos/hgv_qos.xml";
 

@@ -9,7 +9,7 @@
 #include "hgv/dds/fault_messages.h"
 
 namespace hgv::dds {
-namespace {
+namespace fault_messages_test {
 
 msg::FaultCommand Command(std::uint32_t id, int surface, const actuator::SurfaceFault& f) {
   msg::FaultCommand c;

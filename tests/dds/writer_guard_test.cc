@@ -9,7 +9,7 @@
 #include "support/allocation_counter.h"
 
 namespace hgv::dds {
-namespace {
+namespace writer_guard_test {
 
 GuidPrefix Prefix(std::uint8_t id) {
   GuidPrefix p{};

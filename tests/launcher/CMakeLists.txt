@@ -4,7 +4,11 @@
 if(NOT TARGET hil_launcher)
   return()
 endif()
-set(HGV_LAUNCHER_TEST_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
+# Building the launcher builds every participant it starts.
+set(HGV_LAUNCHER_TEST_DEFS HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  HGV_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/work"
+  HGV_LAUNCHER_EXE="$<TARGET_FILE:hil_launcher>"
+  HGV_SERVO_EMULATOR_EXE="$<TARGET_FILE:hgv_servo_emulator>")
 
 # The clock offsets' arithmetic (four timestamps), no network.
 hgv_add_test(clock_offset_test LABEL unit
@@ -14,8 +18,7 @@ hgv_add_test(clock_offset_test LABEL unit
 # The launcher's fault commander against an in-process stand-in bridge.
 hgv_add_test(fault_commander_test LABEL integration TIMEOUT 120
   SOURCES fault_commander_test.cc
-  LIBS hgv_launcher)
-target_compile_definitions(fault_commander_test PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  LIBS hgv_launcher DEFS ${HGV_LAUNCHER_TEST_DEFS})
 
 foreach(t launcher_host_test launcher_can_host_test launcher_persistent_servo_test
           launcher_vcan_test realtime_run_test launcher_multihost_test
@@ -29,39 +32,24 @@ foreach(t launcher_host_test launcher_can_host_test launcher_persistent_servo_te
   endif()
   hgv_add_test(${t} LABEL ${label} TIMEOUT 600
     SOURCES ${t}.cc
-    LIBS hgv_report)
-  target_compile_definitions(${t} PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                          HGV_TEST_WORK_DIR="${HGV_LAUNCHER_TEST_WORK}"
-                                          HGV_LAUNCHER_EXE="$<TARGET_FILE:hil_launcher>")
-  target_compile_definitions(${t} PRIVATE
-    HGV_SERVO_EMULATOR_EXE="$<TARGET_FILE:hgv_servo_emulator>")
-  # Building the launcher builds every participant it starts.
-  add_dependencies(${t} hil_launcher)
+    LIBS hgv_report DEFS ${HGV_LAUNCHER_TEST_DEFS} DEPENDS hil_launcher)
 endforeach()
-# The multihost test also runs the bench secured (the build's keys).
-if(TARGET hgv_security_keys)
-  add_dependencies(launcher_multihost_test hgv_security_keys)
-endif()
 
-# DDS-Security through the launcher: the keys the build makes (bench/dds, hgv_security_keys).
+# DDS-Security through the launcher: the keys the build makes (bench/dds, hgv_security_keys); the
+# multihost test also runs the bench secured.
 # Serial: the secured runs' authentication handshakes are CPU-heavy; beside the user-mode-Linux
 # tests on 2 cores they should not also compete with each other.
 if(TARGET hgv_security_keys)
   hgv_add_test(launcher_security_test LABEL integration TIMEOUT 600 SERIAL
     SOURCES launcher_security_test.cc
-    LIBS hgv_report hgv_dds)
-  target_compile_definitions(launcher_security_test PRIVATE
-    HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HGV_TEST_WORK_DIR="${HGV_LAUNCHER_TEST_WORK}"
-    HGV_LAUNCHER_EXE="$<TARGET_FILE:hil_launcher>" HGV_SECURITY_KEYS_DIR="${HGV_SECURITY_KEYS_DIR}")
-  add_dependencies(launcher_security_test hil_launcher hgv_security_keys)
+    LIBS hgv_report hgv_dds
+    DEFS ${HGV_LAUNCHER_TEST_DEFS} HGV_SECURITY_KEYS_DIR="${HGV_SECURITY_KEYS_DIR}"
+    DEPENDS hil_launcher hgv_security_keys)
 endif()
 
 # Integrity without security: rogue participants (no security) on the bench's domain. Serial: the
 # plant-path test's rogue is named "bridge", which another test's bench on the same domain holds.
 hgv_add_test(launcher_integrity_test LABEL integration TIMEOUT 600 SERIAL
   SOURCES launcher_integrity_test.cc
-  LIBS hgv_report hgv_dds)
-target_compile_definitions(launcher_integrity_test PRIVATE
-  HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HGV_TEST_WORK_DIR="${HGV_LAUNCHER_TEST_WORK}"
-  HGV_LAUNCHER_EXE="$<TARGET_FILE:hil_launcher>")
-add_dependencies(launcher_integrity_test hil_launcher)
+  LIBS hgv_report hgv_dds
+  DEFS ${HGV_LAUNCHER_TEST_DEFS} DEPENDS hil_launcher)

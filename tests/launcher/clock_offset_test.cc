@@ -5,7 +5,7 @@
 #include "hgv/launcher/clock_offset.h"
 
 namespace hgv::launcher {
-namespace {
+namespace clock_offset_test {
 
 // An exchange against a clock ahead by `offset_ns`, with one-way delays `out_ns` and `back_ns` and
 // `hold_ns` spent in the responder.

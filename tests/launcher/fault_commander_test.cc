@@ -11,7 +11,7 @@
 #include "hgv/dds/fault_messages.h"
 
 namespace hgv::launcher {
-namespace {
+namespace fault_commander_test {
 
 const std::string kQos = std::string(HGV_SOURCE_DIR) + "/config/qos/hgv_qos.xml";
 

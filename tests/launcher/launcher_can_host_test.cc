@@ -19,7 +19,7 @@
 #include "support/launcher_harness.h"
 
 namespace hgv::test {
-namespace {
+namespace launcher_can_host_test {
 
 constexpr double kDurationS = 10.0;  // the faults start at 4 s and ramp until 9 s
 

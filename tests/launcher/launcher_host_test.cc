@@ -14,7 +14,7 @@
 #include "support/launcher_harness.h"
 
 namespace hgv::test {
-namespace {
+namespace launcher_host_test {
 
 namespace fs = std::filesystem;
 

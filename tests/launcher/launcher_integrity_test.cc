@@ -15,7 +15,7 @@
 #include "support/launcher_harness.h"
 
 namespace hgv::test {
-namespace {
+namespace launcher_integrity_test {
 
 const std::string kQos = std::string(HGV_SOURCE_DIR) + "/config/qos/hgv_qos.xml";
 

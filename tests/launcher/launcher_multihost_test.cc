@@ -20,7 +20,7 @@
 #include "support/launcher_harness.h"
 
 namespace hgv::test {
-namespace {
+namespace launcher_multihost_test {
 
 constexpr double kDurationS = 3.0;
 

@@ -18,7 +18,7 @@
 #include "support/launcher_harness.h"
 
 namespace hgv::test {
-namespace {
+namespace launcher_persistent_servo_test {
 
 constexpr double kDurationS = 5.0;
 

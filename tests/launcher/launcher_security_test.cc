@@ -23,7 +23,7 @@
 #include "support/launcher_harness.h"
 
 namespace hgv::test {
-namespace {
+namespace launcher_security_test {
 
 namespace fs = std::filesystem;
 

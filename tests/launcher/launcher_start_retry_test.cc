@@ -15,7 +15,7 @@
 #include "support/launcher_harness.h"
 
 namespace hgv::launcher {
-namespace {
+namespace launcher_start_retry_test {
 
 namespace fs = std::filesystem;
 using namespace hgv::test;

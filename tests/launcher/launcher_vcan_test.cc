@@ -20,7 +20,7 @@
 #include "support/launcher_harness.h"
 
 namespace hgv::test {
-namespace {
+namespace launcher_vcan_test {
 
 namespace fs = std::filesystem;
 

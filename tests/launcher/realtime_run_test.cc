@@ -15,7 +15,7 @@
 
 #include "support/launcher_harness.h"
 
-namespace {
+namespace realtime_run_test {
 
 namespace fs = std::filesystem;
 

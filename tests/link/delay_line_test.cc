@@ -11,7 +11,7 @@
 #include <vector>
 
 namespace hgv::link {
-namespace {
+namespace delay_line_test {
 
 std::vector<std::uint8_t> Frame(std::uint32_t id, std::size_t bytes = 64) {
   std::vector<std::uint8_t> f(bytes);

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 namespace hgv::link {
-namespace {
+namespace link_spec_test {
 
 TEST(LinkSpec, RoundTripsAndNamesTheBadField) {
   const LinkSpec s = ParseLinkSpec("sim,1234,hgvh0,0.0002,2.5");

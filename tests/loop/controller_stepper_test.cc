@@ -9,7 +9,7 @@
 #include "loop_test_state.h"
 
 namespace hgv::loop {
-namespace {
+namespace controller_stepper_test {
 
 // A measurement sequence that moves: the initial state with a slow bank and pitch drift.
 plant::Measurement MeasurementAt(int k) {

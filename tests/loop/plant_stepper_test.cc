@@ -13,7 +13,7 @@
 #include "loop_test_state.h"
 
 namespace hgv::loop {
-namespace {
+namespace plant_stepper_test {
 
 PlantParams Params(double plant_step_s, double control_period_s) {
   PlantParams p;

@@ -6,7 +6,7 @@
 #include "hgv/loop/run_metrics.h"
 
 namespace hgv::bench {
-namespace {
+namespace run_metrics_test {
 
 constexpr double kPi = 3.14159265358979323846;
 

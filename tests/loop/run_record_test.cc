@@ -10,7 +10,7 @@
 #include "loop_test_state.h"
 
 namespace hgv::loop {
-namespace {
+namespace run_record_test {
 
 TEST(RunRecorder, SigmaOfAHandSeries) {
   RunRecorder record(bench::ControllerKind::kBaseline, {0.001, 0.01, false}, 3);

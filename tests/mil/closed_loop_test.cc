@@ -9,7 +9,7 @@
 #include "hgv/units.h"
 
 namespace hgv::bench {
-namespace {
+namespace closed_loop_test {
 
 const ScenarioConfig& Paper() {
   static const ScenarioConfig c =

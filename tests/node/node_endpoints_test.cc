@@ -7,7 +7,7 @@
 #include "hgv/node/node_endpoints.h"
 
 namespace hgv::dds {
-namespace {
+namespace node_endpoints_test {
 
 struct FakeEndpoint {
   int matched_count = 0;

@@ -14,7 +14,7 @@
 #include "winged_cone_reference.h"
 
 namespace hgv::plant {
-namespace {
+namespace aerodynamics_test {
 
 // NOTES.md check values at M = 9.94, alpha = 2 deg; tolerance half a unit of the last printed
 // digit.

@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 namespace hgv::plant {
-namespace {
+namespace atmosphere_test {
 
 struct TableRow {
   double z_m, T_K, P_Pa, rho_kgpm3, a_mps;  // a < 0: not checked at that row

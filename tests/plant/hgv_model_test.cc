@@ -13,7 +13,7 @@
 #include "winged_cone_reference.h"
 
 namespace hgv::plant {
-namespace {
+namespace hgv_model_test {
 
 StateVector TestState() {
   StateVector x;

@@ -9,7 +9,7 @@
 
 #include "hgv/units.h"
 namespace hgv::plant {
-namespace {
+namespace measurement_test {
 
 StateVector SomeState() {
   StateVector x = StateVector::Zero();

@@ -7,7 +7,7 @@
 #include <cmath>
 
 namespace hgv::plant {
-namespace {
+namespace rk4_test {
 
 template <typename Vector, typename F>
 Vector Integrate(const F& f, Vector x, double t_end, int steps) {

@@ -10,7 +10,7 @@
 #include <vector>
 
 namespace hgv::plant {
-namespace {
+namespace ziggurat_normal_test {
 
 double Density(double x) { return std::exp(-0.5 * x * x); }
 double Phi(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }

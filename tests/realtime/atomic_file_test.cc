@@ -11,7 +11,7 @@
 #include "support/files.h"
 
 namespace hgv::realtime {
-namespace {
+namespace atomic_file_test {
 
 namespace fs = std::filesystem;
 

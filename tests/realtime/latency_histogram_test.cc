@@ -14,7 +14,7 @@
 #include <vector>
 
 namespace hgv::realtime {
-namespace {
+namespace latency_histogram_test {
 
 // The issue asks for <= 1 %; the header promises half a bucket, 1/256.
 constexpr double kSpecBound = 0.01;

@@ -12,7 +12,7 @@
 #include <string>
 
 namespace hgv::realtime {
-namespace {
+namespace latency_log_test {
 
 std::string TempPath(const std::string& tag) {
   return ::testing::TempDir() + "latlog_" + tag + "_" + std::to_string(getpid()) + ".bin";

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 namespace hgv::realtime {
-namespace {
+namespace latency_recorder_test {
 
 using E = LatencyEvent;
 

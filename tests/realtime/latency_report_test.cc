@@ -16,7 +16,7 @@
 #include "hgv/realtime/latency_log.h"
 
 namespace hgv::realtime {
-namespace {
+namespace latency_report_test {
 
 using E = LatencyEvent;
 

@@ -13,7 +13,7 @@
 #include "support/files.h"
 
 namespace hgv::realtime {
-namespace {
+namespace latency_tools_test {
 
 class LatencyTools : public ::testing::Test {
  protected:

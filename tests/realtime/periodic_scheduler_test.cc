@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 namespace hgv::realtime {
-namespace {
+namespace periodic_scheduler_test {
 
 constexpr int64_t kPeriod = 1000;
 

@@ -15,7 +15,7 @@
 #include <thread>
 
 namespace hgv::realtime {
-namespace {
+namespace process_setup_test {
 
 std::string InvalidArgumentOf(const RealtimeOptions& o) {
   try {

@@ -8,7 +8,7 @@
 #include "hgv/realtime/periodic_scheduler.h"
 
 namespace hgv::realtime {
-namespace {
+namespace slowed_loop_test {
 
 TEST(SlowedLoop, EverySlowedCycleShowsAsOverrunAndMissedReleases) {
   constexpr int64_t kPeriod = 1'000'000;

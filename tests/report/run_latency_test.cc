@@ -15,7 +15,7 @@
 #include "support/files.h"
 
 namespace hgv::latency {
-namespace {
+namespace run_latency_test {
 
 namespace fs = std::filesystem;
 using realtime::LatencyEvent;

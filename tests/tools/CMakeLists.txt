@@ -12,16 +12,14 @@ hgv_add_test(cannelloni_ping_test LABEL integration
 if(TARGET hgv_dds_ping)
   hgv_add_test(dds_ping_test LABEL integration
     SOURCES dds_ping_test.cc
-    LIBS hgv_dds_ping)
-  target_compile_definitions(dds_ping_test PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    HGV_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/work"
-    HGV_SECURITY_KEYS_DIR="${HGV_SECURITY_KEYS_DIR}")
-  add_dependencies(dds_ping_test hgv_security_keys)
+    LIBS hgv_dds_ping
+    DEFS HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HGV_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/work"
+         HGV_SECURITY_KEYS_DIR="${HGV_SECURITY_KEYS_DIR}"
+    DEPENDS hgv_security_keys)
 endif()
 
 # hil_cli sim as a script runs it: exit codes and the divergence line.
 hgv_add_test(hil_cli_test LABEL integration
-  SOURCES hil_cli_test.cc)
-target_compile_definitions(hil_cli_test PRIVATE HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           HGV_CLI="$<TARGET_FILE:hil_cli>")
-add_dependencies(hil_cli_test hil_cli)
+  SOURCES hil_cli_test.cc
+  DEFS HGV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HGV_CLI="$<TARGET_FILE:hil_cli>"
+  DEPENDS hil_cli)

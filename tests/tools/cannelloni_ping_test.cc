@@ -12,7 +12,7 @@
 #include "hgv/realtime/latency_report.h"
 
 namespace hgv::realtime {
-namespace {
+namespace cannelloni_ping_test {
 
 TEST(CanPing, EveryPingIsAnsweredAndTimed) {
   can::CannelloniOptions o;

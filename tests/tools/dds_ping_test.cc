@@ -13,7 +13,7 @@
 #include "hgv/dds/security.h"
 
 namespace hgv::latency {
-namespace {
+namespace dds_ping_test {
 
 const std::string kQos = std::string(HGV_SOURCE_DIR) + "/config/qos/hgv_qos.xml";
 

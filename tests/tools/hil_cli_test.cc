@@ -13,7 +13,7 @@
 #include "support/files.h"
 
 namespace hgv::test {
-namespace {
+namespace hil_cli_test {
 
 namespace fs = std::filesystem;
 

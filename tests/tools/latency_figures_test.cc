@@ -8,7 +8,7 @@
 #include "bench_figures.h"
 
 namespace hgv::latency {
-namespace {
+namespace latency_figures_test {
 
 TEST(LatencyFigures, BareLoopIsThreeDdsHopsAndTwoCanHops) {
   // DDS rtt 200/400 us -> one hop 100/200 us, x3 = 300/600; CAN rtt 60/150 us = its two hops.

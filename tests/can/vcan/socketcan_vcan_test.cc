@@ -16,7 +16,7 @@
 #include "hgv/can/socketcan_bus.h"
 
 namespace hgv::can {
-namespace {
+namespace socketcan_vcan_test {
 
 using std::chrono::milliseconds;
 using std::chrono::nanoseconds;
@@ -138,7 +138,7 @@ TEST(SocketCan, FullQueueIsWouldBlockAndNeverBlocks) {
 }  // namespace hgv::can
 
 namespace hgv::can {
-namespace {
+namespace socketcan_vcan_test {
 
 // vcan has no CAN controller: netlink gives no IFLA_CAN_STATE, so the bridge never takes a
 // bus-off from error frames on it; "lo" is no CAN interface at all.
