@@ -108,6 +108,11 @@ TEST(PeriodicScheduler, StallSkipsReleasesAndCountsEachAgainstTheSchedule) {
   EXPECT_EQ(s.stats().cycles_run, 3u);       // releases 0, 3, 4
   EXPECT_EQ(s.stats().releases, 5u);         // 0..4
   EXPECT_EQ(s.stats().deadline_misses(), 3u);
+  EXPECT_DOUBLE_EQ(s.stats().deadline_miss_rate(), 3.0 / 5.0);  // per release, grace excluded
+}
+
+TEST(PeriodicScheduler, MissRateBeforeAnyReleaseIsZero) {
+  EXPECT_EQ(SchedulerStats{}.deadline_miss_rate(), 0.0);
 }
 
 TEST(PeriodicScheduler, LongStallIsCountedWithoutIteratingEachRelease) {

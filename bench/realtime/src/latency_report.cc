@@ -49,9 +49,7 @@ nlohmann::json LatencyJson(const LatencyRecorder& recorder, const std::optional<
     j["cycles"] = s.releases;
     j["cycles_run"] = s.cycles_run;
     j["deadline_misses"] = s.deadline_misses();
-    j["deadline_miss_rate"] =
-        s.releases ? static_cast<double>(s.deadline_misses()) / static_cast<double>(s.releases)
-                   : 0.0;
+    j["deadline_miss_rate"] = s.deadline_miss_rate();
     j["overruns"] = s.overruns;
     j["missed_releases"] = s.missed_releases;
     j["grace"] = {{"cycles_run", s.grace_cycles_run},

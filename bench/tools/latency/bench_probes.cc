@@ -15,15 +15,20 @@
 namespace hgv::latency {
 
 TimerLoopResult RunTimerLoop(const realtime::RealtimeOptions& options, double rate_hz,
-                             double seconds, double grace_s) {
+                             double seconds, double grace_s, double busy_us) {
   realtime::RealtimeReport setup;
   TimerLoopResult r = RunInRealtimeThread(options, setup, [&] {
     realtime::MonotonicClock clock;
     realtime::PeriodicScheduler s(
         clock, {static_cast<int64_t>(1e9 / rate_hz), static_cast<int64_t>(grace_s * 1e9)});
     const int64_t end_ns = clock.NowNs() + static_cast<int64_t>((seconds + grace_s) * 1e9);
+    const int64_t busy_ns = static_cast<int64_t>(busy_us * 1e3);
     s.Start();
-    while (s.WaitNextCycle().wake_ns < end_ns) {
+    for (;;) {
+      const int64_t wake_ns = s.WaitNextCycle().wake_ns;
+      if (wake_ns >= end_ns) break;
+      while (busy_ns > 0 && clock.NowNs() < wake_ns + busy_ns) {
+      }
     }
     s.Finish();
     TimerLoopResult out;

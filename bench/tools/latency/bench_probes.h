@@ -49,9 +49,10 @@ struct TimerLoopResult {
   realtime::RealtimeReport setup;
 };
 
-// `seconds` after `grace_s` of start-up, at rate_hz, each cycle doing nothing.
+// `seconds` after `grace_s` of start-up, at rate_hz, each cycle busy for `busy_us` after its
+// wake-up (0: doing nothing).
 TimerLoopResult RunTimerLoop(const realtime::RealtimeOptions& options, double rate_hz,
-                             double seconds, double grace_s);
+                             double seconds, double grace_s, double busy_us = 0.0);
 
 struct CyclonePingResult {
   bool ran = false;

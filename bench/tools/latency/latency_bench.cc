@@ -97,7 +97,7 @@ int RunPongRole(const LatencyBenchOptions& options) {
 
 int LatencyBench::Run() {
   Setup();
-  MeasureTimerLoop();
+  MeasureTimerLoop("timer_loop", 0.0, timer_);
   if (!realtime::StopSignalled()) MeasureDds();
   if (!realtime::StopSignalled()) MeasureCyclone();
   if (!realtime::StopSignalled()) MeasureCan();
@@ -105,6 +105,10 @@ int LatencyBench::Run() {
   result_["bare_loop_us"] = ToJson(bare_);
   for (const std::string& schedule : options_.schedules) {
     if (!options_.skip_loop && !realtime::StopSignalled()) MeasureLoop(schedule);
+  }
+  if (loops_.count("chain") && !realtime::StopSignalled()) {
+    busy_us_ = FromSummaryJson(loops_.at("chain").at("loop_us"), "loop_us").p50_us;
+    MeasureTimerLoop("timer_loop_busy", busy_us_, busy_timer_);
   }
   result_["loadavg_end"] = LoadAverageJson();
   realtime::WriteJsonFile(options_.out + "/latency_bench.json", result_);
@@ -142,22 +146,25 @@ void LatencyBench::Setup() {
   result_["loadavg_start"] = LoadAverageJson();
 }
 
-// 1. The scheduler alone, as the plant is scheduled.
-void LatencyBench::MeasureTimerLoop() {
+// 1. (and 6.) The scheduler alone, as the plant is scheduled.
+void LatencyBench::MeasureTimerLoop(const std::string& key, double busy_us, TimerLoopResult& into) {
   std::cout << "bare timer loop: " << options_.loop_seconds << " s at " << rate_hz_
-            << " Hz, the plant's set-up\n"
-            << std::flush;
-  timer_ = RunTimerLoop(RtOf(bench_.realtime.plant), rate_hz_, options_.loop_seconds,
-                        bench_.realtime.grace_s);
-  const realtime::SchedulerStats& s = timer_.stats;
-  result_["timer_loop"] = {{"seconds", options_.loop_seconds},
-                           {"cycles", s.releases},
-                           {"deadline_misses", s.deadline_misses()},
-                           {"overruns", s.overruns},
-                           {"missed_releases", s.missed_releases},
-                           {"wake_lateness_us", realtime::SummaryJsonUs(timer_.lateness)},
-                           {"realtime_setup", RealtimeReportJson(timer_.setup)},
-                           {"loadavg", LoadAverageJson()}};
+            << " Hz, the plant's set-up";
+  if (busy_us > 0.0) std::cout << ", each cycle busy for " << busy_us << " us";
+  std::cout << "\n" << std::flush;
+  into = RunTimerLoop(RtOf(bench_.realtime.plant), rate_hz_, options_.loop_seconds,
+                      bench_.realtime.grace_s, busy_us);
+  const realtime::SchedulerStats& s = into.stats;
+  result_[key] = {{"seconds", options_.loop_seconds},
+                  {"busy_us", busy_us},
+                  {"cycles", s.releases},
+                  {"deadline_misses", s.deadline_misses()},
+                  {"overruns", s.overruns},
+                  {"missed_releases", s.missed_releases},
+                  {"deadline_miss_rate", s.deadline_miss_rate()},
+                  {"wake_lateness_us", realtime::SummaryJsonUs(into.lateness)},
+                  {"realtime_setup", RealtimeReportJson(into.setup)},
+                  {"loadavg", LoadAverageJson()}};
 }
 
 // The two sides' security profiles for the secured ping-pongs, from the bench's keys folder.

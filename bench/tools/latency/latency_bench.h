@@ -7,6 +7,9 @@
 //  3. Cyclone DDS's ddsperf round trip on the loopback interface (when installed);
 //  4. the bare CAN ping-pong on the bench's CAN backend;
 //  5. the bench's closed loop in real time (hil_launcher), once per schedule (chain, pipelined);
+//  6. after the chain, the bare timer loop again, each cycle busy for the chain's median loop:
+//     the floor for misses of any loop that keeps its period that long on this machine (stalls
+//     of the virtual machine longer than the period's remainder become overruns);
 // then prints p50/p99/p99.9/max of each, every hop against half the minimal round trip, the
 // loop against the bare loop (bench_figures.h), misses split into overruns and missed releases,
 // the real-time set-up in force and the load average, and writes <out>/latency_bench.json.
@@ -61,7 +64,8 @@ class LatencyBench {
 
  private:
   void Setup();
-  void MeasureTimerLoop();
+  // The bare timer loop into `into`, result_[key]; busy_us of busy work per cycle.
+  void MeasureTimerLoop(const std::string& key, double busy_us, TimerLoopResult& into);
   bool PrepareSecurity();
   void MeasureDds();
   DdsPingResult MeasureDdsVariant(const DdsVariant& variant, int index);
@@ -82,6 +86,8 @@ class LatencyBench {
   std::map<std::string, Percentiles> dds_rtt_;  // by variant key
   Percentiles minimal_rtt_{};
   TimerLoopResult timer_;
+  TimerLoopResult busy_timer_;  // when measured (after the chain): busy for its median loop
+  double busy_us_ = 0.0;
   CyclonePingResult cyclone_;
   realtime::CanPingResult can_;
   Percentiles bare_{};

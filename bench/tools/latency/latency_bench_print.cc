@@ -51,6 +51,15 @@ void LatencyBench::PrintFigures() const {
   std::cout << "    " << Misses(ts.deadline_misses(), ts.releases, ts.overruns, ts.missed_releases)
             << ", " << timer_.setup.Summary() << ", " << Load(result_["timer_loop"]["loadavg"])
             << "\n";
+  if (busy_us_ > 0.0) {
+    const realtime::SchedulerStats& bs = busy_timer_.stats;
+    char name[80];
+    std::snprintf(name, sizeof name, "same, busy %.0f us a cycle (chain loop p50)", busy_us_);
+    PrintFiguresRow(std::cout, name, PercentilesUs(busy_timer_.lateness));
+    std::cout << "    "
+              << Misses(bs.deadline_misses(), bs.releases, bs.overruns, bs.missed_releases) << ", "
+              << Load(result_["timer_loop_busy"]["loadavg"]) << " (measured after the loops)\n";
+  }
   const Percentiles cy{cyclone_.p50_us, cyclone_.p99_us, 0.0, cyclone_.max_us};
   std::cout << "DDS round trips (Fast DDS, as each stands for the plant <-> controller):\n";
   for (const DdsVariant& v : variants_) {
@@ -90,17 +99,22 @@ void LatencyBench::PrintLoop(const std::string& schedule, const nlohmann::json& 
   const Percentiles lp = FromSummaryJson(loop.at("loop_us"), "loop_us");
   PrintFiguresRow(std::cout, "  bench loop", lp, Ratios(lp, bare_, "the bare loop"));
   const uint64_t misses = loop.at("deadline_misses").get<uint64_t>();
-  const uint64_t bare_misses = timer_.stats.deadline_misses();
-  char ratio[80] = "";
-  if (bare_misses > 0) {
-    std::snprintf(ratio, sizeof ratio, ", x%.2f of the bare timer loop's",
-                  static_cast<double>(misses) / static_cast<double>(bare_misses));
-  }
+  const double rate = loop.value("deadline_miss_rate", 0.0);
+  std::string ratios;  // miss rate against each bare timer loop's
+  const auto against = [&](const TimerLoopResult& bare, const char* what) {
+    const double bare_rate = bare.stats.deadline_miss_rate();
+    if (bare_rate <= 0.0) return;
+    char s[80];
+    std::snprintf(s, sizeof s, ", x%.2f of the %s", rate / bare_rate, what);
+    ratios += s;
+  };
+  against(timer_, "bare timer loop's");
+  if (schedule == "chain" && busy_us_ > 0.0) against(busy_timer_, "busy one's");
   std::cout << "  deadline misses "
             << Misses(misses, loop.at("cycles").get<uint64_t>(),
                       loop.at("overruns").get<uint64_t>(),
                       loop.at("missed_releases").get<uint64_t>())
-            << ratio << "\n";
+            << ratios << "\n";
   if (loop.contains("realtime_setup") && loop["realtime_setup"].is_object()) {
     for (const auto& [who, setup] : loop["realtime_setup"].items()) {
       std::cout << "  set-up in force, " << who << ": " << setup.get<std::string>() << "\n";

@@ -45,6 +45,10 @@ struct SchedulerStats {
   uint64_t missed_releases = 0;
   // A cycle that overran and a release that was skipped are each a missed deadline.
   uint64_t deadline_misses() const { return overruns + missed_releases; }
+  // Misses per release (0 before any release).
+  double deadline_miss_rate() const {
+    return releases ? static_cast<double>(deadline_misses()) / static_cast<double>(releases) : 0.0;
+  }
   // During the grace period.
   uint64_t grace_cycles_run = 0;
   uint64_t grace_overruns = 0;
