@@ -23,15 +23,6 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 option(HGV_UNITY "Build libraries and programs as unity translation units" ON)
 option(HGV_PCH "Use the test suite's precompiled header" ON)
 set(CMAKE_UNITY_BUILD ${HGV_UNITY})
-# Code off every timed path (config loading, command lines, reports, the launcher's process
-# management) is optimised less: -O1 compiles it in about 70 % of -O3's time, and no figure of
-# the bench (loop, latency, Monte Carlo) runs through it. hgv_cold_code(target) marks one.
-set(HGV_COLD_OPT "-O1" CACHE STRING "Optimisation of the code off the timed paths")
-function(hgv_cold_code target)
-  if(NOT HGV_SANITIZE)
-    target_compile_options(${target} PRIVATE ${HGV_COLD_OPT})
-  endif()
-endfunction()
 # Rebuilds after a branch switch or a clean build folder come from ccache where it is installed.
 find_program(HGV_CCACHE ccache)
 if(HGV_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)

@@ -2,6 +2,5 @@
 # of once per program. CLI11 is this library's private business; its users see std only.
 find_package(CLI11 CONFIG REQUIRED)
 add_library(hgv_cmdline src/app.cc)
-hgv_cold_code(hgv_cmdline)
 target_include_directories(hgv_cmdline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hgv_cmdline PRIVATE CLI11::CLI11 hgv_warnings)

@@ -16,7 +16,6 @@ add_library(hgv_config
   src/run_plan.cc
   src/can_placement.cc
   src/host_placement.cc)
-hgv_cold_code(hgv_config)
 target_include_directories(hgv_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(hgv_config PUBLIC hgv_plant hgv_controller hgv_actuator_model hgv_loop

@@ -19,7 +19,6 @@ add_library(hgv_launcher
   src/link_emulator_process.cc
   src/clock_offset.cc
   src/launcher_app.cc)
-hgv_cold_code(hgv_launcher)
 target_include_directories(hgv_launcher PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(hgv_launcher PUBLIC hgv_config hgv_report hgv_dds hgv_node hgv_can_protocol

@@ -7,7 +7,6 @@ add_library(hgv_report
   src/run_latency.cc
   src/run_folder.cc
   src/repo_script.cc)
-hgv_cold_code(hgv_report)
 target_include_directories(hgv_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hgv_report PUBLIC hgv_mil hgv_realtime nlohmann_json::nlohmann_json
                                  PRIVATE hgv_warnings)
