@@ -143,5 +143,5 @@ TEST(CommandFaultInjector, RefusesWhatNoCommandReproducesAndBadProfilesAndKeepsT
   EXPECT_FALSE(injector.Applied(6.5)[1].active);
 }
 
-}  // namespace
+}  // namespace command_fault_injector_test
 }  // namespace hgv::actuator

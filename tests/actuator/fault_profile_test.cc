@@ -88,5 +88,5 @@ TEST(Names, FaultModesBothWays) {
   EXPECT_FALSE(ParseFaultMode("").has_value());
 }
 
-}  // namespace
+}  // namespace fault_profile_test
 }  // namespace hgv::actuator

@@ -110,5 +110,5 @@ TEST(ActuatorSet, NonFiniteCommandHoldsPosition) {
   EXPECT_DOUBLE_EQ(set.positions_rad()[1], before);
 }
 
-}  // namespace
+}  // namespace servo_model_test
 }  // namespace hgv::actuator

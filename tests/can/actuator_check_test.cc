@@ -141,5 +141,5 @@ TEST(ActuatorCheck, AWrongSignFailsTheStepResponseNamingTheSurface) {
       << r.at("step_response").detail;
 }
 
-}  // namespace
+}  // namespace actuator_check_test
 }  // namespace hgv::can

@@ -418,5 +418,5 @@ TEST(BridgeNames, StatesAndRejectReasons) {
   EXPECT_STREQ(RejectReasonName(RejectReason::kCount), "unknown");
 }
 
-}  // namespace
+}  // namespace bridge_test
 }  // namespace hgv::can

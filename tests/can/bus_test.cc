@@ -142,5 +142,5 @@ TEST(BitrateBus, FullQueueIsWouldBlock) {
   EXPECT_EQ(a.Write(Frame(4)), WriteStatus::kWouldBlock);
 }
 
-}  // namespace
+}  // namespace bus_test
 }  // namespace hgv::can

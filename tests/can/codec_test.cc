@@ -218,5 +218,5 @@ TEST(Codec, ScaleToInt16Limits) {
   EXPECT_TRUE(sat);
 }
 
-}  // namespace
+}  // namespace codec_test
 }  // namespace hgv::can

@@ -193,5 +193,5 @@ TEST(CanConfig, MissingFileIsNamed) {
   }
 }
 
-}  // namespace
+}  // namespace config_test
 }  // namespace hgv::can

@@ -104,5 +104,5 @@ TEST(Crc8, J1850DetectsEveryOneAndTwoBitErrorInAnEightByteFrame) {
   EXPECT_EQ(UndetectedPatterns(Crc8Kind::kSaeJ1850, 2), 0);
 }
 
-}  // namespace
+}  // namespace crc8_test
 }  // namespace hgv::can

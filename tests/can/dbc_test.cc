@@ -144,5 +144,5 @@ TEST_F(Dbc, SignalsDecodeWhatTheCodecEncoded) {
   }
 }
 
-}  // namespace
+}  // namespace dbc_test
 }  // namespace hgv::can

@@ -217,7 +217,7 @@ TEST(E2eChecker, RejectedFramesDoNotEndTheSilence) {
   EXPECT_EQ(l.rx.CheckAt(l.Next().data(), 8, 600'000'000, silence_ns).status, E2eStatus::kInitial);
 }
 
-}  // namespace
+}  // namespace e2e_test
 }  // namespace hgv::can
 
 #include "hgv/can/servo_codec.h"
@@ -236,5 +236,5 @@ TEST(ReadmeExample, AileronCommandFrame) {
   EXPECT_EQ(map.servos[0].command.can_id, 0x110u);
 }
 
-}  // namespace
+}  // namespace e2e_test
 }  // namespace hgv::can

@@ -176,5 +176,5 @@ TEST(EmulatorNames, ClockBothWays) {
   EXPECT_STREQ(EmulatorClockName(static_cast<EmulatorClock>(9)), "unknown");
 }
 
-}  // namespace
+}  // namespace emulator_test
 }  // namespace hgv::can

@@ -123,5 +123,5 @@ TEST(CanGateway, ItsThreadsForwardBothWaysUntilStopped) {
   EXPECT_EQ(c.can_to_udp.frames, 20u);
 }
 
-}  // namespace
+}  // namespace gateway_test
 }  // namespace hgv::can

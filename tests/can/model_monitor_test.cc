@@ -68,5 +68,5 @@ TEST(ModelMonitor, AServoSideFaultIsPartOfTheModel) {
   EXPECT_EQ(r.first_surface, 0);
 }
 
-}  // namespace
+}  // namespace model_monitor_test
 }  // namespace hgv::can

@@ -150,5 +150,5 @@ TEST(RunStart, AFreeRunningServoIsDrivenThereToo) {
   EXPECT_NEAR(rig.emu->status(0).position_rad / kDegToRad, 0.0, 0.05);
 }
 
-}  // namespace
+}  // namespace run_start_test
 }  // namespace hgv::can

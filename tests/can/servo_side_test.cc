@@ -246,5 +246,5 @@ TEST(ServoSide, CommandsBeyondThePositionLimitAreClampedAndFlagged) {
   EXPECT_EQ(rig.emu->status(0).last_step, 999);
 }
 
-}  // namespace
+}  // namespace servo_side_test
 }  // namespace hgv::can

@@ -137,5 +137,5 @@ TEST(CandumpLogBus, RefusesBadLabelsAndPaths) {
   }
 }
 
-}  // namespace
+}  // namespace candump_log_test
 }  // namespace hgv::can

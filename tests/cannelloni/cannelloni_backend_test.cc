@@ -166,5 +166,5 @@ TEST(CannelloniBackend, BridgeAndServosTalkOverUdpWithACandumpLog) {
   EXPECT_GE(feedbacks, 50);
 }
 
-}  // namespace
+}  // namespace cannelloni_backend_test
 }  // namespace hgv::can

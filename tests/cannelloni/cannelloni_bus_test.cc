@@ -274,5 +274,5 @@ TEST(CannelloniBus, BadOptionsAndBindFailuresNameWhatIsWrong) {
   }
 }
 
-}  // namespace
+}  // namespace cannelloni_bus_test
 }  // namespace hgv::can

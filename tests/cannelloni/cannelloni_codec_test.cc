@@ -238,5 +238,5 @@ TEST(CannelloniCodec, EncodeRejectsFramesThatCannotExist) {
   EXPECT_EQ(EncodeFrame(Frame(0x1FFFFFFF, true, false, {}), buf), 5u);
 }
 
-}  // namespace
+}  // namespace cannelloni_codec_test
 }  // namespace hgv::can::cannelloni

@@ -59,5 +59,5 @@ TEST(CannelloniSpec, BadSpecsNameTheirFault) {
       << e;
 }
 
-}  // namespace
+}  // namespace cannelloni_spec_test
 }  // namespace hgv::can

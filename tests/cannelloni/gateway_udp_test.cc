@@ -74,5 +74,5 @@ TEST(CanGatewayUdp, ForwardsDatagramsAndCountsMalformedOnes) {
   EXPECT_EQ(frames[0].data, fb.data);
 }
 
-}  // namespace
+}  // namespace gateway_udp_test
 }  // namespace hgv::can

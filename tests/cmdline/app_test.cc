@@ -286,5 +286,5 @@ TEST(CmdlineTest, ValidationErrorNamesTheOption) {
   EXPECT_STREQ(e.what(), "--surfaces: unknown surface 'flap'");
 }
 
-}  // namespace
+}  // namespace app_test
 }  // namespace hgv::cmdline

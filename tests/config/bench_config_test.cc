@@ -171,5 +171,5 @@ TEST(BenchConfig, FaultInjectionByTheBridgeRefusesWhatTheCommandPathCannotDo) {
   EXPECT_NE(e.find("bench.faults.inject: unknown key"), std::string::npos) << e;
 }
 
-}  // namespace
+}  // namespace bench_config_test
 }  // namespace hgv::bench

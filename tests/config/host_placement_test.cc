@@ -208,5 +208,5 @@ TEST(HostPlacement, ThePlanStatesThePlacementAndReadsItBack) {
   }
 }
 
-}  // namespace
+}  // namespace host_placement_test
 }  // namespace hgv::bench

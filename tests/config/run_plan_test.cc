@@ -366,5 +366,5 @@ TEST(RunPlan, APlanWithAnUndecidedEnvironmentIsRefused) {
   }
 }
 
-}  // namespace
+}  // namespace run_plan_test
 }  // namespace hgv::config

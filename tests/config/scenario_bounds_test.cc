@@ -78,5 +78,5 @@ TEST(ScenarioBounds, DuplicateKeysNameBothLines) {
                  {"hostile.yaml:24: vehicle.mass_kg: duplicate key (first at line 23"});
 }
 
-}  // namespace
+}  // namespace scenario_bounds_test
 }  // namespace hgv::bench

@@ -191,5 +191,5 @@ TEST(ScenarioConfig, SyntaxErrorAndMissingFile) {
   EXPECT_THROW(LoadScenarioConfig("/nonexistent/x.yaml"), ConfigError);
 }
 
-}  // namespace
+}  // namespace scenario_config_test
 }  // namespace hgv::bench

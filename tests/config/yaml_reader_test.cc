@@ -150,5 +150,5 @@ TEST(YamlReader, FilesOverOneMebibyteAreRefusedBeforeParsing) {
   std::remove(fits.c_str());
 }
 
-}  // namespace
+}  // namespace yaml_reader_test
 }  // namespace hgv::config

@@ -90,5 +90,5 @@ TEST(FixedTimeDifferentiator, FirstUpdateInitialises) {
   EXPECT_LT(std::abs(d.derivative()[1]), 1e-12);
 }
 
-}  // namespace
+}  // namespace fixed_time_differentiator_test
 }  // namespace hgv::control

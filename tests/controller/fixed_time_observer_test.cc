@@ -152,5 +152,5 @@ TEST(FixedTimeObserver, SubstepsShrinkTheSwitchingOfTheEstimate) {
   EXPECT_LT(max50, 0.1 * max1);
 }
 
-}  // namespace
+}  // namespace fixed_time_observer_test
 }  // namespace hgv::control

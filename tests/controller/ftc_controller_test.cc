@@ -300,5 +300,5 @@ TEST(FtcController, ObserverSubstepsRecoverTheAccuracyAtTheLongestPeriod) {
 
 INSTANTIATE_TEST_SUITE_P(All, Dz2Sources, test::kAllDz2Sources, test::Dz2SourceTestName);
 
-}  // namespace
+}  // namespace ftc_controller_test
 }  // namespace hgv::control

@@ -164,5 +164,5 @@ TEST(FixedTimeBound, GrowsWithLAndRejectsInvalidGains) {
   EXPECT_THROW(FixedTimeBoundAt(8, 5, 5, 1.0, 1.5, 0.0), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace gains_test
 }  // namespace hgv::control

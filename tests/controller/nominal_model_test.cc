@@ -162,5 +162,5 @@ TEST(NominalModelF2, FullEulerInertiaTermsWithUnequalInertia) {
   EXPECT_NEAR(f2[2], (65.12 - 300.0) * 0.1 * 0.2 / 247.26, 1e-15);  // -0.0189986
 }
 
-}  // namespace
+}  // namespace nominal_model_test
 }  // namespace hgv::control

@@ -121,5 +121,5 @@ TEST(ReferenceGenerator, RejectsBadProfiles) {
   }
 }
 
-}  // namespace
+}  // namespace reference_generator_test
 }  // namespace hgv::control

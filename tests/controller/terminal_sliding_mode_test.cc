@@ -120,5 +120,5 @@ TEST(TerminalSlidingMode, ManifoldIsZeroAtTheStartWithoutVelocityError) {
   EXPECT_NEAR((law.integral() - 0.01 * t.reach).norm(), 0.0, 1e-15);
 }
 
-}  // namespace
+}  // namespace terminal_sliding_mode_test
 }  // namespace hgv::control

@@ -84,5 +84,5 @@ TEST(DdsIntegrity, TheGuidPrefixCarriesTheProcessId) {
          "names (Run::NameTaken) needs another source of the process id";
 }
 
-}  // namespace
+}  // namespace dds_integrity_test
 }  // namespace hgv::dds

@@ -108,5 +108,5 @@ TEST(DdsPubSub, IncompatibleQosIsReportedWithThePolicy) {
   EXPECT_EQ(reader.matched(), 0);
 }
 
-}  // namespace
+}  // namespace dds_pubsub_test
 }  // namespace hgv::dds

@@ -100,5 +100,5 @@ TEST(FaultMessages, AFaultThatWouldMakeTheCommandNonFiniteIsRefused) {
   EXPECT_EQ(injector.Apply({0.1, 0, 0}, 5.43, {0, 0, 0})[0], 0.1) << "nothing was applied";
 }
 
-}  // namespace
+}  // namespace fault_messages_test
 }  // namespace hgv::dds

@@ -259,5 +259,5 @@ TEST(SampleChecks, AnswersAndRecordStepsAreBounded) {
   EXPECT_FALSE(AcceptRecordStep(~0ull, 5, 1000));
 }
 
-}  // namespace
+}  // namespace writer_guard_test
 }  // namespace hgv::dds

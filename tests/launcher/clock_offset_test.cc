@@ -53,5 +53,5 @@ TEST(ClockOffset, BeforeAndAfterAreCombinedWithTheirDrift) {
   EXPECT_EQ(c.count("target"), 0u);
 }
 
-}  // namespace
+}  // namespace clock_offset_test
 }  // namespace hgv::launcher

@@ -101,5 +101,5 @@ TEST(FaultCommander, NoBridgeMeansNotCompleteAndSaysWhatIsMissing) {
   EXPECT_FALSE(commander.Summary()["surfaces"]["rudder"]["acknowledged"].get<bool>());
 }
 
-}  // namespace
+}  // namespace fault_commander_test
 }  // namespace hgv::launcher

@@ -237,5 +237,5 @@ TEST(LauncherCanHost, TwoLockstepRunsOverCanAreIdentical) {
   EXPECT_EQ(CsvRows(history), 500);
 }
 
-}  // namespace
+}  // namespace launcher_can_host_test
 }  // namespace hgv::test

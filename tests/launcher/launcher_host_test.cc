@@ -360,5 +360,5 @@ TEST(LauncherHost, CtrlCStopsEverythingAndKeepsTheRecord) {
   ExpectPartialRecord(dir + "/out", "interrupted");
 }
 
-}  // namespace
+}  // namespace launcher_host_test
 }  // namespace hgv::test

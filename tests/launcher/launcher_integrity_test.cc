@@ -212,5 +212,5 @@ TEST(LauncherIntegrity, RoguesOverCannelloniForgeNoFaultAndNoFeedback) {
   EXPECT_EQ(s["integrity"]["faults_applied"]["proposed"], faults);
 }
 
-}  // namespace
+}  // namespace launcher_integrity_test
 }  // namespace hgv::test

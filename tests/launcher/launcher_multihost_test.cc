@@ -391,5 +391,5 @@ TEST_F(Multihost, NoNamespaceOutlivesTheRun) {
   }
 }
 
-}  // namespace
+}  // namespace launcher_multihost_test
 }  // namespace hgv::test

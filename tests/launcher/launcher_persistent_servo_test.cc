@@ -153,5 +153,5 @@ TEST(LauncherPersistentServo, AServoThatIsNotTheConfiguredModelStopsTheRunWhenFa
   EXPECT_FALSE(model["first_divergence"].is_null()) << model.dump(1);
 }
 
-}  // namespace
+}  // namespace launcher_persistent_servo_test
 }  // namespace hgv::test

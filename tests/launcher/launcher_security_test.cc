@@ -284,5 +284,5 @@ TEST(LauncherSecurity, OutsidersReachNothingAndAnUngrantedWriterIsRefused) {
       intruder_let_in, intruder_read);
 }
 
-}  // namespace
+}  // namespace launcher_security_test
 }  // namespace hgv::test

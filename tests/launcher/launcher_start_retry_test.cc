@@ -102,5 +102,5 @@ TEST(LauncherStart, OneAttemptMeansTheStallIsTheError) {
   EXPECT_NE(r.output.find("not ready within 3"), std::string::npos) << r.output;
 }
 
-}  // namespace
+}  // namespace launcher_start_retry_test
 }  // namespace hgv::launcher

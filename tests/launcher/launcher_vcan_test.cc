@@ -251,5 +251,5 @@ TEST(LauncherAllInGuest, LockstepOverTheBridgesSocketCanReproducesModelInTheLoop
   }
 }
 
-}  // namespace
+}  // namespace launcher_vcan_test
 }  // namespace hgv::test

@@ -124,4 +124,4 @@ TEST_F(RealtimeRun, SlowedControllerShowsAsMissesAndInTheControllerHop) {
   }
 }
 
-}  // namespace
+}  // namespace realtime_run_test

@@ -115,5 +115,5 @@ TEST(DelayLine, OversizeFramesAndBadParametersAreRefused) {
   EXPECT_THROW(DelayLine(0, 0.0, 1, 0), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace delay_line_test
 }  // namespace hgv::link

@@ -29,5 +29,5 @@ TEST(LinkSpec, RoundTripsAndNamesTheBadField) {
   EXPECT_EQ(LinkSeed(5, 2), LinkSeed(5, 2));
 }
 
-}  // namespace
+}  // namespace link_spec_test
 }  // namespace hgv::link

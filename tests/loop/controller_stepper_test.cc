@@ -60,5 +60,5 @@ INSTANTIATE_TEST_SUITE_P(Kinds, ControllerStepperPerKind,
                          ::testing::Values(bench::ControllerKind::kProposed,
                                            bench::ControllerKind::kBaseline));
 
-}  // namespace
+}  // namespace controller_stepper_test
 }  // namespace hgv::loop

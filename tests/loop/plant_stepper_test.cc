@@ -150,5 +150,5 @@ TEST(PlantStepper, AeroClampOutsideTheFitsValidity) {
       stepper.AeroClamped(x, stepper.AirData(x), Eigen::Vector3d(0.0, 25.0 * kDegToRad, 0.0)));
 }
 
-}  // namespace
+}  // namespace plant_stepper_test
 }  // namespace hgv::loop

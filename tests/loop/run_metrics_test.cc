@@ -91,5 +91,5 @@ TEST(Distribution, PercentilesOfKnownSample) {
   EXPECT_DOUBLE_EQ(Percentile({1.0, 2.0}, 0.5), 1.5);
 }
 
-}  // namespace
+}  // namespace run_metrics_test
 }  // namespace hgv::bench

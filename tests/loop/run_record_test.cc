@@ -175,5 +175,5 @@ TEST(DeltaTruth, AScaledRollMomentIsSeenThroughG1) {
     EXPECT_NEAR(got[i], expected[i], 1e-12 * (1.0 + std::abs(expected[i])));
 }
 
-}  // namespace
+}  // namespace run_record_test
 }  // namespace hgv::loop

@@ -125,5 +125,5 @@ TEST(ClosedLoop, AttitudeScenarioDisturbsTheMomentEquations) {
   EXPECT_GT(std::abs(disturbed.sigma_deg[1] / cancelling.sigma_deg[1] - 1.0), 0.01);
 }
 
-}  // namespace
+}  // namespace closed_loop_test
 }  // namespace hgv::bench

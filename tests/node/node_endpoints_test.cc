@@ -48,5 +48,5 @@ TEST(NodeEndpoints, QosErrorsOfRequiredAndWatchedEndpointsInOrder) {
   EXPECT_TRUE(NodeEndpoints().Matched());  // nothing required: matched at once
 }
 
-}  // namespace
+}  // namespace node_endpoints_test
 }  // namespace hgv::dds

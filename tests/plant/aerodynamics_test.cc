@@ -248,5 +248,5 @@ TEST(WingedConeInputsClamped, AgreesWithTheCoefficientsClampFlag) {
   EXPECT_LT(clamped, total);
 }
 
-}  // namespace
+}  // namespace aerodynamics_test
 }  // namespace hgv::plant

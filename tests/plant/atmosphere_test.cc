@@ -79,5 +79,5 @@ TEST(StandardAtmosphere1976, RejectsNonFiniteAltitude) {
                std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace atmosphere_test
 }  // namespace hgv::plant

@@ -296,5 +296,5 @@ TEST(HgvModel, RejectsBadVehicleParams) {
   EXPECT_THROW(HgvModel(VehicleParams{}, ModelUncertainty{}, bad), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace hgv_model_test
 }  // namespace hgv::plant

@@ -118,5 +118,5 @@ TEST(MeasurementNoise, RejectsNegativeStd) {
   EXPECT_THROW(MeasurementNoise(p, 1), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace measurement_test
 }  // namespace hgv::plant

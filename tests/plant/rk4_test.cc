@@ -52,5 +52,5 @@ TEST(Rk4Step, FourthOrderOnForcedHarmonicOscillator) {
   }
 }
 
-}  // namespace
+}  // namespace rk4_test
 }  // namespace hgv::plant

@@ -122,5 +122,5 @@ TEST(ZigguratNormal, TheSequenceDependsOnlyOnTheSeed) {
   EXPECT_GT(differ, 990);
 }
 
-}  // namespace
+}  // namespace ziggurat_normal_test
 }  // namespace hgv::plant

@@ -61,5 +61,5 @@ TEST(AtomicFile, AnUnwritableTargetIsNamed) {
   }
 }
 
-}  // namespace
+}  // namespace atomic_file_test
 }  // namespace hgv::realtime

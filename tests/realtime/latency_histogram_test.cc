@@ -196,5 +196,5 @@ TEST(LatencyHistogram, ResetEmptiesIt) {
   EXPECT_EQ(h.max_ns(), 5);
 }
 
-}  // namespace
+}  // namespace latency_histogram_test
 }  // namespace hgv::realtime

@@ -92,5 +92,5 @@ TEST(LatencyLog, UnwritablePathThrowsNamingIt) {
   }
 }
 
-}  // namespace
+}  // namespace latency_log_test
 }  // namespace hgv::realtime

@@ -127,5 +127,5 @@ TEST(LatencyRecorder, ZeroWindowIsRejected) {
   EXPECT_THROW(LatencyRecorder(0), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace latency_recorder_test
 }  // namespace hgv::realtime

@@ -134,5 +134,5 @@ TEST(LatencyJson, AgreesWithThePythonDecoderOfTheSameLog) {
   std::remove(out.c_str());
 }
 
-}  // namespace
+}  // namespace latency_report_test
 }  // namespace hgv::realtime

@@ -86,5 +86,5 @@ TEST_F(LatencyTools, ReportRejectsABrokenLogNamingIt) {
   EXPECT_NE(text.find("junk.lat"), std::string::npos) << text;
 }
 
-}  // namespace
+}  // namespace latency_tools_test
 }  // namespace hgv::realtime

@@ -196,5 +196,5 @@ TEST(PeriodicScheduler, RealClockRunAccountsForEveryRelease) {
   EXPECT_GE(s.lateness().min_ns(), 0);
 }
 
-}  // namespace
+}  // namespace periodic_scheduler_test
 }  // namespace hgv::realtime

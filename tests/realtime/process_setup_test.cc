@@ -106,5 +106,5 @@ TEST(ProcessSetup, MemoryLockIsReportedAsTheKernelSeesIt) {
   }
 }
 
-}  // namespace
+}  // namespace process_setup_test
 }  // namespace hgv::realtime

@@ -33,5 +33,5 @@ TEST(SlowedLoop, EverySlowedCycleShowsAsOverrunAndMissedReleases) {
   EXPECT_EQ(s.stats().cycles_run + s.stats().missed_releases, s.stats().releases);
 }
 
-}  // namespace
+}  // namespace slowed_loop_test
 }  // namespace hgv::realtime

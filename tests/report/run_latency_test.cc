@@ -194,5 +194,5 @@ TEST(SlowKnob, SlowsExactlyTheConfiguredSteps) {
   EXPECT_THROW(SlowKnob(1, -1), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace run_latency_test
 }  // namespace hgv::latency

@@ -59,5 +59,5 @@ TEST(CanPing, RejectsNonsenseOptions) {
   EXPECT_THROW(RunCanPing(a, bad), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace cannelloni_ping_test
 }  // namespace hgv::realtime

@@ -148,5 +148,5 @@ TEST(DdsPing, MissingProfileFileAndNonsenseOptionsAreNamed) {
   }
 }
 
-}  // namespace
+}  // namespace dds_ping_test
 }  // namespace hgv::latency

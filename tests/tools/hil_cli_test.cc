@@ -80,5 +80,5 @@ TEST(HilCliSim, AWrongConfigExitsTwoNamingTheKey) {
   EXPECT_NE(r.output.find("initial_state.V_mps"), std::string::npos) << r.output;
 }
 
-}  // namespace
+}  // namespace hil_cli_test
 }  // namespace hgv::test

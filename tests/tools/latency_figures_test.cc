@@ -66,5 +66,5 @@ TEST(LatencyFigures, RowShowsBothPercentiles) {
   EXPECT_NE(os.str().find("987.7"), std::string::npos) << os.str();
 }
 
-}  // namespace
+}  // namespace latency_figures_test
 }  // namespace hgv::latency

@@ -134,7 +134,7 @@ TEST(SocketCan, FullQueueIsWouldBlockAndNeverBlocks) {
   EXPECT_LT(took, 100'000'000);  // far below the 300 ms a blocking write would wait
 }
 
-}  // namespace
+}  // namespace socketcan_vcan_test
 }  // namespace hgv::can
 
 namespace hgv::can {
@@ -152,5 +152,5 @@ TEST(SocketCanVcan, ControllerStateOfVcanIsUnknown) {
   EXPECT_EQ(SocketCanBus("no_such_if").QueryController().state, ControllerState::kUnknown);
 }
 
-}  // namespace
+}  // namespace socketcan_vcan_test
 }  // namespace hgv::can
