@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 
@@ -220,8 +221,10 @@ void BridgeNode::RunSteps(std::uint64_t steps) {
     steps_done_ = k + 1;
     rt_.StepDone(k, t_in, realtime::MonotonicNowNs());
     if (node_.BeatDue(dds::NodeState::kRunning)) {
-      node_.Beat(dds::NodeState::kRunning, k + 1,
-                 "rejected CAN frames " + std::to_string(bridge_.Counters().RejectedTotal()));
+      char detail[48];  // no allocation in the loop
+      std::snprintf(detail, sizeof detail, "rejected CAN frames %llu",
+                    static_cast<unsigned long long>(bridge_.Counters().RejectedTotal()));
+      node_.Beat(dds::NodeState::kRunning, k + 1, detail);
     }
   }
   rt_.WriteStats({{"can_bus", bridge_.bus().name()},

@@ -5,11 +5,12 @@
 #include <new>
 
 namespace {
-std::atomic<bool> g_counting{false};
+// Only the thread that counts: the loop under test, not the DDS threads beside it.
+thread_local bool t_counting = false;
 std::atomic<long> g_allocations{0};
 
 void* CountedAlloc(std::size_t size) {
-  if (g_counting.load()) g_allocations.fetch_add(1);
+  if (t_counting) g_allocations.fetch_add(1);
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
@@ -22,7 +23,7 @@ void* operator new[](std::size_t size) {
   return CountedAlloc(size);
 }
 void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  if (g_counting.load()) g_allocations.fetch_add(1);
+  if (t_counting) g_allocations.fetch_add(1);
   return std::malloc(size == 0 ? 1 : size);
 }
 void* operator new[](std::size_t size, const std::nothrow_t& t) noexcept {
@@ -45,10 +46,10 @@ namespace hgv::test {
 
 CountAllocations::CountAllocations() {
   g_allocations = 0;
-  g_counting = true;
+  t_counting = true;
 }
 CountAllocations::~CountAllocations() {
-  g_counting = false;
+  t_counting = false;
 }
 long CountAllocations::count() const {
   return g_allocations.load();

@@ -1,6 +1,7 @@
 #pragma once
-// Counts heap allocations in a scope: link allocation_counter.cc (it replaces the global operator
-// new of the test executable, so give such a test its own executable).
+// Counts the heap allocations of the calling thread in a scope (other threads, such as Fast DDS's,
+// are not counted): link allocation_counter.cc (it replaces the global operator new of the test
+// executable, so give such a test its own executable).
 
 namespace hgv::test {
 

@@ -1,5 +1,6 @@
 #include "hgv/node/bench_node.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -11,6 +12,7 @@ namespace hgv::dds {
 
 namespace {
 constexpr auto kPollSlice = std::chrono::milliseconds(50);
+constexpr std::size_t kMaxBeatDetail = 255;  // Heartbeat.detail is a string<256>
 }  // namespace
 
 SecurityProfile ParticipantSecurity(const bench::BenchConfig& bench, const std::string& plan_path,
@@ -29,6 +31,7 @@ BenchNode::BenchNode(const std::string& name, const bench::BenchConfig& bench,
                                                                        kHeartbeatTopic, &wakeup_);
   control_ = std::make_unique<TopicReader<msg::BenchControlPubSubType>>(
       *participant_, kBenchControlTopic, &wakeup_);
+  beat_.participant(name_);
 }
 
 BenchNode::~BenchNode() {
@@ -98,17 +101,15 @@ bool BenchNode::BeatDue(NodeState state) const {
                                      std::chrono::duration<double>(supervision_.heartbeat_period_s);
 }
 
-void BenchNode::Beat(NodeState state, std::uint64_t step, const std::string& detail) {
+void BenchNode::Beat(NodeState state, std::uint64_t step, std::string_view detail) {
   if (!BeatDue(state)) return;
   const auto now = std::chrono::steady_clock::now();
   last_state_ = state;
   last_beat_ = now;
-  msg::Heartbeat hb;
-  hb.participant(name_);
-  FillStamp(hb.stamp(), step, 0.0, options_.run_id, heartbeat_sequence_);
-  hb.state(static_cast<std::uint8_t>(state));
-  hb.detail(detail.substr(0, 255));
-  heartbeat_->Write(hb);
+  FillStamp(beat_.stamp(), step, 0.0, options_.run_id, heartbeat_sequence_);
+  beat_.state(static_cast<std::uint8_t>(state));
+  beat_.detail().assign(detail.data(), std::min(detail.size(), kMaxBeatDetail));
+  heartbeat_->Write(beat_);
 }
 
 std::string BenchNode::Missing(const NodeLifecycle& lifecycle) const {

@@ -1,5 +1,6 @@
 #include "plant_node.h"
 
+#include <cstdio>
 #include <utility>
 
 #include "hgv/config/loop_params.h"
@@ -150,8 +151,12 @@ void PlantNode::RunSteps(std::uint64_t steps) {
     }
     const bool inside = stepper_.AdvanceHeld(t, x_, deflection_rad_);
     if (node_.BeatDue(dds::NodeState::kRunning)) {
-      node_.Beat(dds::NodeState::kRunning, k + 1,
-                 node_.resends() ? "resent " + std::to_string(node_.resends()) : "");
+      char detail[40] = "";  // no allocation in the loop
+      if (node_.resends()) {
+        std::snprintf(detail, sizeof detail, "resent %llu",
+                      static_cast<unsigned long long>(node_.resends()));
+      }
+      node_.Beat(dds::NodeState::kRunning, k + 1, detail);
     }
     if (!inside) {
       diverged = true;

@@ -13,6 +13,7 @@
 // and the step is counted as feedback_lost.
 
 #include <cmath>
+#include <cstdio>
 
 #include "hgv/dds/sample_checks.h"
 #include "hgv/realtime/clock.h"
@@ -97,8 +98,10 @@ void PlantNode::RunStepsRealtime(std::uint64_t steps) {
     }
     const bool inside = stepper_.AdvanceHeld(t, x_, deflection_rad_);
     if (node_.BeatDue(dds::NodeState::kRunning)) {
-      node_.Beat(dds::NodeState::kRunning, k + 1,
-                 "deadline misses " + std::to_string(scheduler.stats().deadline_misses()));
+      char detail[48];  // no allocation in the loop
+      std::snprintf(detail, sizeof detail, "deadline misses %llu",
+                    static_cast<unsigned long long>(scheduler.stats().deadline_misses()));
+      node_.Beat(dds::NodeState::kRunning, k + 1, detail);
     }
     if (!inside) {
       diverged = true;

@@ -10,6 +10,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -77,8 +78,10 @@ class BenchNode {
   // A signal or the launcher's stop command arrived.
   bool stop_requested();
 
-  // Heartbeat: at once when the state changes, else at most once per heartbeat period.
-  void Beat(NodeState state, std::uint64_t step, const std::string& detail = "");
+  // Heartbeat: at once when the state changes, else at most once per heartbeat period. Allocates
+  // nothing (the step loops beat while running): the sample is built once, and its texts are
+  // the IDL's bounded strings (fixed arrays); at most 255 characters of `detail` are sent.
+  void Beat(NodeState state, std::uint64_t step, std::string_view detail = {});
   // Whether Beat(state, ...) would publish now: lets the step loop build a detail text only then.
   bool BeatDue(NodeState state) const;
 
@@ -131,6 +134,7 @@ class BenchNode {
   NodeEndpoints endpoints_;
   std::unique_ptr<DdsParticipant> participant_;
   std::unique_ptr<TopicWriter<msg::HeartbeatPubSubType>> heartbeat_;
+  msg::Heartbeat beat_;  // the heartbeat sample, reused (Beat allocates nothing)
   std::unique_ptr<TopicReader<msg::BenchControlPubSubType>> control_;
   std::uint64_t heartbeat_sequence_ = 0;
   NodeState last_state_ = NodeState::kStarting;
