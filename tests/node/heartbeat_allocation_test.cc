@@ -6,8 +6,10 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
+#include <thread>
 
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 
@@ -46,43 +48,62 @@ TEST(BenchNodeHeartbeat, BeatingAllocatesNoMoreThanFastDdsOwnWriteAndSaysWhatWas
   ASSERT_TRUE(wakeup.WaitFor(std::chrono::seconds(10), [&] {
     return beats.matched() == 2 && bare.matched() == 1;
   })) << "the heartbeat reader was not matched with both writers within 10 s";
-  msg::Heartbeat sample;
+  msg::Heartbeat sample, got, last;
   sample.participant("bridge");
   sample.detail("deadline misses 0");
   bare.Write(sample);  // the writers' first samples
-  node.Beat(NodeState::kRunning, 1, "warm-up");
-
-  constexpr int kBeats = 200;
-  long bare_allocations = 0, beat_allocations = 0;
-  {
-    test::CountAllocations count;
-    for (int i = 0; i < kBeats; ++i) bare.Write(sample);
-    bare_allocations = count.count();
+  // The reader matching the node's writer does not make the writer match the reader (a sample
+  // written before that is lost): beat until one arrives.
+  bool arrived = false;
+  for (int i = 0; i < 500 && !arrived; ++i) {
+    node.Beat(NodeState::kRunning, 1, "warm-up");
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    while (beats.Take(got)) arrived = arrived || got.participant() == std::string("plant");
   }
-  {
+  ASSERT_TRUE(arrived) << "no heartbeat of the node within 10 s";
+
+  // Fast DDS's own count per burst grows with the acknowledgements' timing (2400 to 2560 in 200
+  // writes on this machine, more under load), so each side's least of five bursts is compared;
+  // one allocation of Beat's own per beat would add 200 to every burst.
+  constexpr int kBeats = 200, kRounds = 5;
+  long bare_allocations = -1, beat_allocations = -1;
+  const auto least = [](long& so_far, long count) {
+    so_far = so_far < 0 ? count : std::min(so_far, count);
+  };
+  for (int round = 0; round < kRounds; ++round) {
+    {
+      test::CountAllocations count;
+      for (int i = 0; i < kBeats; ++i) bare.Write(sample);
+      least(bare_allocations, count.count());
+    }
     test::CountAllocations count;
     for (int i = 2; i < kBeats + 2; ++i) {
       char detail[48];
       std::snprintf(detail, sizeof detail, "deadline misses %d", i);
       node.Beat(NodeState::kRunning, static_cast<std::uint64_t>(i), detail);
     }
-    beat_allocations = count.count();
+    least(beat_allocations, count.count());
   }
-  // Fast DDS's own count varies by a few with the acknowledgements' timing (2400 to 2490 in 200
-  // writes here); one allocation of Beat's own per beat would add 200.
   EXPECT_LE(beat_allocations, bare_allocations + kBeats / 2)
       << "Beat allocates beyond Fast DDS's write (" << bare_allocations << " in " << kBeats
       << " bare writes)";
 
   const std::string long_detail(300, 'x');
   node.Beat(NodeState::kFailed, 500, long_detail);
-  msg::Heartbeat got, last;
-  ASSERT_TRUE(wakeup.WaitFor(std::chrono::seconds(5), [&] {
-    while (beats.Take(got)) {
-      if (got.participant() == std::string("plant")) last = got;
-    }
-    return last.stamp().step() == 500;
-  })) << "the last heartbeat did not arrive";
+  int taken = 0;
+  // The burst above overflowed the reader's 16 samples per participant: the samples it refused
+  // come back (or are skipped) only at the writer's next reliability heartbeat, every 3 s by
+  // default, and later on a loaded machine.
+  ASSERT_TRUE(wakeup.WaitFor(std::chrono::seconds(30),
+                             [&] {
+                               while (beats.Take(got)) {
+                                 ++taken;
+                                 if (got.participant() == std::string("plant")) last = got;
+                               }
+                               return last.stamp().step() == 500;
+                             }))
+      << "the last heartbeat did not arrive: " << taken << " taken, the plant's last at step "
+      << last.stamp().step();
   EXPECT_EQ(last.state(), static_cast<std::uint8_t>(NodeState::kFailed));
   EXPECT_EQ(std::string(last.detail()), std::string(255, 'x'));
 }
