@@ -12,6 +12,12 @@ int64_t MonotonicNowNs() {
   return static_cast<int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
 }
 
+void BusyFor(const Clock& clock, int64_t ns) {
+  const int64_t end = clock.NowNs() + ns;
+  while (clock.NowNs() < end) {
+  }
+}
+
 int64_t MonotonicClock::NowNs() const {
   return MonotonicNowNs();
 }

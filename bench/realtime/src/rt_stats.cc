@@ -57,9 +57,7 @@ SlowKnob::SlowKnob(uint64_t every, int64_t slow_ns) : every_(every), slow_ns_(sl
 bool SlowKnob::Apply(uint64_t step) const {
   if (!enabled() || step % every_ != every_ - 1) return false;
   // Busy, not asleep: a slow computation, which is what the knob stands for.
-  const int64_t until = realtime::MonotonicNowNs() + slow_ns_;
-  while (realtime::MonotonicNowNs() < until) {
-  }
+  realtime::BusyFor(realtime::MonotonicClock(), slow_ns_);
   return true;
 }
 

@@ -24,11 +24,8 @@ TimerLoopResult RunTimerLoop(const realtime::RealtimeOptions& options, double ra
     const int64_t end_ns = clock.NowNs() + static_cast<int64_t>((seconds + grace_s) * 1e9);
     const int64_t busy_ns = static_cast<int64_t>(busy_us * 1e3);
     s.Start();
-    for (;;) {
-      const int64_t wake_ns = s.WaitNextCycle().wake_ns;
-      if (wake_ns >= end_ns) break;
-      while (busy_ns > 0 && clock.NowNs() < wake_ns + busy_ns) {
-      }
+    while (s.WaitNextCycle().wake_ns < end_ns) {
+      if (busy_ns > 0) realtime::BusyFor(clock, busy_ns);
     }
     s.Finish();
     TimerLoopResult out;

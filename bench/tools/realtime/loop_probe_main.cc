@@ -23,12 +23,6 @@ struct LoopProbeOptions {
   std::string json_path;
 };
 
-void BusyFor(const hgv::realtime::Clock& clock, int64_t ns) {
-  const int64_t end = clock.NowNs() + ns;
-  while (clock.NowNs() < end) {
-  }
-}
-
 class LoopProbe {
  public:
   explicit LoopProbe(LoopProbeOptions o) : o_(std::move(o)) {}
@@ -48,7 +42,7 @@ class LoopProbe {
       if (o_.slow_every > 0 && c.release_index % o_.slow_every == o_.slow_every - 1) {
         work += static_cast<int64_t>(o_.slow_us * 1e3);
       }
-      if (work > 0) BusyFor(clock, work);
+      if (work > 0) hgv::realtime::BusyFor(clock, work);
     }
     s.Finish();
     Report(report, s, period_ns);

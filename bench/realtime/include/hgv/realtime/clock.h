@@ -42,4 +42,8 @@ class FakeClock final : public Clock {
 // CLOCK_MONOTONIC now, in ns: the one time base of every latency timestamp on a host.
 int64_t MonotonicNowNs();
 
+// Busy for ns on `clock` (one that moves by itself, not a FakeClock), not asleep: the stand-in
+// for a computation of that length.
+void BusyFor(const Clock& clock, int64_t ns);
+
 }  // namespace hgv::realtime
